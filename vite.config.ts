@@ -1,10 +1,42 @@
 // Vite build of the static app. Test-only pages (tests/e2e/pages/*.html) join the build only when
 // FADEATLAS_TEST_PAGES=1, so the shipped dist/ holds the product alone.
-import { defineConfig } from 'vite';
-import { readdirSync, existsSync } from 'node:fs';
+import { defineConfig, type Plugin } from 'vite';
+import { readdirSync, existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 
 const root = import.meta.dirname;
+
+/**
+ * Serves three.js's Draco and Basis decoders from the app's own origin (no CDN): in dev from
+ * node_modules, in the build as files under decoders/ with stable names, as the loaders expect a folder.
+ */
+function ownOriginDecoders(): Plugin {
+  const libs = resolve(root, 'node_modules/three/examples/jsm/libs');
+  const folders: Record<string, string> = {
+    draco: resolve(libs, 'draco/gltf'),
+    basis: resolve(libs, 'basis'),
+  };
+  const files = (dir: string) => readdirSync(dir).filter((f) => /\.(js|wasm)$/.test(f));
+  return {
+    name: 'fadeatlas-own-origin-decoders',
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        const m = /^\/decoders\/(draco|basis)\/([\w.-]+)$/.exec((req.url ?? '').split('?')[0]);
+        const dir = m && folders[m[1]];
+        if (!m || !dir || !files(dir).includes(m[2])) return next();
+        res.setHeader('content-type', m[2].endsWith('.wasm') ? 'application/wasm' : 'text/javascript');
+        res.end(readFileSync(resolve(dir, m[2])));
+      });
+    },
+    generateBundle() {
+      for (const [name, dir] of Object.entries(folders)) {
+        for (const f of files(dir)) {
+          this.emitFile({ type: 'asset', fileName: `decoders/${name}/${f}`, source: readFileSync(resolve(dir, f)) });
+        }
+      }
+    },
+  };
+}
 
 function inputs(): Record<string, string> {
   const out: Record<string, string> = { main: resolve(root, 'index.html') };
@@ -19,6 +51,7 @@ function inputs(): Record<string, string> {
 
 export default defineConfig({
   base: './',
+  plugins: [ownOriginDecoders()],
   build: {
     target: 'es2022',
     outDir: process.env.FADEATLAS_OUT_DIR ?? 'dist',

@@ -1,0 +1,60 @@
+// Render statistics for the automation API and the benchmarks: renderer.info counters plus an
+// estimate of GPU memory from every live texture (with its mip chain) and geometry buffer.
+import type { BufferGeometry, Mesh, Texture } from 'three';
+import type { Viewer } from './viewer';
+import type { RenderStats } from '../app/api';
+
+const BYTES_PER_TEXEL_RGBA8 = 4;
+
+export function textureBytes(texture: Texture): number {
+  const image = texture.image as { width?: number; height?: number; data?: ArrayBufferView } | undefined;
+  const w = image?.width ?? 0;
+  const h = image?.height ?? 0;
+  if (!w || !h) return 0;
+  const bpp = image?.data ? Math.max(1, image.data.byteLength / (w * h)) : BYTES_PER_TEXEL_RGBA8;
+  const base = w * h * bpp;
+  // A full mip chain adds one third.
+  return texture.generateMipmaps || (texture.mipmaps?.length ?? 0) > 1 ? Math.ceil((base * 4) / 3) : base;
+}
+
+export function geometryBytes(geometry: BufferGeometry): number {
+  let bytes = geometry.index ? geometry.index.array.byteLength : 0;
+  for (const attribute of Object.values(geometry.attributes)) {
+    bytes += (attribute.array as ArrayBufferView).byteLength;
+  }
+  return bytes;
+}
+
+export function collectStats(viewer: Viewer): RenderStats {
+  const info = viewer.renderer.info;
+  const textures = new Set<Texture>();
+  const geometries = new Set<BufferGeometry>();
+  viewer.scene.traverse((o) => {
+    const mesh = o as Mesh;
+    if (!mesh.isMesh) return;
+    geometries.add(mesh.geometry);
+    const materials = Array.isArray(mesh.material) ? mesh.material : [mesh.material];
+    for (const material of materials) {
+      for (const value of Object.values(material as unknown as Record<string, unknown>)) {
+        if ((value as Texture | null)?.isTexture) textures.add(value as Texture);
+      }
+      const uniforms = (material as unknown as { uniforms?: Record<string, { value: unknown }> }).uniforms;
+      for (const u of Object.values(uniforms ?? {})) {
+        if ((u.value as Texture | null)?.isTexture) textures.add(u.value as Texture);
+      }
+    }
+  });
+  let gpuBytes = 0;
+  for (const t of textures) gpuBytes += textureBytes(t);
+  for (const g of geometries) gpuBytes += geometryBytes(g);
+  const memory = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
+  return {
+    frameMs: viewer.lastFrameMs,
+    drawCalls: info.render.calls,
+    triangles: info.render.triangles,
+    textures: info.memory.textures,
+    geometries: info.memory.geometries,
+    gpuBytesEstimate: gpuBytes,
+    jsHeapBytes: memory ? memory.usedJSHeapSize : null,
+  };
+}

@@ -1,0 +1,136 @@
+// The three.js viewer: one WebGL2 renderer, scene, perspective camera and orbit controls, rendering
+// on demand (kiosks run for days: an idle page draws nothing). Resize follows the canvas's CSS box.
+import {
+  Box3,
+  Color,
+  PerspectiveCamera,
+  Scene,
+  Sphere,
+  Vector3,
+  WebGLRenderer,
+  type Object3D,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+export interface ViewerOptions {
+  /** devicePixelRatio is capped here: a 3x phone would otherwise shade 9x the pixels. */
+  maxPixelRatio?: number;
+  background?: string;
+}
+
+export interface CameraPose {
+  position: [number, number, number];
+  target: [number, number, number];
+  fovDeg?: number;
+}
+
+export class Viewer {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(35, 1, 0.01, 100);
+  readonly controls: OrbitControls;
+  /** Milliseconds the last frame's render() call took on the CPU side (SwiftShader: CPU time). */
+  lastFrameMs = 0;
+  frameCount = 0;
+  private readonly maxPixelRatio: number;
+  private readonly resizeObserver: ResizeObserver;
+  private frameRequested = false;
+  private readonly frameListeners = new Set<() => void>();
+  private disposed = false;
+
+  constructor(readonly canvas: HTMLCanvasElement, options: ViewerOptions = {}) {
+    this.maxPixelRatio = options.maxPixelRatio ?? 2;
+    this.renderer = new WebGLRenderer({ canvas, antialias: true, alpha: false, powerPreference: 'high-performance' });
+    this.renderer.setClearColor(new Color(options.background ?? '#202329'), 1);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.requestRender());
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(canvas);
+    window.addEventListener('resize', this.onWindowResize);
+    this.resize();
+  }
+
+  private readonly onWindowResize = (): void => this.resize();
+
+  resize(): void {
+    const width = Math.max(1, this.canvas.clientWidth);
+    const height = Math.max(1, this.canvas.clientHeight);
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, this.maxPixelRatio));
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  get pixelRatio(): number {
+    return this.renderer.getPixelRatio();
+  }
+
+  /** Schedules one frame; several requests before it runs coalesce into one. */
+  requestRender(): void {
+    if (this.frameRequested || this.disposed) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.renderNow();
+    });
+  }
+
+  /** Renders immediately (tests and pixel read-back call this in the same task as readPixels). */
+  renderNow(): void {
+    if (this.disposed) return;
+    const t0 = performance.now();
+    this.renderer.render(this.scene, this.camera);
+    this.lastFrameMs = performance.now() - t0;
+    this.frameCount++;
+    for (const fn of this.frameListeners) fn();
+  }
+
+  onFrame(fn: () => void): () => void {
+    this.frameListeners.add(fn);
+    return () => this.frameListeners.delete(fn);
+  }
+
+  /** Resolves after the next frame has been drawn. */
+  nextFrame(): Promise<void> {
+    return new Promise((ok) => {
+      const off = this.onFrame(() => {
+        off();
+        ok();
+      });
+      this.requestRender();
+    });
+  }
+
+  /** Places the camera so the object's bounding sphere fills the view, looking from the front. */
+  frameObject(object: Object3D, pose?: CameraPose): void {
+    const box = new Box3().setFromObject(object);
+    const sphere = box.getBoundingSphere(new Sphere());
+    const radius = Math.max(sphere.radius, 1e-3);
+    if (pose) {
+      this.camera.position.set(...pose.position);
+      this.controls.target.set(...pose.target);
+      if (pose.fovDeg) this.camera.fov = pose.fovDeg;
+    } else {
+      const distance = radius / Math.sin((this.camera.fov * Math.PI) / 360);
+      this.controls.target.copy(sphere.center);
+      this.camera.position.copy(sphere.center).add(new Vector3(0, radius * 0.15, distance * 1.05));
+    }
+    this.camera.near = Math.max(radius / 100, 1e-3);
+    this.camera.far = radius * 100;
+    this.controls.minDistance = radius * 0.4;
+    this.controls.maxDistance = radius * 6;
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.requestRender();
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    this.resizeObserver.disconnect();
+    window.removeEventListener('resize', this.onWindowResize);
+    this.controls.dispose();
+    this.renderer.dispose();
+  }
+}
