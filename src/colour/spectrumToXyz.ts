@@ -20,22 +20,33 @@ export function spectrumToXyz(
   const n = wavelengthsNm.length;
   const first = wavelengthsNm[0];
   const last = wavelengthsNm[n - 1];
+  // Module constants copied to locals: under tsx/CommonJS interop an imported binding can be a getter.
   const grid = SPECTRAL_GRID_NM;
+  const gridLength = SPECTRAL_GRID_LENGTH;
   let X = 0, Y = 0, Z = 0;
-  let j = 0;
-  for (let i = 0; i < SPECTRAL_GRID_LENGTH; i++) {
-    const w = grid[i];
-    let r: number;
-    if (w <= first) r = values[0];
-    else if (w >= last) r = values[n - 1];
-    else {
-      while (wavelengthsNm[j + 1] < w) j++;
-      const w0 = wavelengthsNm[j];
-      r = values[j] + ((values[j + 1] - values[j]) * (w - w0)) / (wavelengthsNm[j + 1] - w0);
+  let i = 0;
+  // Walk the reflectance segment by segment so each grid point costs one multiply-add, no division.
+  for (const r0 = values[0]; i < gridLength && grid[i] <= first; i++) {
+    X += r0 * wx[i];
+    Y += r0 * wy[i];
+    Z += r0 * wz[i];
+  }
+  for (let j = 0; j < n - 1 && i < gridLength; j++) {
+    const w0 = wavelengthsNm[j];
+    const w1 = wavelengthsNm[j + 1];
+    const v0 = values[j];
+    const slope = (values[j + 1] - v0) / (w1 - w0);
+    for (; i < gridLength && grid[i] < w1; i++) {
+      const r = v0 + slope * (grid[i] - w0);
+      X += r * wx[i];
+      Y += r * wy[i];
+      Z += r * wz[i];
     }
-    X += r * wx[i];
-    Y += r * wy[i];
-    Z += r * wz[i];
+  }
+  for (const rN = values[n - 1]; i < gridLength; i++) {
+    X += rN * wx[i];
+    Y += rN * wy[i];
+    Z += rN * wz[i];
   }
   return [X, Y, Z];
 }
