@@ -1,0 +1,23 @@
+// Public face of the dataset module: the object.json / index.json types, validation with precise
+// problems, JSON parsing with located syntax errors, safe asset paths, serialization and loading.
+
+export type * from './types';
+export { validateObject } from './validateObject';
+export { validateIndex } from './validateIndex';
+export { parseObjectJson, parseIndexJson, parseJsonText } from './parseObjectJson';
+export { formatProblems, formatProblem } from './formatProblems';
+export { ManifestError } from './manifestError';
+export { resolveAssetPath, objectFolderOf } from './resolveAssetPath';
+export { relativePathProblem, isSafeRelativePath, SAFE_RELATIVE_PATH_PATTERN } from './pathSafety';
+export { serializeObject, serializeIndex } from './serializeObject';
+export { findJsonSyntaxError } from './jsonSyntax';
+export type { JsonSyntaxError } from './jsonSyntax';
+export {
+  OBJECT_FORMAT, INDEX_FORMAT, SUPPORTED_OBJECT_FORMATS, SUPPORTED_INDEX_FORMATS, SHAPES, UNIONS, ENUM_FIELDS, LIMITS,
+  MAP_CHANNELS, LIGHT_TYPES, SIDES, COLOUR_SPACES,
+} from './shapes';
+export type { ShapeDef } from './shapes';
+export {
+  loadObject, loadSpectraForObject, loadHyperspectral, missingSeriesColumns, pngSizePx, atlasSizeProblems,
+} from './load';
+export type { FetchBytes, LoadedObject, LoadedSpectra, LoadedSpectraSeries } from './load';

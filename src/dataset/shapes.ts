@@ -1,0 +1,162 @@
+// The field table of object.json and index.json: every object kind's known keys in the documented
+// order and its required keys. The validator, the serializer and the schema-agreement test all read
+// this one table, so a field added here is known to all three at once.
+
+export interface ShapeDef {
+  /** Every known key, in the order docs/object-format.md shows (the serializer writes this order). */
+  readonly keys: readonly string[];
+  readonly required: readonly string[];
+  /** Keys whose value (or each element of whose array value) is an object of another shape. */
+  readonly nested?: Readonly<Record<string, string>>;
+}
+
+export const OBJECT_FORMAT = 'fadeatlas/1';
+export const SUPPORTED_OBJECT_FORMATS: readonly string[] = [OBJECT_FORMAT];
+export const INDEX_FORMAT = 'fadeatlas-index/1';
+export const SUPPORTED_INDEX_FORMATS: readonly string[] = [INDEX_FORMAT];
+
+export const SIDES = ['front', 'reverse'] as const;
+export const LIGHT_TYPES = ['spot', 'directional', 'point', 'ambient', 'hemisphere'] as const;
+export const COLOUR_SPACES = ['srgb', 'linear'] as const;
+export const LOCI = ['planckian', 'daylight'] as const;
+export const ILLUMINANT_NAMES = ['D65', 'A', 'E'] as const;
+export const SEGMENTATION_ENCODINGS = ['label-ids'] as const;
+export const NORMAL_ENCODINGS = ['unorm-tangent'] as const;
+export const SPECTRA_QUANTITIES = ['reflectance'] as const;
+
+/** Fixed channel layouts of the four SVBRDF images: the shader reads exactly these. */
+export const MAP_CHANNELS = {
+  diffuse: ['r', 'g', 'b'],
+  normal: ['x', 'y', 'z'],
+  specular: ['r', 'g', 'b', 'f0'],
+  roughness: ['ax', 'ay', 'rotation'],
+} as const;
+
+export const SHAPES: Readonly<Record<string, ShapeDef>> = {
+  ObjectManifest: {
+    keys: ['format', 'id', 'title', 'date', 'description', 'credits', 'licence', 'accession', 'model',
+      'segmentation', 'regions', 'mockups', 'spectra', 'ageing', 'hyperspectral', 'photos', 'camera', 'lights'],
+    required: ['format', 'id', 'title', 'model'],
+    nested: {
+      model: 'ModelSpec', segmentation: 'SegmentationSpec', regions: 'RegionSpec', mockups: 'MockupSpec',
+      spectra: 'SpectraSpec', ageing: 'AgeingSpec', hyperspectral: 'HyperspectralSpec', photos: 'PhotoSpec',
+      camera: 'CameraSpec', lights: 'LightSpec',
+    },
+  },
+  ModelSpec: {
+    keys: ['gltf', 'metresPerUnit', 'atlas', 'captureIlluminant'],
+    required: ['gltf', 'metresPerUnit', 'atlas'],
+    nested: { atlas: 'AtlasSpec', captureIlluminant: 'IlluminantSpec' },
+  },
+  AtlasSpec: { keys: ['path', 'widthPx', 'heightPx'], required: ['path', 'widthPx', 'heightPx'] },
+  CctIlluminant: { keys: ['kelvin', 'locus'], required: ['kelvin', 'locus'] },
+  NamedIlluminant: { keys: ['name'], required: ['name'] },
+  SegmentationSpec: { keys: ['path', 'encoding'], required: ['path', 'encoding'] },
+  RegionSpec: {
+    keys: ['id', 'label', 'fugitive', 'priority', 'rule', 'mockups', 'spectra', 'hyperspectral'],
+    required: ['id', 'rule'],
+    nested: { rule: 'RegionRule' },
+  },
+  RegionRule: { keys: ['boxes'], required: ['boxes'], nested: { boxes: 'HsvBox' } },
+  HsvBox: { keys: ['h', 's', 'v'], required: ['h', 's', 'v'] },
+  MockupSpec: {
+    keys: ['id', 'label', 'fibre', 'dye', 'ageingHours', 'sizeMm', 'maps'],
+    required: ['id', 'ageingHours', 'sizeMm', 'maps'],
+    nested: { maps: 'SvbrdfMaps' },
+  },
+  SvbrdfMaps: {
+    keys: ['diffuse', 'normal', 'specular', 'roughness'],
+    required: ['diffuse', 'normal', 'specular', 'roughness'],
+    nested: { diffuse: 'DiffuseMap', normal: 'NormalMap', specular: 'SpecularMap', roughness: 'RoughnessMap' },
+  },
+  DiffuseMap: { keys: ['path', 'colourSpace', 'channels'], required: ['path', 'colourSpace'] },
+  NormalMap: { keys: ['path', 'colourSpace', 'channels', 'encoding'], required: ['path', 'colourSpace'] },
+  SpecularMap: { keys: ['path', 'colourSpace', 'channels'], required: ['path', 'colourSpace'] },
+  RoughnessMap: { keys: ['path', 'colourSpace', 'channels', 'rotationRange'], required: ['path', 'colourSpace'] },
+  SpectraSpec: {
+    keys: ['id', 'path', 'quantity', 'series', 'dyes'],
+    required: ['id', 'path', 'quantity', 'series'],
+    nested: { series: 'SpectraSeriesSpec', dyes: 'DyeSpectrumSpec' },
+  },
+  SpectraSeriesSpec: { keys: ['column', 'ageingHours'], required: ['column', 'ageingHours'] },
+  DyeSpectrumSpec: { keys: ['id', 'path'], required: ['id', 'path'] },
+  AgeingSpec: {
+    keys: ['illuminanceLux', 'hours', 'equivalence', 'display'],
+    required: [],
+    nested: { equivalence: 'AgeingEquivalence', display: 'DisplayConditions' },
+  },
+  AgeingEquivalence: { keys: ['hours', 'displayYears'], required: ['hours', 'displayYears'] },
+  DisplayConditions: {
+    keys: ['illuminanceLux', 'hoursPerDay', 'daysPerYear'],
+    required: ['illuminanceLux', 'hoursPerDay', 'daysPerYear'],
+  },
+  EnviHyperspectral: {
+    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect'],
+    required: ['id', 'header', 'data', 'sizeMm'],
+  },
+  TiffHyperspectral: {
+    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect'],
+    required: ['id', 'tiff', 'sizeMm'],
+  },
+  PhotoSpec: {
+    keys: ['id', 'date', 'side', 'path', 'region', 'greyPatch', 'regionId'],
+    required: ['id', 'path', 'region'],
+  },
+  CameraSpec: { keys: ['position', 'target', 'fovDeg'], required: ['position', 'target', 'fovDeg'] },
+  LightSpec: {
+    keys: ['type', 'kelvin', 'locus', 'intensity', 'position', 'target', 'angleDeg', 'penumbra'],
+    required: ['type', 'kelvin', 'intensity'],
+  },
+  ObjectIndex: { keys: ['format', 'objects'], required: ['format', 'objects'], nested: { objects: 'ObjectIndexEntry' } },
+  ObjectIndexEntry: { keys: ['id', 'path', 'title'], required: ['id', 'path', 'title'] },
+};
+
+/** Kinds that take one of two shapes, told apart by which keys are present. */
+export const UNIONS: Readonly<Record<string, { readonly oneOf: readonly string[]; readonly pick: (value: Record<string, unknown>) => string }>> = {
+  IlluminantSpec: {
+    oneOf: ['CctIlluminant', 'NamedIlluminant'],
+    pick: (value) => (Object.prototype.hasOwnProperty.call(value, 'name') ? 'NamedIlluminant' : 'CctIlluminant'),
+  },
+  HyperspectralSpec: {
+    oneOf: ['EnviHyperspectral', 'TiffHyperspectral'],
+    pick: (value) => (Object.prototype.hasOwnProperty.call(value, 'tiff') ? 'TiffHyperspectral' : 'EnviHyperspectral'),
+  },
+};
+
+/** Resolves a kind name (possibly a union) to the concrete shape that applies to `value`. */
+export function shapeFor(kind: string, value: Record<string, unknown>): string {
+  const union = UNIONS[kind];
+  return union ? union.pick(value) : kind;
+}
+
+/** Where each enumeration is used, so the schema test can compare the schema's enums with these. */
+export const ENUM_FIELDS: readonly { readonly shape: string; readonly key: string; readonly values: readonly string[] }[] = [
+  { shape: 'CctIlluminant', key: 'locus', values: LOCI },
+  { shape: 'NamedIlluminant', key: 'name', values: ILLUMINANT_NAMES },
+  { shape: 'SegmentationSpec', key: 'encoding', values: SEGMENTATION_ENCODINGS },
+  { shape: 'DiffuseMap', key: 'colourSpace', values: COLOUR_SPACES },
+  { shape: 'NormalMap', key: 'colourSpace', values: COLOUR_SPACES },
+  { shape: 'NormalMap', key: 'encoding', values: NORMAL_ENCODINGS },
+  { shape: 'SpecularMap', key: 'colourSpace', values: COLOUR_SPACES },
+  { shape: 'RoughnessMap', key: 'colourSpace', values: COLOUR_SPACES },
+  { shape: 'SpectraSpec', key: 'quantity', values: SPECTRA_QUANTITIES },
+  { shape: 'PhotoSpec', key: 'side', values: SIDES },
+  { shape: 'LightSpec', key: 'type', values: LIGHT_TYPES },
+  { shape: 'LightSpec', key: 'locus', values: LOCI },
+];
+
+/** Limits shared by the validator and the schema. */
+export const LIMITS = {
+  idMaxLength: 128,
+  pathMaxLength: 1024,
+  shortTextMaxLength: 1000,
+  longTextMaxLength: 100_000,
+  kelvinMin: 1000,
+  kelvinMax: 25000,
+  /** CIE daylight is defined from 4000 K to 25000 K. */
+  daylightKelvinMin: 4000,
+  /** label-ids segmentation is an 8-bit image: value 0 is "not fugitive", so 255 regions at most. */
+  maxRegionsLabelIds: 255,
+} as const;
+
+export const ID_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._-]*$/;

@@ -1,0 +1,272 @@
+// TypeScript shape of object.json (format `fadeatlas/1`) and index.json (`fadeatlas-index/1`), as
+// documented in docs/object-format.md. Values of these types come out of `validateObject` /
+// `validateIndex`, so code that holds one may rely on every rule those functions check.
+//
+// SECURITY NOTE: every text field (title, description, credits, label, date, ...) is untrusted plain
+// text. UIs must put it on the page with `textContent` (or a text node) only, never `innerHTML`.
+
+/** Units are in the names: Mm millimetres, Nm nanometres, Lux, Hours, Deg, Kelvin, Px pixels. */
+export type Vec2 = [number, number];
+export type Vec3 = [number, number, number];
+/** Closed polygon in photo pixels (x right, y down), at least 3 points. */
+export type Polygon = Vec2[];
+/** A path relative to the object's folder: no `..`, no leading `/`, no `\`, no URL scheme. */
+export type RelativePath = string;
+
+export interface ObjectManifest {
+  format: 'fadeatlas/1';
+  id: string;
+  /** Plain text: set with textContent only. */
+  title: string;
+  date?: string;
+  /** Plain text (may contain newlines): set with textContent only. */
+  description?: string;
+  credits?: string;
+  licence?: string;
+  accession?: string;
+  model: ModelSpec;
+  /** Absent until the bake has segmented the atlas. */
+  segmentation?: SegmentationSpec;
+  regions?: RegionSpec[];
+  mockups?: MockupSpec[];
+  spectra?: SpectraSpec[];
+  ageing?: AgeingSpec;
+  hyperspectral?: HyperspectralSpec[];
+  photos?: PhotoSpec[];
+  camera?: CameraSpec;
+  lights?: LightSpec[];
+}
+
+export interface ModelSpec {
+  /** glTF binary (or .gltf) holding the mesh with its UV atlas; it carries no image. */
+  gltf: RelativePath;
+  /** Scale of the model's units; > 0. */
+  metresPerUnit: number;
+  atlas: AtlasSpec;
+  /** Illuminant under which the atlas was captured; treat as D65 when absent. */
+  captureIlluminant?: IlluminantSpec;
+}
+
+/** The model's base-colour texture, stored as its own image; the sizes are checked against the decoded image. */
+export interface AtlasSpec {
+  path: RelativePath;
+  widthPx: number;
+  heightPx: number;
+}
+
+/** A correlated colour temperature on a locus (daylight needs 4000..25000 K), or a named CIE illuminant. */
+export type IlluminantSpec = CctIlluminant | NamedIlluminant;
+export interface CctIlluminant {
+  kelvin: number;
+  locus: 'planckian' | 'daylight';
+}
+export interface NamedIlluminant {
+  name: 'D65' | 'A' | 'E';
+}
+
+/** `label-ids`: 8-bit greyscale PNG in atlas UV space; 0 = not fugitive, i (1-based) = regions[i-1]. */
+export interface SegmentationSpec {
+  path: RelativePath;
+  encoding: 'label-ids';
+}
+
+export interface RegionSpec {
+  id: string;
+  /** Plain text: set with textContent only. Falls back to `id` when absent. */
+  label?: string;
+  /** false marks a region segmented only to protect it (an emblem). Default true. */
+  fugitive?: boolean;
+  /** Integer; higher wins where boxes of two regions overlap. Default 0. */
+  priority?: number;
+  rule: RegionRule;
+  /** Ids into `mockups`. */
+  mockups?: string[];
+  /** Id into `spectra`. */
+  spectra?: string;
+  /** Id into `hyperspectral`. */
+  hyperspectral?: string;
+}
+
+/** A texel belongs to the region when its HSV lies in any of the boxes (a union). */
+export interface RegionRule {
+  boxes: HsvBox[];
+}
+
+/** Hue in degrees 0..360 (h[0] > h[1] wraps through 0/360); saturation and value 0..1 with min <= max. */
+export interface HsvBox {
+  h: Vec2;
+  s: Vec2;
+  v: Vec2;
+}
+
+export interface MockupSpec {
+  id: string;
+  label?: string;
+  fibre?: string;
+  dye?: string;
+  /** Accelerated-ageing time of this swatch; >= 0. */
+  ageingHours: number;
+  /** Physical width and height of the swatch, so the maps tile at their real size; > 0. */
+  sizeMm: Vec2;
+  maps: SvbrdfMaps;
+}
+
+/** The 13 SVBRDF channels in 4 images. */
+export interface SvbrdfMaps {
+  diffuse: DiffuseMap;
+  normal: NormalMap;
+  specular: SpecularMap;
+  roughness: RoughnessMap;
+}
+export type ColourSpace = 'srgb' | 'linear';
+export interface DiffuseMap {
+  path: RelativePath;
+  colourSpace: ColourSpace;
+  /** Fixed layout; when present must be exactly ["r","g","b"]. */
+  channels?: ['r', 'g', 'b'];
+}
+/** Tangent-space normal stored as 0.5 * n + 0.5. */
+export interface NormalMap {
+  path: RelativePath;
+  colourSpace: ColourSpace;
+  channels?: ['x', 'y', 'z'];
+  encoding?: 'unorm-tangent';
+}
+/** Specular RGB with Fresnel F0 in alpha. */
+export interface SpecularMap {
+  path: RelativePath;
+  colourSpace: ColourSpace;
+  channels?: ['r', 'g', 'b', 'f0'];
+}
+/** GGX alphas ax, ay (0..1) and the anisotropy rotation (0..1 onto rotationRange degrees) in R, G, B. */
+export interface RoughnessMap {
+  path: RelativePath;
+  colourSpace: ColourSpace;
+  channels?: ['ax', 'ay', 'rotation'];
+  /** Degrees; min < max. Default [0, 180]. */
+  rotationRange?: Vec2;
+}
+
+/** A CSV with a `wavelength_nm` column and one column per series. */
+export interface SpectraSpec {
+  id: string;
+  path: RelativePath;
+  quantity: 'reflectance';
+  series: SpectraSeriesSpec[];
+  /** Optional per-dye endmember CSVs. */
+  dyes?: DyeSpectrumSpec[];
+}
+export interface SpectraSeriesSpec {
+  column: string;
+  ageingHours: number;
+}
+export interface DyeSpectrumSpec {
+  id: string;
+  path: RelativePath;
+}
+
+/** The accelerated-ageing dose (illuminanceLux x hours) and/or a stated equivalence. */
+export interface AgeingSpec {
+  illuminanceLux?: number;
+  hours?: number;
+  equivalence?: AgeingEquivalence;
+  /** Default display conditions. */
+  display?: DisplayConditions;
+}
+export interface AgeingEquivalence {
+  hours: number;
+  displayYears: number;
+}
+export interface DisplayConditions {
+  illuminanceLux: number;
+  hoursPerDay: number;
+  daysPerYear: number;
+}
+
+/** An ENVI header with its data file, or a multi-band TIFF. */
+export type HyperspectralSpec = EnviHyperspectral | TiffHyperspectral;
+interface HyperspectralCommon {
+  id: string;
+  /** Physical width and height of the imaged patch; > 0. */
+  sizeMm: Vec2;
+  /** Id into `regions`: the region the patch samples. */
+  region?: string;
+  /** [u0, v0, du, dv] in atlas UV (0..1) where the patch lies. */
+  atlasRect?: [number, number, number, number];
+}
+export interface EnviHyperspectral extends HyperspectralCommon {
+  header: RelativePath;
+  data: RelativePath;
+  tiff?: never;
+}
+export interface TiffHyperspectral extends HyperspectralCommon {
+  tiff: RelativePath;
+  header?: never;
+  data?: never;
+}
+
+export interface PhotoSpec {
+  id: string;
+  /** Plain text. */
+  date?: string;
+  /** Default 'front'. */
+  side?: 'front' | 'reverse';
+  path: RelativePath;
+  /** The fugitive region in the photo, in photo pixels. */
+  region: Polygon;
+  /** A neutral patch for white balance, in photo pixels. */
+  greyPatch?: Polygon;
+  /** Added to the documented format: the id of the object region the photo region shows. */
+  regionId?: string;
+}
+
+export interface CameraSpec {
+  position: Vec3;
+  target: Vec3;
+  /** Vertical field of view, 0 < fovDeg < 180. */
+  fovDeg: number;
+}
+
+export type LightType = 'spot' | 'directional' | 'point' | 'ambient' | 'hemisphere';
+export interface LightSpec {
+  type: LightType;
+  /** Colour temperature, 1000..25000 K. */
+  kelvin: number;
+  /** Added to the documented format: the locus of `kelvin`; default 'planckian'. */
+  locus?: 'planckian' | 'daylight';
+  intensity: number;
+  /** Required for spot, point and directional lights. */
+  position?: Vec3;
+  target?: Vec3;
+  /** Spot cone half-angle, 0 < angleDeg <= 90. */
+  angleDeg?: number;
+  /** 0..1 */
+  penumbra?: number;
+}
+
+/** public/datasets/index.json */
+export interface ObjectIndex {
+  format: 'fadeatlas-index/1';
+  objects: ObjectIndexEntry[];
+}
+export interface ObjectIndexEntry {
+  id: string;
+  /** Relative to the datasets folder, e.g. "kimono/object.json". */
+  path: RelativePath;
+  /** Plain text: set with textContent only. */
+  title: string;
+}
+
+/** One finding of a validator: `path` names the field (`regions[2].rule.boxes[0].h[1]`). */
+export interface Problem {
+  path: string;
+  message: string;
+}
+
+export type ObjectValidationResult =
+  | { ok: true; manifest: ObjectManifest; warnings: Problem[] }
+  | { ok: false; problems: Problem[] };
+
+export type IndexValidationResult =
+  | { ok: true; index: ObjectIndex; warnings: Problem[] }
+  | { ok: false; problems: Problem[] };

@@ -1,0 +1,438 @@
+// Validates a parsed object.json against format `fadeatlas/1` and returns every problem at once,
+// each naming its field (`regions[2].rule.boxes[0].h[1]`) and a plain reason, so a curator can fix
+// a manifest in one go and the app never builds a scene from data it cannot use.
+
+import {
+  Sink, checkUniqueIds, cloneJsonValue, expectArray, expectBoolean, expectEnum, expectId, expectInteger,
+  expectNumber, expectNumberTuple, expectRelativePath, expectShape, expectString, hasOwn, indexPath, keyPath, quote,
+} from './checks';
+import type { Range } from './checks';
+import {
+  COLOUR_SPACES, ILLUMINANT_NAMES, LIGHT_TYPES, LIMITS, LOCI, MAP_CHANNELS, NORMAL_ENCODINGS, SEGMENTATION_ENCODINGS,
+  SIDES, SPECTRA_QUANTITIES, SUPPORTED_OBJECT_FORMATS, shapeFor,
+} from './shapes';
+import type { ObjectManifest, ObjectValidationResult } from './types';
+
+type Rec = Record<string, unknown>;
+
+const UNIT: Range = { min: 0, max: 1 };
+const NON_NEGATIVE: Range = { min: 0 };
+const POSITIVE: Range = { min: 0, minExclusive: true };
+const KELVIN: Range = { min: LIMITS.kelvinMin, max: LIMITS.kelvinMax };
+
+interface Reference {
+  path: string;
+  id: string;
+  /** Which list the id must name. */
+  target: 'mockups' | 'spectra' | 'hyperspectral' | 'regions';
+}
+
+/** What one pass collects for the checks that span several lists. */
+interface Collected {
+  ids: Record<Reference['target'], Set<string> | undefined>;
+  /** False when the list itself was malformed, so references into it are not reported twice. */
+  usable: Record<Reference['target'], boolean>;
+  references: Reference[];
+}
+
+/** Calls `check` with the field's path and value when the key is present. */
+function field(record: Rec, path: string, key: string, check: (path: string, value: unknown) => void): void {
+  if (hasOwn(record, key)) check(keyPath(path, key), record[key]);
+}
+
+function validateText(sink: Sink, record: Rec, path: string, key: string, maxLength: number = LIMITS.shortTextMaxLength): void {
+  field(record, path, key, (p, v) => expectString(sink, p, v, maxLength, true));
+}
+
+export function validateObject(json: unknown): ObjectValidationResult {
+  const sink = new Sink();
+  const root = expectShape(sink, '', json, 'ObjectManifest');
+  if (!root) return { ok: false, problems: sink.errors };
+
+  const collected: Collected = {
+    ids: { mockups: undefined, spectra: undefined, hyperspectral: undefined, regions: undefined },
+    usable: { mockups: true, spectra: true, hyperspectral: true, regions: true },
+    references: [],
+  };
+
+  field(root, '', 'format', (p, v) => {
+    if (typeof v !== 'string') {
+      sink.error(p, `expected a string naming the format version, got ${quote(v)} (supported: ${SUPPORTED_OBJECT_FORMATS.join(', ')})`);
+    } else if (!SUPPORTED_OBJECT_FORMATS.includes(v)) {
+      sink.error(p, `unsupported format version ${quote(v)}; supported: ${SUPPORTED_OBJECT_FORMATS.map((f) => `"${f}"`).join(', ')}`);
+    }
+  });
+  field(root, '', 'id', (p, v) => expectId(sink, p, v));
+  field(root, '', 'title', (p, v) => expectString(sink, p, v));
+  for (const key of ['date', 'licence', 'accession']) validateText(sink, root, '', key);
+  for (const key of ['description', 'credits']) validateText(sink, root, '', key, LIMITS.longTextMaxLength);
+
+  field(root, '', 'model', (p, v) => validateModel(sink, p, v));
+  field(root, '', 'segmentation', (p, v) => validateSegmentation(sink, p, v, root.regions));
+  listField(sink, root, collected, 'regions', 'region', (p, v) => validateRegion(sink, p, v, collected));
+  listField(sink, root, collected, 'mockups', 'mockup', (p, v) => validateMockup(sink, p, v));
+  listField(sink, root, collected, 'spectra', 'spectra', (p, v) => validateSpectra(sink, p, v));
+  field(root, '', 'ageing', (p, v) => validateAgeing(sink, p, v));
+  listField(sink, root, collected, 'hyperspectral', 'hyperspectral', (p, v) => validateHyperspectral(sink, p, v, collected));
+  field(root, '', 'photos', (p, v) => {
+    const photos = expectArray(sink, p, v);
+    if (!photos) return;
+    const ids: { id: string; path: string }[] = [];
+    photos.forEach((photo, i) => {
+      const id = validatePhoto(sink, indexPath(p, i), photo, collected);
+      if (id !== undefined) ids.push({ id, path: keyPath(indexPath(p, i), 'id') });
+    });
+    checkUniqueIds(sink, ids, 'photo');
+  });
+  field(root, '', 'camera', (p, v) => validateCamera(sink, p, v));
+  field(root, '', 'lights', (p, v) => {
+    const lights = expectArray(sink, p, v);
+    lights?.forEach((light, i) => validateLight(sink, indexPath(p, i), light));
+  });
+
+  checkReferences(sink, collected);
+
+  if (sink.errors.length > 0) return { ok: false, problems: sink.errors };
+  const manifest = cloneJsonValue(sink, '', json) as ObjectManifest;
+  if (sink.errors.length > 0) return { ok: false, problems: sink.errors };
+  return { ok: true, manifest, warnings: sink.warnings };
+}
+
+/** An optional list of entries with ids: checks each entry, then that the ids are unique. */
+function listField(
+  sink: Sink, root: Rec, collected: Collected, key: 'regions' | 'mockups' | 'spectra' | 'hyperspectral', what: string,
+  validateEntry: (path: string, value: unknown) => string | undefined,
+): void {
+  if (!hasOwn(root, key)) {
+    collected.ids[key] = new Set();
+    return;
+  }
+  const path = key;
+  const items = expectArray(sink, path, root[key]);
+  if (!items) {
+    collected.usable[key] = false;
+    return;
+  }
+  const ids: { id: string; path: string }[] = [];
+  items.forEach((item, i) => {
+    const id = validateEntry(indexPath(path, i), item);
+    if (id !== undefined) ids.push({ id, path: keyPath(indexPath(path, i), 'id') });
+  });
+  // An entry whose id failed its own check is already reported; leave references into the list alone.
+  if (ids.length < items.length) collected.usable[key] = false;
+  collected.ids[key] = checkUniqueIds(sink, ids, what);
+}
+
+function checkReferences(sink: Sink, collected: Collected): void {
+  const singular = { mockups: 'mockup', spectra: 'spectra entry', hyperspectral: 'hyperspectral entry', regions: 'region' } as const;
+  for (const ref of collected.references) {
+    const ids = collected.ids[ref.target];
+    if (!ids || ids.has(ref.id) || !collected.usable[ref.target]) continue;
+    const known = [...ids];
+    const hint = known.length === 0 ? `the object has no ${ref.target}` : `known: ${known.slice(0, 10).map((id) => quote(id)).join(', ')}`;
+    sink.error(ref.path, `names ${singular[ref.target]} ${quote(ref.id)}, which does not exist (${hint})`);
+  }
+}
+
+function validateIlluminant(sink: Sink, path: string, value: unknown): void {
+  if (typeof value === 'object' && value !== null && !Array.isArray(value)) {
+    const record = value as Rec;
+    if (hasOwn(record, 'name') && (hasOwn(record, 'kelvin') || hasOwn(record, 'locus'))) {
+      sink.error(path, 'give either "name" or "kelvin" with "locus", not both');
+      return;
+    }
+  }
+  const kind = typeof value === 'object' && value !== null && !Array.isArray(value) ? shapeFor('IlluminantSpec', value as Rec) : 'CctIlluminant';
+  const illuminant = expectShape(sink, path, value, kind);
+  if (!illuminant) return;
+  if (kind === 'NamedIlluminant') {
+    field(illuminant, path, 'name', (p, v) => expectEnum(sink, p, v, ILLUMINANT_NAMES));
+    return;
+  }
+  validateKelvinWithLocus(sink, path, illuminant);
+}
+
+/** kelvin within 1000..25000, and within 4000..25000 on the daylight locus, where CIE daylight is defined. */
+function validateKelvinWithLocus(sink: Sink, path: string, record: Rec): void {
+  let kelvin: number | undefined;
+  field(record, path, 'kelvin', (p, v) => { kelvin = expectNumber(sink, p, v, KELVIN); });
+  field(record, path, 'locus', (p, v) => {
+    const locus = expectEnum(sink, p, v, LOCI);
+    if (locus === 'daylight' && kelvin !== undefined && kelvin < LIMITS.daylightKelvinMin) {
+      sink.error(keyPath(path, 'kelvin'), `must be at least ${LIMITS.daylightKelvinMin} on the daylight locus (CIE daylight is defined from 4000 K), got ${kelvin}`);
+    }
+  });
+}
+
+function validateModel(sink: Sink, path: string, value: unknown): void {
+  const model = expectShape(sink, path, value, 'ModelSpec');
+  if (!model) return;
+  field(model, path, 'gltf', (p, v) => expectRelativePath(sink, p, v));
+  field(model, path, 'metresPerUnit', (p, v) => expectNumber(sink, p, v, POSITIVE));
+  field(model, path, 'atlas', (p, v) => {
+    const atlas = expectShape(sink, p, v, 'AtlasSpec');
+    if (!atlas) return;
+    field(atlas, p, 'path', (pp, vv) => expectRelativePath(sink, pp, vv));
+    field(atlas, p, 'widthPx', (pp, vv) => expectInteger(sink, pp, vv, { min: 1 }));
+    field(atlas, p, 'heightPx', (pp, vv) => expectInteger(sink, pp, vv, { min: 1 }));
+  });
+  field(model, path, 'captureIlluminant', (p, v) => validateIlluminant(sink, p, v));
+}
+
+function validateSegmentation(sink: Sink, path: string, value: unknown, regions: unknown): void {
+  const segmentation = expectShape(sink, path, value, 'SegmentationSpec');
+  if (!segmentation) return;
+  field(segmentation, path, 'path', (p, v) => expectRelativePath(sink, p, v));
+  field(segmentation, path, 'encoding', (p, v) => {
+    if (expectEnum(sink, p, v, SEGMENTATION_ENCODINGS) === 'label-ids' && Array.isArray(regions) && regions.length > LIMITS.maxRegionsLabelIds) {
+      sink.error(p, `"label-ids" is an 8-bit image and holds at most ${LIMITS.maxRegionsLabelIds} regions, the object has ${regions.length}`);
+    }
+  });
+}
+
+/** [min, max] within `range`; min <= max unless `wraps` (hue, whose box may run through 0/360). */
+function validateInterval(sink: Sink, path: string, value: unknown, range: Range, wraps: boolean): void {
+  const pair = expectNumberTuple(sink, path, value, 2, range);
+  if (pair && !wraps && pair[0] > pair[1]) {
+    sink.error(path, `min (${pair[0]}) must not be above max (${pair[1]})`);
+  }
+}
+
+function validateRegion(sink: Sink, path: string, value: unknown, collected: Collected): string | undefined {
+  const region = expectShape(sink, path, value, 'RegionSpec');
+  if (!region) return undefined;
+  let id: string | undefined;
+  field(region, path, 'id', (p, v) => { id = expectId(sink, p, v); });
+  validateText(sink, region, path, 'label');
+  field(region, path, 'fugitive', (p, v) => expectBoolean(sink, p, v));
+  field(region, path, 'priority', (p, v) => expectInteger(sink, p, v));
+  field(region, path, 'rule', (p, v) => {
+    const rule = expectShape(sink, p, v, 'RegionRule');
+    if (!rule) return;
+    field(rule, p, 'boxes', (bp, bv) => {
+      const boxes = expectArray(sink, bp, bv, 1);
+      boxes?.forEach((boxValue, i) => {
+        const boxPath = indexPath(bp, i);
+        const box = expectShape(sink, boxPath, boxValue, 'HsvBox');
+        if (!box) return;
+        field(box, boxPath, 'h', (hp, hv) => validateInterval(sink, hp, hv, { min: 0, max: 360 }, true));
+        field(box, boxPath, 's', (sp, sv) => validateInterval(sink, sp, sv, UNIT, false));
+        field(box, boxPath, 'v', (vp, vv) => validateInterval(sink, vp, vv, UNIT, false));
+      });
+    });
+  });
+  field(region, path, 'mockups', (p, v) => {
+    const names = expectArray(sink, p, v);
+    const seen = new Set<string>();
+    names?.forEach((name, i) => {
+      const mockupId = expectId(sink, indexPath(p, i), name);
+      if (mockupId === undefined) return;
+      if (seen.has(mockupId)) sink.error(indexPath(p, i), `lists mockup ${quote(mockupId)} twice`);
+      seen.add(mockupId);
+      collected.references.push({ path: indexPath(p, i), id: mockupId, target: 'mockups' });
+    });
+  });
+  for (const key of ['spectra', 'hyperspectral'] as const) {
+    field(region, path, key, (p, v) => {
+      const refId = expectId(sink, p, v);
+      if (refId !== undefined) collected.references.push({ path: p, id: refId, target: key });
+    });
+  }
+  return id;
+}
+
+function validateMap(sink: Sink, path: string, value: unknown, kind: keyof typeof MAP_CHANNELS): void {
+  const shapeName = { diffuse: 'DiffuseMap', normal: 'NormalMap', specular: 'SpecularMap', roughness: 'RoughnessMap' }[kind];
+  const map = expectShape(sink, path, value, shapeName);
+  if (!map) return;
+  field(map, path, 'path', (p, v) => expectRelativePath(sink, p, v));
+  field(map, path, 'colourSpace', (p, v) => expectEnum(sink, p, v, COLOUR_SPACES));
+  field(map, path, 'channels', (p, v) => {
+    const expected: readonly string[] = MAP_CHANNELS[kind];
+    const channels = expectArray(sink, p, v);
+    if (!channels) return;
+    const same = channels.length === expected.length && channels.every((c, i) => c === expected[i]);
+    if (!same) sink.error(p, `the ${kind} map's channels are fixed: expected ${JSON.stringify(expected)}, got ${quote(JSON.stringify(channels))}`);
+  });
+  if (kind === 'normal') field(map, path, 'encoding', (p, v) => expectEnum(sink, p, v, NORMAL_ENCODINGS));
+  if (kind === 'roughness') {
+    field(map, path, 'rotationRange', (p, v) => {
+      const pair = expectNumberTuple(sink, p, v, 2, { min: -360, max: 360 });
+      if (pair && pair[0] >= pair[1]) sink.error(p, `min (${pair[0]}) must be below max (${pair[1]})`);
+    });
+  }
+}
+
+function validateMockup(sink: Sink, path: string, value: unknown): string | undefined {
+  const mockup = expectShape(sink, path, value, 'MockupSpec');
+  if (!mockup) return undefined;
+  let id: string | undefined;
+  field(mockup, path, 'id', (p, v) => { id = expectId(sink, p, v); });
+  for (const key of ['label', 'fibre', 'dye']) validateText(sink, mockup, path, key);
+  field(mockup, path, 'ageingHours', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
+  field(mockup, path, 'sizeMm', (p, v) => expectNumberTuple(sink, p, v, 2, POSITIVE));
+  field(mockup, path, 'maps', (p, v) => {
+    const maps = expectShape(sink, p, v, 'SvbrdfMaps');
+    if (!maps) return;
+    for (const kind of ['diffuse', 'normal', 'specular', 'roughness'] as const) {
+      field(maps, p, kind, (mp, mv) => validateMap(sink, mp, mv, kind));
+    }
+  });
+  return id;
+}
+
+function validateSpectra(sink: Sink, path: string, value: unknown): string | undefined {
+  const spectra = expectShape(sink, path, value, 'SpectraSpec');
+  if (!spectra) return undefined;
+  let id: string | undefined;
+  field(spectra, path, 'id', (p, v) => { id = expectId(sink, p, v); });
+  field(spectra, path, 'path', (p, v) => expectRelativePath(sink, p, v));
+  field(spectra, path, 'quantity', (p, v) => expectEnum(sink, p, v, SPECTRA_QUANTITIES));
+  field(spectra, path, 'series', (p, v) => {
+    const series = expectArray(sink, p, v, 1);
+    const columns = new Map<string, string>();
+    series?.forEach((entryValue, i) => {
+      const entryPath = indexPath(p, i);
+      const entry = expectShape(sink, entryPath, entryValue, 'SpectraSeriesSpec');
+      if (!entry) return;
+      field(entry, entryPath, 'column', (cp, cv) => {
+        const column = expectString(sink, cp, cv, LIMITS.idMaxLength);
+        if (column === undefined) return;
+        if (column === 'wavelength_nm') sink.error(cp, '"wavelength_nm" is the wavelength column, not a series');
+        else if (columns.has(column)) sink.error(cp, `duplicate column ${quote(column)} (first used at ${columns.get(column)})`);
+        else columns.set(column, cp);
+      });
+      field(entry, entryPath, 'ageingHours', (hp, hv) => expectNumber(sink, hp, hv, NON_NEGATIVE));
+    });
+  });
+  field(spectra, path, 'dyes', (p, v) => {
+    const dyes = expectArray(sink, p, v);
+    if (!dyes) return;
+    const ids: { id: string; path: string }[] = [];
+    dyes.forEach((dyeValue, i) => {
+      const dyePath = indexPath(p, i);
+      const dye = expectShape(sink, dyePath, dyeValue, 'DyeSpectrumSpec');
+      if (!dye) return;
+      field(dye, dyePath, 'id', (ip, iv) => {
+        const dyeId = expectId(sink, ip, iv);
+        if (dyeId !== undefined) ids.push({ id: dyeId, path: ip });
+      });
+      field(dye, dyePath, 'path', (pp, pv) => expectRelativePath(sink, pp, pv));
+    });
+    checkUniqueIds(sink, ids, 'dye');
+  });
+  return id;
+}
+
+function validateAgeing(sink: Sink, path: string, value: unknown): void {
+  const ageing = expectShape(sink, path, value, 'AgeingSpec');
+  if (!ageing) return;
+  field(ageing, path, 'illuminanceLux', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
+  field(ageing, path, 'hours', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
+  const hasLux = hasOwn(ageing, 'illuminanceLux');
+  const hasHours = hasOwn(ageing, 'hours');
+  if (hasLux && !hasHours) sink.error(keyPath(path, 'hours'), 'missing: the ageing dose needs both illuminanceLux and hours');
+  if (hasHours && !hasLux) sink.error(keyPath(path, 'illuminanceLux'), 'missing: the ageing dose needs both illuminanceLux and hours');
+  if (!hasLux && !hasHours && !hasOwn(ageing, 'equivalence')) {
+    sink.error(path, 'give the ageing dose (illuminanceLux and hours), an equivalence, or both');
+  }
+  field(ageing, path, 'equivalence', (p, v) => {
+    const equivalence = expectShape(sink, p, v, 'AgeingEquivalence');
+    if (!equivalence) return;
+    field(equivalence, p, 'hours', (hp, hv) => expectNumber(sink, hp, hv, POSITIVE));
+    field(equivalence, p, 'displayYears', (yp, yv) => expectNumber(sink, yp, yv, POSITIVE));
+  });
+  field(ageing, path, 'display', (p, v) => {
+    const display = expectShape(sink, p, v, 'DisplayConditions');
+    if (!display) return;
+    field(display, p, 'illuminanceLux', (lp, lv) => expectNumber(sink, lp, lv, NON_NEGATIVE));
+    field(display, p, 'hoursPerDay', (hp, hv) => expectNumber(sink, hp, hv, { min: 0, max: 24 }));
+    field(display, p, 'daysPerYear', (dp, dv) => expectNumber(sink, dp, dv, { min: 0, max: 366 }));
+  });
+}
+
+function validateHyperspectral(sink: Sink, path: string, value: unknown, collected: Collected): string | undefined {
+  if (typeof value === 'object' && value !== null && !Array.isArray(value)) {
+    const record = value as Rec;
+    if (hasOwn(record, 'tiff') && (hasOwn(record, 'header') || hasOwn(record, 'data'))) {
+      sink.error(path, 'give either "header" with "data" (ENVI) or "tiff", not both');
+    }
+  }
+  const kind = typeof value === 'object' && value !== null && !Array.isArray(value) ? shapeFor('HyperspectralSpec', value as Rec) : 'EnviHyperspectral';
+  const cube = expectShape(sink, path, value, kind);
+  if (!cube) return undefined;
+  let id: string | undefined;
+  field(cube, path, 'id', (p, v) => { id = expectId(sink, p, v); });
+  for (const key of ['header', 'data', 'tiff']) field(cube, path, key, (p, v) => expectRelativePath(sink, p, v));
+  field(cube, path, 'sizeMm', (p, v) => expectNumberTuple(sink, p, v, 2, POSITIVE));
+  field(cube, path, 'region', (p, v) => {
+    const regionId = expectId(sink, p, v);
+    if (regionId !== undefined) collected.references.push({ path: p, id: regionId, target: 'regions' });
+  });
+  field(cube, path, 'atlasRect', (p, v) => {
+    const rect = expectNumberTuple(sink, p, v, 4, UNIT);
+    if (!rect) return;
+    const [u0, v0, du, dv] = rect;
+    if (du <= 0) sink.error(indexPath(p, 2), `du must be greater than 0, got ${du}`);
+    if (dv <= 0) sink.error(indexPath(p, 3), `dv must be greater than 0, got ${dv}`);
+    if (u0 + du > 1) sink.error(p, `u0 + du must be at most 1 (the rect leaves the atlas), got ${u0 + du}`);
+    if (v0 + dv > 1) sink.error(p, `v0 + dv must be at most 1 (the rect leaves the atlas), got ${v0 + dv}`);
+  });
+  return id;
+}
+
+function validatePolygon(sink: Sink, path: string, value: unknown): void {
+  const points = expectArray(sink, path, value);
+  if (!points) return;
+  if (points.length < 3) {
+    sink.error(path, `a polygon needs at least 3 points, got ${points.length}`);
+    return;
+  }
+  points.forEach((point, i) => expectNumberTuple(sink, indexPath(path, i), point, 2, NON_NEGATIVE));
+}
+
+function validatePhoto(sink: Sink, path: string, value: unknown, collected: Collected): string | undefined {
+  const photo = expectShape(sink, path, value, 'PhotoSpec');
+  if (!photo) return undefined;
+  let id: string | undefined;
+  field(photo, path, 'id', (p, v) => { id = expectId(sink, p, v); });
+  validateText(sink, photo, path, 'date');
+  field(photo, path, 'side', (p, v) => expectEnum(sink, p, v, SIDES));
+  field(photo, path, 'path', (p, v) => expectRelativePath(sink, p, v));
+  field(photo, path, 'region', (p, v) => validatePolygon(sink, p, v));
+  field(photo, path, 'greyPatch', (p, v) => validatePolygon(sink, p, v));
+  field(photo, path, 'regionId', (p, v) => {
+    const regionId = expectId(sink, p, v);
+    if (regionId !== undefined) collected.references.push({ path: p, id: regionId, target: 'regions' });
+  });
+  return id;
+}
+
+function validateCamera(sink: Sink, path: string, value: unknown): void {
+  const camera = expectShape(sink, path, value, 'CameraSpec');
+  if (!camera) return;
+  let position: number[] | undefined;
+  let target: number[] | undefined;
+  field(camera, path, 'position', (p, v) => { position = expectNumberTuple(sink, p, v, 3); });
+  field(camera, path, 'target', (p, v) => { target = expectNumberTuple(sink, p, v, 3); });
+  field(camera, path, 'fovDeg', (p, v) => expectNumber(sink, p, v, { min: 0, max: 180, minExclusive: true, maxExclusive: true }));
+  if (position && target && position.every((x, i) => x === target![i])) {
+    sink.error(keyPath(path, 'target'), 'must differ from position (the view direction would be undefined)');
+  }
+}
+
+function validateLight(sink: Sink, path: string, value: unknown): void {
+  const light = expectShape(sink, path, value, 'LightSpec');
+  if (!light) return;
+  let type: string | undefined;
+  field(light, path, 'type', (p, v) => { type = expectEnum(sink, p, v, LIGHT_TYPES); });
+  validateKelvinWithLocus(sink, path, light);
+  field(light, path, 'intensity', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
+  field(light, path, 'position', (p, v) => expectNumberTuple(sink, p, v, 3));
+  field(light, path, 'target', (p, v) => expectNumberTuple(sink, p, v, 3));
+  field(light, path, 'angleDeg', (p, v) => expectNumber(sink, p, v, { min: 0, max: 90, minExclusive: true }));
+  field(light, path, 'penumbra', (p, v) => expectNumber(sink, p, v, UNIT));
+  if ((type === 'spot' || type === 'point' || type === 'directional') && !hasOwn(light, 'position')) {
+    sink.error(keyPath(path, 'position'), `missing: a ${type} light needs a position`);
+  }
+}
