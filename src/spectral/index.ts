@@ -1,0 +1,36 @@
+// Public surface of the spectral module: cube and spectra readers, unmixing, endmembers,
+// remixing and the light-dose ageing model. Pure: runs in Node, a Worker and the browser.
+export type { HyperCube } from './hyperCube';
+export { pixelCount, pixelSpectrum } from './hyperCube';
+export { CubeFormatError } from './cubeFormatError';
+export type { EnviDataType } from './enviDataType';
+export { ENVI_DATA_TYPES, ENVI_DATA_TYPE_NAMES, enviBytesPerSample } from './enviDataType';
+export type { EnviHeader, EnviInterleave } from './enviHeader';
+export { parseEnviHeader } from './enviHeader';
+export type { ReadEnviOptions } from './readEnvi';
+export { readEnvi, assertCubeWithinLimit, DEFAULT_MAX_CUBE_BYTES } from './readEnvi';
+export type { WriteEnviOptions, EnviFiles } from './writeEnvi';
+export { writeEnvi } from './writeEnvi';
+export { findEnviDataFile, enviDataFileCandidates } from './findEnviDataFile';
+export type { ReadTiffCubeOptions } from './readTiffCube';
+export { readTiffCube } from './readTiffCube';
+export type { SpectraTable, SpectraSeries } from './readSpectraCsv';
+export { readSpectraCsv } from './readSpectraCsv';
+export { assertWavelengthsIncreasing } from './wavelengthChecks';
+export type { UnmixMethod, UnmixOptions, UnmixResult } from './unmix';
+export { unmix } from './unmix';
+export { remix } from './remix';
+export { resampleSpectrum } from './resampleSpectrum';
+export { meanSpectrum } from './meanSpectrum';
+export { polygonPixels } from './polygonPixels';
+export type { EndmemberExtraction, VcaOptions } from './vca';
+export { vca } from './vca';
+export { seededRandom } from './seededRandom';
+export type { DoseStep } from './interpolateSpectraByDose';
+export { interpolateSpectraByDose } from './interpolateSpectraByDose';
+export type { FirstOrderFit } from './fitFirstOrderKinetics';
+export { fitFirstOrderKinetics, firstOrderAbundance } from './fitFirstOrderKinetics';
+export type { DisplayConditions } from './displayDose';
+export { doseFromDisplay, yearsFromDose, doseLuxHoursPerYear } from './displayDose';
+export type { AgeingDoseBasis } from './equivalentDose';
+export { equivalentDose } from './equivalentDose';

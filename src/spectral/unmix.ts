@@ -1,0 +1,215 @@
+// Linear spectral unmixing of a HyperCube: per pixel, abundances a minimising ||E a - x||
+// unconstrained (UCLS), with a >= 0 (NNLS) or with a >= 0 and sum(a) = 1 (FCLS). Everything is
+// solved in the k x k Gram domain, so a pixel costs k + 1 dot products over its bands plus a few
+// tiny mat-vecs, and the loop allocates nothing. A pixel range, progress and cancellation let a
+// Web Worker take a slice of the cube.
+import { FclsGramSolver } from './fclsGram';
+import { buildGramSystem } from './gramSystem';
+import type { HyperCube } from './hyperCube';
+import { NnlsGramSolver } from './nnlsGram';
+import { createSubsetSolver, type SubsetSolver } from './subsetSolver';
+
+export type UnmixMethod = 'ucls' | 'nnls' | 'fcls';
+
+export interface UnmixOptions {
+  method: UnmixMethod;
+  /** First pixel (y * width + x) to unmix; default 0. */
+  pixelStart?: number;
+  /** One past the last pixel; default width * height. */
+  pixelEnd?: number;
+  /** Called with the fraction done, every few thousand pixels and at the end. */
+  onProgress?: (fraction: number) => void;
+  /** Checked with each progress step; when true the run throws an AbortError. */
+  signal?: { aborted: boolean };
+}
+
+export interface UnmixResult {
+  /** abundances[(p - pixelStart) * k + j] for pixel p and endmember j. */
+  abundances: Float32Array;
+  /** rmse[p - pixelStart] = sqrt(||E a - x||^2 / bands). */
+  rmse: Float32Array;
+}
+
+const PROGRESS_PIXELS = 16384;
+
+/** Writes b_j = e_j . x for the pixel at data[offset..offset+bands) and returns ||x||^2. */
+function projectPixel(
+  data: Float32Array,
+  offset: number,
+  bands: number,
+  rows: Float64Array[],
+  padded: Float64Array[],
+  b: Float64Array,
+): number {
+  // One pass for x.x and the first three endmembers, then four per pass: few passes over the
+  // pixel. Two bands per step give eight independent accumulator chains, which the JIT keeps in
+  // registers; the add latency of one chain per sum was the bottleneck (measured ~1.5x).
+  const r0 = padded[0];
+  const r1 = padded[1];
+  const r2 = padded[2];
+  let xx = 0;
+  let s0 = 0;
+  let s1 = 0;
+  let s2 = 0;
+  let yy = 0;
+  let t0 = 0;
+  let t1 = 0;
+  let t2 = 0;
+  const even = bands & ~1;
+  let i = 0;
+  for (; i < even; i += 2) {
+    const x = data[offset + i];
+    const y = data[offset + i + 1];
+    xx += x * x;
+    s0 += r0[i] * x;
+    s1 += r1[i] * x;
+    s2 += r2[i] * x;
+    yy += y * y;
+    t0 += r0[i + 1] * y;
+    t1 += r1[i + 1] * y;
+    t2 += r2[i + 1] * y;
+  }
+  if (i < bands) {
+    const x = data[offset + i];
+    xx += x * x;
+    s0 += r0[i] * x;
+    s1 += r1[i] * x;
+    s2 += r2[i] * x;
+  }
+  xx += yy;
+  s0 += t0;
+  s1 += t1;
+  s2 += t2;
+  const k = rows.length;
+  b[0] = s0;
+  if (k > 1) b[1] = s1;
+  if (k > 2) b[2] = s2;
+  for (let j = 3; j < k; j += 4) {
+    const q0 = padded[j];
+    const q1 = padded[j + 1];
+    const q2 = padded[j + 2];
+    const q3 = padded[j + 3];
+    let t0 = 0;
+    let t1 = 0;
+    let t2 = 0;
+    let t3 = 0;
+    for (let i = 0; i < bands; i++) {
+      const x = data[offset + i];
+      t0 += q0[i] * x;
+      t1 += q1[i] * x;
+      t2 += q2[i] * x;
+      t3 += q3[i] * x;
+    }
+    b[j] = t0;
+    if (j + 1 < k) b[j + 1] = t1;
+    if (j + 2 < k) b[j + 2] = t2;
+    if (j + 3 < k) b[j + 3] = t3;
+  }
+  return xx;
+}
+
+interface UnmixRun {
+  method: UnmixMethod;
+  data: Float32Array;
+  bands: number;
+  k: number;
+  gram: Float64Array;
+  rows: Float64Array[];
+  padded: Float64Array[];
+  subsets: SubsetSolver;
+  nnls: NnlsGramSolver;
+  fcls: FclsGramSolver;
+  b: Float64Array;
+  a: Float64Array;
+  abundances: Float32Array;
+  rmse: Float32Array;
+  start: number;
+}
+
+/** The hot loop over pixels [from, to), a function of its own so the JIT optimises it whole. */
+function unmixPixels(run: UnmixRun, from: number, to: number): void {
+  const { method, data, bands, k, gram: G, rows, padded, subsets, nnls, fcls, b, a, abundances, rmse, start } = run;
+  const full = (1 << k) - 1;
+  for (let p = from; p < to; p++) {
+    const xx = projectPixel(data, p * bands, bands, rows, padded, b);
+    if (method === 'fcls') fcls.solve(b, xx, a);
+    else if (method === 'nnls') nnls.solve(b, xx, a);
+    else subsets.solveUnconstrained(full, b, a);
+
+    // ||E a - x||^2 = ||x||^2 - 2 a.b + a^T G a: no second pass over the bands.
+    let residual = xx;
+    const out = (p - start) * k;
+    for (let i = 0; i < k; i++) {
+      let gi = 0;
+      for (let j = 0; j < k; j++) gi += G[i * k + j] * a[j];
+      residual += a[i] * (gi - 2 * b[i]);
+      abundances[out + i] = a[i];
+    }
+    rmse[p - start] = Math.sqrt(residual > 0 ? residual / bands : 0);
+  }
+}
+
+function abortError(): Error {
+  const error = new Error('unmixing aborted');
+  error.name = 'AbortError';
+  return error;
+}
+
+export function unmix(
+  cube: HyperCube,
+  endmembers: ArrayLike<number>[],
+  options: UnmixOptions,
+): UnmixResult {
+  const { bands, data } = cube;
+  const pixels = cube.width * cube.height;
+  if (data.length !== pixels * bands) {
+    throw new Error(`cube data has ${data.length} samples, expected ${cube.width} x ${cube.height} x ${bands}`);
+  }
+  const method = options.method;
+  if (method !== 'ucls' && method !== 'nnls' && method !== 'fcls') {
+    throw new Error(`unknown unmixing method ${JSON.stringify(method)} (expected ucls, nnls or fcls)`);
+  }
+  const start = options.pixelStart ?? 0;
+  const end = options.pixelEnd ?? pixels;
+  if (!Number.isInteger(start) || !Number.isInteger(end) || start < 0 || end > pixels || start > end) {
+    throw new Error(`pixel range ${start}..${end} is not within 0..${pixels}`);
+  }
+
+  const system = buildGramSystem(endmembers, bands);
+  const k = system.k;
+  const subsets = createSubsetSolver(system);
+  const nnls = new NnlsGramSolver(system, subsets);
+  const fcls = new FclsGramSolver(system, subsets);
+  const zero = new Float64Array(bands);
+  const padded = system.rows.slice();
+  while (padded.length < 3 || (padded.length - 3) % 4 !== 0) padded.push(zero);
+
+  const count = end - start;
+  const run: UnmixRun = {
+    method,
+    data,
+    bands,
+    k,
+    gram: system.gram,
+    rows: system.rows,
+    padded,
+    subsets,
+    nnls,
+    fcls,
+    b: new Float64Array(k),
+    a: new Float64Array(k),
+    abundances: new Float32Array(count * k),
+    rmse: new Float32Array(count),
+    start,
+  };
+  const { onProgress, signal } = options;
+  for (let chunkStart = start; chunkStart < end; chunkStart += PROGRESS_PIXELS) {
+    if (signal?.aborted) throw abortError();
+    const chunkEnd = Math.min(end, chunkStart + PROGRESS_PIXELS);
+    unmixPixels(run, chunkStart, chunkEnd);
+    onProgress?.((chunkEnd - start) / count);
+  }
+  if (count === 0) onProgress?.(1);
+  const { abundances, rmse } = run;
+  return { abundances, rmse };
+}
