@@ -15,7 +15,7 @@ export function colourfulness(
   rgba: Uint8Array | Uint8ClampedArray,
   width: number,
   height: number,
-  mask?: Uint8Array | Uint8ClampedArray,
+  mask?: ArrayLike<number>,
 ): number {
   if (!Number.isInteger(width) || !Number.isInteger(height) || width < 0 || height < 0) {
     throw new RangeError(`colourfulness: width and height must be non-negative integers, got ${width}×${height}`);

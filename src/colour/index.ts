@@ -11,7 +11,14 @@ export { DAYLIGHT_BASIS } from './data/daylightBasis';
 export { ILLUMINANTS_LED, type LedIlluminantName } from './data/illuminantsLed';
 export { ILLUMINANTS_FL, type FlIlluminantName } from './data/illuminantsFl';
 export type { SampledSpd, CmfTable, DaylightBasisTable, SpdSet } from './data/spectralTables';
-export { ILLUMINANT_E, ILLUMINANT_NAMES, namedIlluminantSpd, isIlluminantName, type IlluminantName } from './namedIlluminantSpd';
+export {
+  ILLUMINANT_E,
+  ILLUMINANT_NAMES,
+  namedIlluminantSpd,
+  isIlluminantName,
+  canonicalIlluminantName,
+  type IlluminantName,
+} from './namedIlluminantSpd';
 
 export {
   PLANCK_C2_M_K,

@@ -1,10 +1,10 @@
 // CIE 1976 L*a*b* back to XYZ relative to a white: the exact inverse of xyzToLab, using the
 // same CIE breakpoints so the round trip is exact to rounding.
-import { LAB_EPSILON, LAB_KAPPA } from './constants';
+import { LAB_EPSILON, LAB_KAPPA, WHITE_D65_XYZ } from './constants';
 import type { Vec3, Vec3Like } from './vec3';
 
-/** [L*, a*, b*] → XYZ on the scale of whiteXyz. */
-export function labToXyz(lab: Vec3Like, whiteXyz: Vec3Like): Vec3 {
+/** [L*, a*, b*] → XYZ on the scale of whiteXyz (default white D65, Y = 100). */
+export function labToXyz(lab: Vec3Like, whiteXyz: Vec3Like = WHITE_D65_XYZ): Vec3 {
   const L = lab[0];
   const fy = (L + 16) / 116;
   const fx = fy + lab[1] / 500;

@@ -30,16 +30,25 @@ for (const set of [ILLUMINANTS_D, ILLUMINANTS_FL, ILLUMINANTS_LED] as const) {
 /** Every name namedIlluminantSpd accepts. */
 export const ILLUMINANT_NAMES: readonly IlluminantName[] = Object.freeze([...byName.keys()] as IlluminantName[]);
 
+const byUpperName = new Map<string, IlluminantName>([...byName.keys()].map((n) => [n.toUpperCase(), n as IlluminantName]));
+
+/** The canonical CIE spelling of an illuminant name, matched case-insensitively ('d65' → 'D65'), or undefined. */
+export function canonicalIlluminantName(name: string): IlluminantName | undefined {
+  return byName.has(name) ? (name as IlluminantName) : byUpperName.get(String(name).toUpperCase());
+}
+
 export function isIlluminantName(name: string): name is IlluminantName {
   return byName.has(name);
 }
 
 /**
  * The tabulated relative SPD of a CIE illuminant. D65, A and the D-series are 100 at 560 nm; FL and
- * LED are on CIE's own arbitrary scales. Throws a RangeError naming the valid names otherwise.
+ * LED are on CIE's own arbitrary scales. Names match case-insensitively. Throws a RangeError naming
+ * the valid names otherwise.
  */
 export function namedIlluminantSpd(name: IlluminantName | string): SampledSpd {
-  const spd = byName.get(name);
+  const canonical = canonicalIlluminantName(name);
+  const spd = canonical && byName.get(canonical);
   if (!spd) throw new RangeError(`namedIlluminantSpd: unknown illuminant '${name}'; known: ${ILLUMINANT_NAMES.join(', ')}`);
   return spd;
 }

@@ -5,7 +5,7 @@ import { CMF_1931_2 } from './data/cmf1931';
 import { CMF_1964_10 } from './data/cmf1964';
 import type { CmfTable } from './data/spectralTables';
 import { daylightSpd } from './daylightSpd';
-import { isIlluminantName, namedIlluminantSpd, type IlluminantName } from './namedIlluminantSpd';
+import { canonicalIlluminantName, namedIlluminantSpd, type IlluminantName } from './namedIlluminantSpd';
 import { planckSpd } from './planckSpd';
 import { assertSampledSpectrum, resampleLinearHeld, SPECTRAL_GRID_LENGTH, SPECTRAL_GRID_NM } from './spectralGrid';
 import type { CctLocus } from './cctToXy';
@@ -133,8 +133,12 @@ export function weightTable(options: ColorimetryOptions = {}, what = 'spectralWe
   const illuminant: IlluminantOption = options.illuminant ?? 'D65';
 
   if (typeof illuminant === 'string' || (typeof illuminant === 'object' && illuminant !== null && 'name' in illuminant)) {
-    const name = typeof illuminant === 'string' ? illuminant : illuminant.name;
-    if (!isIlluminantName(name)) namedIlluminantSpd(name); // throws with the list of names
+    const given = typeof illuminant === 'string' ? illuminant : illuminant.name;
+    const name = canonicalIlluminantName(given);
+    if (!name) {
+      namedIlluminantSpd(given); // throws with the list of names
+      throw new RangeError(`${what}: unknown illuminant '${given}'`);
+    }
     return keyedTable(`name:${name}`, () => {
       const spd = namedIlluminantSpd(name);
       return resampleLinearHeld(spd.wavelengthsNm, spd.values, SPECTRAL_GRID_NM, new Float64Array(SPECTRAL_GRID_LENGTH));

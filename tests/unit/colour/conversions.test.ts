@@ -58,6 +58,12 @@ describe('CIELAB', () => {
     expect(xyzToLab([0.5 * 0.95047, 0.5, 0.5 * 1.08883], white)[0]).toBeCloseTo((24389 / 27) * 0.005, 12);
   });
 
+  it('defaults to the D65 white', () => {
+    expect(xyzToLab([20, 30, 40])).toEqual(xyzToLab([20, 30, 40], WHITE_D65_XYZ));
+    expect(xyzToLab(WHITE_D65_XYZ)).toEqual([100, 0, 0]);
+    expect(labToXyz([60, 10, -5])).toEqual(labToXyz([60, 10, -5], WHITE_D65_XYZ));
+  });
+
   it('is continuous at epsilon (exact rational constants)', () => {
     const eps = 216 / 24389;
     const below = xyzToLab([white[0], eps * 100 * (1 - 1e-12), white[2]], white)[0];

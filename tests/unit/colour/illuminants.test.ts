@@ -129,6 +129,12 @@ describe('namedIlluminantSpd', () => {
     expect(ILLUMINANT_NAMES.filter((n) => n.startsWith('LED'))).toHaveLength(9);
   });
 
+  it('matches names case-insensitively', () => {
+    expect(namedIlluminantSpd('d65')).toBe(ILLUMINANT_D65);
+    expect(namedIlluminantSpd('led-b1')).toBe(namedIlluminantSpd('LED-B1'));
+    expect(namedIlluminantSpd('fl3.15').values[0]).toBe(300); // CIE FL3.15 at 380 nm
+  });
+
   it('throws for an unknown name, listing the known ones', () => {
     expect(() => namedIlluminantSpd('F2')).toThrow(/unknown illuminant 'F2'.*FL2/);
   });

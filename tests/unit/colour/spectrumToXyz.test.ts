@@ -68,6 +68,10 @@ describe('spectrumToXyz: white points', () => {
     expectClose(xyz, [95.047, 100, 108.883], 0.01); // the usual tabulated D65 white
   });
 
+  it('accepts illuminant names in any case', () => {
+    expect(spectrumToXyz([400, 700], [0.2, 0.6], { illuminant: 'fl2' as never })).toEqual(spectrumToXyz([400, 700], [0.2, 0.6], { illuminant: 'FL2' }));
+  });
+
   it('defaults to D65 and the 1931 2° observer', () => {
     expect(spectrumToXyz(ONE.wl, ONE.r)).toEqual(spectrumToXyz(ONE.wl, ONE.r, { illuminant: 'D65', observer: '1931_2' }));
   });
