@@ -22,7 +22,7 @@ const DOM_GLOBALS = /\b(window|document|navigator|localStorage|HTMLElement|HTMLC
 function walk(dir: string): string[] {
   return readdirSync(dir).flatMap((f) => {
     const p = join(dir, f);
-    return statSync(p).isDirectory() ? walk(p) : /\.(ts|mts|js)$/.test(f) ? [p] : [];
+    return statSync(p).isDirectory() ? walk(p) : /\.(ts|mts|js|mjs|cjs)$/.test(f) ? [p] : [];
   });
 }
 
