@@ -135,10 +135,18 @@ function smoothstep(e0: number, e1: number, x: number): number {
 
 /** Cosine of the spot's outer edge and of where its full-intensity core ends (three.js convention). */
 export function spotCosines(angleDeg: number, penumbra: number): [number, number] {
+  const out: [number, number] = [0, 0];
+  spotCosinesInto(angleDeg, penumbra, out, 0);
+  return out;
+}
+
+/** spotCosines written into out[offset], out[offset + 1] (for uniform arrays, no allocation). */
+export function spotCosinesInto(angleDeg: number, penumbra: number, out: { [i: number]: number }, offset: number): void {
   const angle = (angleDeg * Math.PI) / 180;
   const coneCos = Math.cos(angle);
-  const penumbraCos = Math.max(Math.cos(angle * (1 - penumbra)), coneCos + 1e-4);
-  return [coneCos, penumbraCos];
+  // smoothstep needs edge0 < edge1: a hard-edged spot (penumbra 0) gets a 1e-4 wide ramp.
+  out[offset] = coneCos;
+  out[offset + 1] = Math.max(Math.cos(angle * (1 - penumbra)), coneCos + 1e-4);
 }
 
 /** Radiance-colour scale a light contributes at a point: colour x intensity x distance and cone falloff. */

@@ -1,0 +1,131 @@
+// FugitiveMaterial fragment stage: the surface at this texel (scan, mockup or colour-transferred
+// region, blended at region edges), the paper's BRDF under our own lights, then the output stage.
+// Defines (set by FugitiveMaterial.ts, each flip recompiles once):
+//   FUGITIVE_MODE 0 today (scan colour, fibre defaults) | 1 mockup | 2 colour transfer (spectral, reference)
+//   TONE_MAPPING 0 none | 1 Khronos PBR Neutral;  USE_TANGENT;  DIFFUSE_ONLY;  OVERLAY
+//   DEBUG_OUTPUT 0 | 1 world position | 2 N | 3 T | 4 B (the UV frame before normal mapping) | 5 linear radiance
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler2DArray;
+
+#ifndef FUGITIVE_MODE
+#define FUGITIVE_MODE 0
+#endif
+#ifndef TONE_MAPPING
+#define TONE_MAPPING 0
+#endif
+#ifndef DEBUG_OUTPUT
+#define DEBUG_OUTPUT 0
+#endif
+
+#include <common>
+#include <colourSpace>
+#include <lobes>
+#include <tangentFrame>
+#include <lights>
+#include <toneMapping>
+#include <segmentation>
+#include <svbrdf>
+#include <colourTransfer>
+
+in vec3 vPositionWorld;
+in vec3 vNormalWorld;
+in vec2 vUv;
+#ifdef USE_TANGENT
+in vec4 vTangentWorld;
+#endif
+
+uniform vec3 cameraPosition;
+uniform sampler2D atlasMap;        // sRGB, decoded by the GPU
+uniform mat3 atlasWhiteBalance;    // Bradford: capture illuminant white -> D65, in linear sRGB
+uniform float exposure;
+uniform vec3 regionOverlayColour[MAX_REGIONS]; // sRGB-encoded display colours
+
+layout(location = 0) out highp vec4 fragColour;
+
+vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o) {
+  vec3 radiance = vec3(0.0);
+  vec3 fd = diffuseLobe(s.diffuse);
+  for (int k = 0; k < MAX_LIGHTS; k++) {
+    if (k >= lightCount) break;
+    vec3 l;
+    vec3 E = lightArrival(k, p, l);
+    float NoL = dot(fr.n, l);
+    if (NoL <= 0.0) continue;
+    vec3 f = fd + specularLobe(s.specular, s.f0, s.ax, s.ay, l, o, fr.n, fr.t, fr.b);
+    radiance += f * E * NoL;
+  }
+  return radiance + ambientIrradianceLambert(s.diffuse, fr.n);
+}
+
+// uvDx, uvDy: UV derivatives taken in uniform control flow, so mockup lookups inside the region
+// branches still pick the right mip level.
+Surface surfaceAt(vec2 uv, vec2 uvDx, vec2 uvDy, out vec4 weights) {
+  vec3 atlasLinear = texture(atlasMap, uv).rgb;
+  Surface s = fibreSurface(atlasWhiteBalance * atlasLinear);
+  weights = vec4(0.0);
+#if FUGITIVE_MODE != 0 || defined(OVERLAY)
+  weights = regionWeights(uv);
+#endif
+#if FUGITIVE_MODE != 0
+  float wSum = weights.x + weights.y + weights.z + weights.w;
+  if (wSum > 0.0) {
+    Surface acc = scaledSurface(s, 1.0 - wSum);
+    for (int k = 0; k < MAX_REGIONS; k++) {
+      float w = weights[k];
+      if (w <= 0.0) continue;
+      Surface r = s;
+      if (regionMockupLayer[k] >= 0) r = mockupSurface(uv, uvDx, uvDy, k);
+#if FUGITIVE_MODE == 2
+      // Spectral and reference modes change the colour only: the surface channels stay.
+      r.diffuse = transferRegionColour(atlasLinear, k);
+#endif
+      accumulateSurface(acc, r, w);
+    }
+    s = acc;
+  }
+#endif
+  return s;
+}
+
+void main() {
+  vec3 N = normalizeOr(vNormalWorld, vec3(0.0, 0.0, 1.0));
+  if (!gl_FrontFacing) N = -N;
+#ifdef USE_TANGENT
+  mat3 tbn = tangentFrame(N, vTangentWorld);
+#else
+  mat3 tbn = tangentFrame(N, vPositionWorld, vUv);
+#endif
+  vec2 uvDx = dFdx(vUv);
+  vec2 uvDy = dFdy(vUv);
+
+#if DEBUG_OUTPUT == 1
+  fragColour = vec4(vPositionWorld, 1.0);
+#elif DEBUG_OUTPUT == 2
+  fragColour = vec4(tbn[2], 1.0);
+#elif DEBUG_OUTPUT == 3
+  fragColour = vec4(tbn[0], 1.0);
+#elif DEBUG_OUTPUT == 4
+  fragColour = vec4(tbn[1], 1.0);
+#else
+  vec4 weights;
+  Surface s = surfaceAt(vUv, uvDx, uvDy, weights);
+#ifdef DIFFUSE_ONLY
+  vec3 colour = srgbEncode(saturate(s.diffuse));
+#else
+  ShadingFrame fr = shadingFrame(tbn, s.normalTangent, s.rotationRad);
+  vec3 o = normalizeOr(cameraPosition - vPositionWorld, fr.n);
+  vec3 radiance = shade(s, fr, vPositionWorld, o);
+#if DEBUG_OUTPUT == 5
+  fragColour = vec4(radiance, 1.0);
+  return;
+#endif
+  vec3 colour = outputSrgb(radiance, exposure);
+#endif
+#ifdef OVERLAY
+  for (int k = 0; k < MAX_REGIONS; k++) colour = mix(colour, regionOverlayColour[k], 0.5 * weights[k]);
+#endif
+  fragColour = vec4(colour, 1.0);
+#endif
+}

@@ -1,0 +1,92 @@
+// Colour-statistics transfer (Reinhard et al. 2001, in CIELAB D65): per region, mean and standard
+// deviation of the region in today's atlas (source) and of the target (mockup, remixed HSI or a
+// reference photo's region); each texel moves as target_mean + (x - source_mean) * target_sd / source_sd.
+// The shader does the per-texel move (shaders/colourTransfer.glsl); this file measures the statistics.
+import { LAB_EPSILON, LAB_KAPPA, SRGB_TO_XYZ_MATRIX, srgbToLinear, WHITE_D65_XYZ } from '../colour';
+
+export interface LabStats {
+  meanLab: readonly [number, number, number] | Float64Array;
+  sdLab: readonly [number, number, number] | Float64Array;
+}
+
+export interface RegionLabStats {
+  count: number;
+  meanLab: [number, number, number];
+  sdLab: [number, number, number];
+}
+
+// 8-bit sRGB → linear, once: the per-texel loop then only multiplies and takes cube roots.
+const SRGB8_TO_LINEAR = new Float64Array(256);
+for (let i = 0; i < 256; i++) SRGB8_TO_LINEAR[i] = srgbToLinear(i / 255);
+
+const M = SRGB_TO_XYZ_MATRIX;
+// The matrix is on the Y = 1 scale and the white on Y = 100: divide the white by 100 once.
+const WX = WHITE_D65_XYZ[0] / 100, WY = WHITE_D65_XYZ[1] / 100, WZ = WHITE_D65_XYZ[2] / 100;
+
+function labF(t: number): number {
+  return t > LAB_EPSILON ? Math.cbrt(t) : (LAB_KAPPA * t + 16) / 116;
+}
+
+/**
+ * One pass over an RGBA sRGB 8-bit image and its label ids (one byte per texel, same layout): the
+ * CIELAB mean and standard deviation (population) of every label 0..regionCount. Texels with
+ * alpha 0 (outside the charts) and labels above regionCount are skipped. stats[label] answers.
+ */
+export function regionLabStats(
+  rgbaSrgb8: Uint8Array | Uint8ClampedArray,
+  labels: Uint8Array | Uint8ClampedArray,
+  regionCount: number,
+): RegionLabStats[] {
+  const texels = labels.length;
+  if (rgbaSrgb8.length !== texels * 4) {
+    throw new RangeError(`regionLabStats: ${rgbaSrgb8.length} RGBA bytes for ${texels} labels (need 4 per label)`);
+  }
+  const n = regionCount + 1;
+  const count = new Float64Array(n);
+  const sum = new Float64Array(n * 3);
+  const sumSq = new Float64Array(n * 3);
+  for (let i = 0; i < texels; i++) {
+    const label = labels[i];
+    const o = i * 4;
+    if (label > regionCount || rgbaSrgb8[o + 3] === 0) continue;
+    const r = SRGB8_TO_LINEAR[rgbaSrgb8[o]], g = SRGB8_TO_LINEAR[rgbaSrgb8[o + 1]], b = SRGB8_TO_LINEAR[rgbaSrgb8[o + 2]];
+    const fx = labF((M[0] * r + M[1] * g + M[2] * b) / WX);
+    const fy = labF((M[3] * r + M[4] * g + M[5] * b) / WY);
+    const fz = labF((M[6] * r + M[7] * g + M[8] * b) / WZ);
+    const L = 116 * fy - 16, A = 500 * (fx - fy), B = 200 * (fy - fz);
+    const s = label * 3;
+    count[label]++;
+    sum[s] += L; sum[s + 1] += A; sum[s + 2] += B;
+    sumSq[s] += L * L; sumSq[s + 1] += A * A; sumSq[s + 2] += B * B;
+  }
+  const out: RegionLabStats[] = [];
+  for (let k = 0; k < n; k++) {
+    const c = count[k];
+    const mean: [number, number, number] = [0, 0, 0];
+    const sd: [number, number, number] = [0, 0, 0];
+    if (c > 0) {
+      for (let ch = 0; ch < 3; ch++) {
+        mean[ch] = sum[k * 3 + ch] / c;
+        sd[ch] = Math.sqrt(Math.max(0, sumSq[k * 3 + ch] / c - mean[ch] * mean[ch]));
+      }
+    }
+    out.push({ count: c, meanLab: mean, sdLab: sd });
+  }
+  return out;
+}
+
+/** Smallest source spread divided by: a flat source region moves by its mean only. Same as the shader. */
+export const MIN_SOURCE_SD = 1e-3;
+
+/** One CIELAB colour moved from the source statistics to the target's, written into out. */
+export function transferLab(
+  lab: ArrayLike<number>,
+  src: LabStats,
+  dst: LabStats,
+  out: [number, number, number] = [0, 0, 0],
+): [number, number, number] {
+  for (let c = 0; c < 3; c++) {
+    out[c] = dst.meanLab[c] + ((lab[c] - src.meanLab[c]) * dst.sdLab[c]) / Math.max(src.sdLab[c], MIN_SOURCE_SD);
+  }
+  return out;
+}

@@ -1,0 +1,107 @@
+// The per-region appearance material of the app: a RawShaderMaterial (GLSL ES 3.00) over our own
+// shader files that evaluates the paper's BRDF (eqs. 2-7) under our own lights. Features are
+// defines, so switching a mode recompiles once; everything else is a uniform.
+//
+// Texture packing (docs/object-format.md, 13 SVBRDF channels in 4 maps, one array layer per mockup):
+//   mockupDiffuseMap   RGB diffuse rho_d, sRGB (colorSpace SRGBColorSpace, decoded by the GPU)
+//   mockupNormalMap    XYZ tangent-space normal stored 0.5 n + 0.5 (NoColorSpace)
+//   mockupSpecularMap  RGB specular rho_s (sRGB or linear as the manifest declares), A = Schlick F0 (linear)
+//   mockupRoughnessMap R = GGX ax, G = ay (0..1), B = rotation 0..1 onto rotationRangeDeg (NoColorSpace)
+// The anisotropy axis is the UV tangent (atlas u direction) turned by the rotation towards +v.
+// atlasMap: photogrammetry atlas, sRGB. segmentationMap: 8-bit label ids, NearestFilter, no mipmaps.
+import { GLSL3, RawShaderMaterial, DoubleSide, type Side } from 'three';
+import { createFugitiveUniforms, type FugitiveUniforms } from './fugitiveUniforms';
+import { FUGITIVE_FRAGMENT_SHADER, FUGITIVE_VERTEX_SHADER } from './shaderChunks';
+
+/** today: the scan's colour with fibre defaults; mockup: regions take their mockup's 13 channels;
+ * transfer: regions keep their surface but their colour moves to target statistics (spectral, reference). */
+export type FugitiveMode = 'today' | 'mockup' | 'transfer';
+export type FugitiveToneMapping = 'none' | 'pbrNeutral';
+/** Debug outputs (float render targets): the UV frame before normal mapping, or the linear radiance. */
+export type FugitiveDebugOutput = 'none' | 'position' | 'normal' | 'tangent' | 'bitangent' | 'radiance';
+
+export interface FugitiveFeatures {
+  mode: FugitiveMode;
+  toneMapping: FugitiveToneMapping;
+  /** The geometry has a `tangent` attribute (glTF TANGENT / computeTangents); else per-pixel frames. */
+  useTangent: boolean;
+  /** Output the diffuse colour alone, unlit. */
+  diffuseOnly: boolean;
+  /** Tint the fugitive regions (segmentation check). */
+  overlay: boolean;
+  debugOutput: FugitiveDebugOutput;
+}
+
+const MODE_DEFINE: Record<FugitiveMode, number> = { today: 0, mockup: 1, transfer: 2 };
+const TONE_DEFINE: Record<FugitiveToneMapping, number> = { none: 0, pbrNeutral: 1 };
+const DEBUG_DEFINE: Record<FugitiveDebugOutput, number> = {
+  none: 0, position: 1, normal: 2, tangent: 3, bitangent: 4, radiance: 5,
+};
+
+export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
+  mode: 'today',
+  toneMapping: 'none',
+  useTangent: false,
+  diffuseOnly: false,
+  overlay: false,
+  debugOutput: 'none',
+});
+
+function definesFor(f: FugitiveFeatures): Record<string, string | number> {
+  const d: Record<string, string | number> = {
+    FUGITIVE_MODE: MODE_DEFINE[f.mode],
+    TONE_MAPPING: TONE_DEFINE[f.toneMapping],
+    DEBUG_OUTPUT: DEBUG_DEFINE[f.debugOutput],
+  };
+  if (f.useTangent) d.USE_TANGENT = '';
+  if (f.diffuseOnly) d.DIFFUSE_ONLY = '';
+  if (f.overlay) d.OVERLAY = '';
+  return d;
+}
+
+export class FugitiveMaterial extends RawShaderMaterial {
+  declare uniforms: FugitiveUniforms;
+  readonly isFugitiveMaterial = true;
+  private currentFeatures: FugitiveFeatures;
+
+  constructor(features: Partial<FugitiveFeatures> = {}, side: Side = DoubleSide) {
+    const f = { ...DEFAULT_FEATURES, ...features };
+    super({
+      glslVersion: GLSL3,
+      vertexShader: FUGITIVE_VERTEX_SHADER,
+      fragmentShader: FUGITIVE_FRAGMENT_SHADER,
+      uniforms: createFugitiveUniforms(),
+      defines: definesFor(f),
+      side,
+    });
+    this.name = 'FugitiveMaterial';
+    // Our shader encodes sRGB and tone maps itself; three.js must not add either.
+    this.toneMapped = false;
+    this.currentFeatures = f;
+  }
+
+  get features(): Readonly<FugitiveFeatures> {
+    return this.currentFeatures;
+  }
+
+  /** Changes features; recompiles (once, on the next render) only when a define actually flips. */
+  setFeatures(features: Partial<FugitiveFeatures>): this {
+    const next = { ...this.currentFeatures, ...features };
+    const keys = Object.keys(next) as (keyof FugitiveFeatures)[];
+    if (keys.some((k) => next[k] !== this.currentFeatures[k])) {
+      this.currentFeatures = next;
+      this.defines = definesFor(next);
+      this.needsUpdate = true;
+    }
+    return this;
+  }
+
+  setMode(mode: FugitiveMode): this {
+    return this.setFeatures({ mode });
+  }
+
+  setExposure(exposure: number): this {
+    this.uniforms.exposure.value = exposure;
+    return this;
+  }
+}

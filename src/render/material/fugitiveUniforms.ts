@@ -1,0 +1,95 @@
+// Every uniform FugitiveMaterial's shaders read, built in one factory as three.js `{ value }`
+// entries. Arrays are typed arrays written in place by setLights / setRegion, so updating them
+// allocates nothing; three.js uploads them as they are.
+import { Matrix3, Vector3, type Texture } from 'three';
+
+export const MAX_LIGHTS = 4;
+export const MAX_REGIONS = 4;
+
+export interface FugitiveUniforms {
+  [name: string]: { value: unknown };
+  // Maps. The atlas and mockup diffuse are sRGB (decoded by the GPU), the rest linear.
+  atlasMap: { value: Texture | null };
+  segmentationMap: { value: Texture | null };
+  mockupDiffuseMap: { value: Texture | null };
+  mockupNormalMap: { value: Texture | null };
+  mockupSpecularMap: { value: Texture | null };
+  mockupRoughnessMap: { value: Texture | null };
+  // Colour management.
+  atlasWhiteBalance: { value: Matrix3 };
+  exposure: { value: number };
+  // Fibre defaults for texels outside every region.
+  fibreSpecular: { value: Vector3 };
+  fibreF0: { value: number };
+  fibreRoughness: { value: Vector3 };
+  // Region slots (MAX_REGIONS each).
+  regionLabel: { value: Int32Array };
+  regionMockupLayer: { value: Int32Array };
+  regionUvRepeat: { value: Float32Array };
+  regionRotationRangeDeg: { value: Float32Array };
+  regionSourceMeanLab: { value: Float32Array };
+  regionSourceSdLab: { value: Float32Array };
+  regionTargetMeanLab: { value: Float32Array };
+  regionTargetSdLab: { value: Float32Array };
+  regionOverlayColour: { value: Float32Array };
+  // Lights (MAX_LIGHTS each) and the ambient term.
+  lightCount: { value: number };
+  lightType: { value: Int32Array };
+  lightColour: { value: Float32Array };
+  lightPosition: { value: Float32Array };
+  lightAxis: { value: Float32Array };
+  lightFalloff: { value: Float32Array };
+  ambientSky: { value: Vector3 };
+  ambientGround: { value: Vector3 };
+  ambientUp: { value: Vector3 };
+}
+
+/** Silk-like defaults: weak white sheen, F0 of a dielectric fibre (n ≈ 1.55), moderately rough. */
+export const FIBRE_DEFAULTS = Object.freeze({
+  specularLinear: [0.25, 0.25, 0.25] as const,
+  f0: 0.046,
+  alphaX: 0.35,
+  alphaY: 0.35,
+  rotationRad: 0,
+});
+
+/** Fresh uniforms: no lights, no regions, identity white balance, exposure 1. */
+export function createFugitiveUniforms(): FugitiveUniforms {
+  const regionOverlayColour = new Float32Array([
+    1, 0.2, 0.6,
+    0.2, 0.9, 1,
+    1, 0.85, 0.1,
+    0.6, 0.3, 1,
+  ]);
+  return {
+    atlasMap: { value: null },
+    segmentationMap: { value: null },
+    mockupDiffuseMap: { value: null },
+    mockupNormalMap: { value: null },
+    mockupSpecularMap: { value: null },
+    mockupRoughnessMap: { value: null },
+    atlasWhiteBalance: { value: new Matrix3() },
+    exposure: { value: 1 },
+    fibreSpecular: { value: new Vector3(...FIBRE_DEFAULTS.specularLinear) },
+    fibreF0: { value: FIBRE_DEFAULTS.f0 },
+    fibreRoughness: { value: new Vector3(FIBRE_DEFAULTS.alphaX, FIBRE_DEFAULTS.alphaY, FIBRE_DEFAULTS.rotationRad) },
+    regionLabel: { value: new Int32Array(MAX_REGIONS) },
+    regionMockupLayer: { value: new Int32Array(MAX_REGIONS).fill(-1) },
+    regionUvRepeat: { value: new Float32Array(MAX_REGIONS * 2).fill(1) },
+    regionRotationRangeDeg: { value: new Float32Array([0, 180, 0, 180, 0, 180, 0, 180]) },
+    regionSourceMeanLab: { value: new Float32Array(MAX_REGIONS * 3) },
+    regionSourceSdLab: { value: new Float32Array(MAX_REGIONS * 3).fill(1) },
+    regionTargetMeanLab: { value: new Float32Array(MAX_REGIONS * 3) },
+    regionTargetSdLab: { value: new Float32Array(MAX_REGIONS * 3).fill(1) },
+    regionOverlayColour: { value: regionOverlayColour },
+    lightCount: { value: 0 },
+    lightType: { value: new Int32Array(MAX_LIGHTS) },
+    lightColour: { value: new Float32Array(MAX_LIGHTS * 3) },
+    lightPosition: { value: new Float32Array(MAX_LIGHTS * 3) },
+    lightAxis: { value: new Float32Array(MAX_LIGHTS * 3) },
+    lightFalloff: { value: new Float32Array(MAX_LIGHTS * 3) },
+    ambientSky: { value: new Vector3() },
+    ambientGround: { value: new Vector3() },
+    ambientUp: { value: new Vector3(0, 1, 0) },
+  };
+}

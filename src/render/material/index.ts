@@ -1,0 +1,11 @@
+// Public face of the FugitiveMaterial package: the material, its uniforms, lights, regions,
+// mockup texture arrays, white balance and physical-size tiling.
+export { FugitiveMaterial, DEFAULT_FEATURES, type FugitiveFeatures, type FugitiveMode, type FugitiveToneMapping, type FugitiveDebugOutput } from './FugitiveMaterial';
+export { createFugitiveUniforms, FIBRE_DEFAULTS, MAX_LIGHTS, MAX_REGIONS, type FugitiveUniforms } from './fugitiveUniforms';
+export { setLights } from './lights';
+export { spotPreset, LIGHT_MIN_KELVIN, LIGHT_MAX_KELVIN, type LightParams, type SpotLightParams, type DirectionalLightParams, type PointLightParams, type AmbientLightParams, type HemisphereLightParams } from './lightParams';
+export { setRegion, clearRegion, clearRegions, type RegionSlotParams } from './regions';
+export { packMockupTextures, bindMockupTextures, type DecodedImage, type MockupMapImages, type MockupTextureArrays } from './mockupTextures';
+export { whiteBalanceMatrix, whiteBalanceLinearSrgb, captureWhiteXyz, type CaptureIlluminant } from './whiteBalance';
+export { uvRepeatForPhysicalSize } from './tiling';
+export { resolveIncludes } from './includeResolver';

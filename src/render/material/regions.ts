@@ -1,0 +1,61 @@
+// Fills FugitiveMaterial's region slots: which segmentation label a slot answers to, its mockup
+// layer and physical tiling, and its colour-transfer statistics (CIELAB, D65).
+import type { FugitiveUniforms } from './fugitiveUniforms';
+import { MAX_REGIONS } from './fugitiveUniforms';
+import type { LabStats } from '../colourTransfer';
+
+export interface RegionSlotParams {
+  /** Label id in the segmentation atlas (1-based: regions[label - 1] of object.json). */
+  label: number;
+  /** Layer of the mockup texture arrays this region shows in mockup mode; -1 or absent: none. */
+  mockupLayer?: number;
+  /** Atlas UV → mockup UV scale (uvRepeatForPhysicalSize). */
+  uvRepeat?: readonly [number, number];
+  /** The roughness map's rotationRange in degrees (object.json default [0, 180]). */
+  rotationRangeDeg?: readonly [number, number];
+  /** Colour transfer: statistics of the region in today's atlas and of the target. */
+  source?: LabStats;
+  target?: LabStats;
+  /** Overlay tint, sRGB-encoded 0..1. */
+  overlaySrgb?: readonly [number, number, number];
+}
+
+function write3(arr: Float32Array, slot: number, v: ArrayLike<number>): void {
+  arr[slot * 3] = v[0]; arr[slot * 3 + 1] = v[1]; arr[slot * 3 + 2] = v[2];
+}
+
+export function setRegion(material: { uniforms: FugitiveUniforms }, slot: number, p: RegionSlotParams): void {
+  if (!(Number.isInteger(slot) && slot >= 0 && slot < MAX_REGIONS)) {
+    throw new RangeError(`setRegion: slot must be 0..${MAX_REGIONS - 1}, got ${slot}`);
+  }
+  if (!(Number.isInteger(p.label) && p.label >= 1 && p.label <= 255)) {
+    throw new RangeError(`setRegion: label must be an 8-bit id 1..255, got ${p.label}`);
+  }
+  const u = material.uniforms;
+  u.regionLabel.value[slot] = p.label;
+  u.regionMockupLayer.value[slot] = p.mockupLayer ?? -1;
+  const repeat = p.uvRepeat ?? [1, 1];
+  u.regionUvRepeat.value[slot * 2] = repeat[0];
+  u.regionUvRepeat.value[slot * 2 + 1] = repeat[1];
+  const range = p.rotationRangeDeg ?? [0, 180];
+  u.regionRotationRangeDeg.value[slot * 2] = range[0];
+  u.regionRotationRangeDeg.value[slot * 2 + 1] = range[1];
+  // Without statistics the transfer is the identity (same mean and spread).
+  const src = p.source ?? { meanLab: [0, 0, 0], sdLab: [1, 1, 1] };
+  const dst = p.target ?? src;
+  write3(u.regionSourceMeanLab.value, slot, src.meanLab);
+  write3(u.regionSourceSdLab.value, slot, src.sdLab);
+  write3(u.regionTargetMeanLab.value, slot, dst.meanLab);
+  write3(u.regionTargetSdLab.value, slot, dst.sdLab);
+  if (p.overlaySrgb) write3(u.regionOverlayColour.value, slot, p.overlaySrgb);
+}
+
+/** Empties a slot (label 0 never matches: the region shows as "not fugitive"). */
+export function clearRegion(material: { uniforms: FugitiveUniforms }, slot: number): void {
+  material.uniforms.regionLabel.value[slot] = 0;
+  material.uniforms.regionMockupLayer.value[slot] = -1;
+}
+
+export function clearRegions(material: { uniforms: FugitiveUniforms }): void {
+  for (let s = 0; s < MAX_REGIONS; s++) clearRegion(material, s);
+}

@@ -1,0 +1,99 @@
+import { describe, expect, it } from 'vitest';
+import { labToSrgb8, srgb8ToLab } from '../../../src/colour';
+import { regionLabStats, transferLab } from '../../../src/render/colourTransfer';
+
+function rng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+// A 64 x 64 "weave": region 1 a faded turquoise with a stripe pattern, region 2 a brown, 0 the rest.
+function synthetic() {
+  const w = 64, h = 64, r = rng(5);
+  const rgba = new Uint8Array(w * h * 4), labels = new Uint8Array(w * h);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      const i = y * w + x, o = i * 4;
+      const label = x < 40 ? 1 : y < 32 ? 2 : 0;
+      labels[i] = label;
+      const weave = ((x + y) % 4 < 2 ? 18 : -18) + (r() - 0.5) * 10;
+      const base = label === 1 ? [110, 170, 165] : label === 2 ? [120, 80, 50] : [200, 200, 190];
+      for (let c = 0; c < 3; c++) rgba[o + c] = Math.max(0, Math.min(255, Math.round(base[c] + weave)));
+      rgba[o + 3] = 255;
+    }
+  }
+  return { w, h, rgba, labels };
+}
+
+// Independent two-pass statistics through src/colour's srgb8ToLab.
+function twoPass(rgba: Uint8Array, labels: Uint8Array, label: number) {
+  const labs: number[][] = [];
+  for (let i = 0; i < labels.length; i++) if (labels[i] === label) labs.push(srgb8ToLab([rgba[i * 4], rgba[i * 4 + 1], rgba[i * 4 + 2]]));
+  const mean = [0, 1, 2].map((c) => labs.reduce((s, v) => s + v[c], 0) / labs.length);
+  const sd = [0, 1, 2].map((c) => Math.sqrt(labs.reduce((s, v) => s + (v[c] - mean[c]) ** 2, 0) / labs.length));
+  return { count: labs.length, mean, sd };
+}
+
+describe('colour-statistics transfer', () => {
+  it('regionLabStats agrees with a two-pass computation through srgb8ToLab', () => {
+    const { rgba, labels } = synthetic();
+    const stats = regionLabStats(rgba, labels, 2);
+    for (const label of [0, 1, 2]) {
+      const ref = twoPass(rgba, labels, label);
+      expect(stats[label].count).toBe(ref.count);
+      for (let c = 0; c < 3; c++) {
+        expect(stats[label].meanLab[c]).toBeCloseTo(ref.mean[c], 8);
+        expect(stats[label].sdLab[c]).toBeCloseTo(ref.sd[c], 6);
+      }
+    }
+  });
+
+  it('skips transparent texels and labels above regionCount', () => {
+    const rgba = new Uint8Array([255, 0, 0, 255, 0, 255, 0, 0, 0, 0, 255, 255]);
+    const labels = new Uint8Array([1, 1, 3]);
+    const stats = regionLabStats(rgba, labels, 2);
+    expect(stats).toHaveLength(3);
+    expect(stats[1].count).toBe(1);
+    expect(stats[1].meanLab[0]).toBeCloseTo(srgb8ToLab([255, 0, 0])[0], 9);
+    expect(stats[2].count).toBe(0);
+  });
+
+  it('moves a region to the target mean and spread (within 0.5 in CIELAB after 8-bit round trip)', () => {
+    const { rgba, labels } = synthetic();
+    const source = regionLabStats(rgba, labels, 2)[1];
+    const target = { meanLab: [58, -28, -12] as const, sdLab: [6, 2.5, 3] as const };
+    const out = rgba.slice();
+    const moved: [number, number, number] = [0, 0, 0];
+    for (let i = 0; i < labels.length; i++) {
+      if (labels[i] !== 1) continue;
+      const o = i * 4;
+      transferLab(srgb8ToLab([rgba[o], rgba[o + 1], rgba[o + 2]]), source, target, moved);
+      const srgb = labToSrgb8(moved);
+      out[o] = srgb[0]; out[o + 1] = srgb[1]; out[o + 2] = srgb[2];
+    }
+    const after = regionLabStats(out, labels, 2);
+    for (let c = 0; c < 3; c++) {
+      expect(Math.abs(after[1].meanLab[c] - target.meanLab[c])).toBeLessThan(0.5);
+      expect(Math.abs(after[1].sdLab[c] - target.sdLab[c])).toBeLessThan(0.5);
+    }
+    // The other regions are untouched, and the weave survives: neighbouring texels still differ.
+    expect(after[2]).toEqual(regionLabStats(rgba, labels, 2)[2]);
+    expect(Math.abs(out[0] - out[8])).toBeGreaterThan(0);
+  });
+
+  it('transferLab is the identity for equal statistics and maps the source mean onto the target mean', () => {
+    const s = { meanLab: [50, 10, -5] as const, sdLab: [4, 2, 3] as const };
+    expect(transferLab([53, 8, -2], s, s)).toEqual([53, 8, -2]);
+    const t = { meanLab: [70, -20, 15] as const, sdLab: [8, 1, 6] as const };
+    const m = transferLab(s.meanLab, s, t);
+    for (let c = 0; c < 3; c++) expect(m[c]).toBeCloseTo(t.meanLab[c], 12);
+    // One source sd above the mean lands one target sd above.
+    expect(transferLab([54, 10, -5], s, t)[0]).toBeCloseTo(78, 12);
+  });
+});
