@@ -238,7 +238,8 @@ export function cloneJsonValue(sink: Sink, path: string, value: unknown, depth =
   if (value === null || typeof value === 'string' || typeof value === 'boolean') return value;
   if (typeof value === 'number') {
     if (!Number.isFinite(value)) sink.error(path, `expected a finite number, got ${describeType(value)}`);
-    return value;
+    // JSON text can say -0 but the serializer cannot write it back; keep the round trip exact.
+    return Object.is(value, -0) ? 0 : value;
   }
   if (Array.isArray(value)) {
     const out: unknown[] = [];

@@ -21,3 +21,5 @@ export {
   loadObject, loadSpectraForObject, loadHyperspectral, missingSeriesColumns, pngSizePx, atlasSizeProblems,
 } from './load';
 export type { FetchBytes, LoadedObject, LoadedSpectra, LoadedSpectraSeries } from './load';
+export { assetPaths } from './assetPaths';
+export type { AssetReference } from './assetPaths';

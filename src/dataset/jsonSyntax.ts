@@ -79,9 +79,10 @@ export function findJsonSyntaxError(text: string): JsonSyntaxError | null {
       NUMBER.lastIndex = i;
       const match = NUMBER.exec(text);
       if (!match || match[0] === '-') return fail(i, 'malformed number');
+      const start = i;
       i += match[0].length;
       const next = text[i];
-      if (next !== undefined && /[0-9.eE+\-]/.test(next)) return fail(i, 'malformed number');
+      if (next !== undefined && /[0-9.eE+\-]/.test(next)) return fail(start, 'malformed number');
       return null;
     }
     if (c === "'") return fail(i, 'strings must use double quotes (")');

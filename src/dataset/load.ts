@@ -2,10 +2,8 @@
 // code runs in the browser (fetch), in a Worker and in the CLI (fs): no DOM and no fetch here.
 // Every failure becomes a ManifestError naming the manifest field at fault and the file.
 
-import { readEnvi } from '../spectral/readEnvi';
-import { readSpectraCsv } from '../spectral/readSpectraCsv';
-import type { HyperCube } from '../spectral/hyperCube';
-import type { SpectraTable } from '../spectral/readSpectraCsv';
+import { readEnvi, readSpectraCsv, readTiffCube } from '../spectral';
+import type { HyperCube, SpectraTable } from '../spectral';
 import { indexPath, keyPath, quote } from './checks';
 import { ManifestError } from './manifestError';
 import { parseObjectJson } from './parseObjectJson';
@@ -144,7 +142,7 @@ export async function loadSpectraForObject(
   return new Map(entries.filter((s) => out.has(s.id)).map((s) => [s.id, out.get(s.id)!]));
 }
 
-/** Reads the hyperspectral cube `id` (ENVI header + data) into a HyperCube. */
+/** Reads the hyperspectral cube `id` (ENVI header + data, or a multi-band TIFF) into a HyperCube. */
 export async function loadHyperspectral(
   fetchBytes: FetchBytes, objectFolder: string, manifest: ObjectManifest, id: string,
 ): Promise<HyperCube> {
@@ -156,7 +154,14 @@ export async function loadHyperspectral(
   const entry = entries[i];
   const entryPath = indexPath('hyperspectral', i);
   if (entry.tiff !== undefined) {
-    throw new ManifestError([{ path: keyPath(entryPath, 'tiff'), message: 'multi-band TIFF cubes are not read by this loader yet; store the cube as ENVI (header + data)' }]);
+    const tiffField = keyPath(entryPath, 'tiff');
+    const bytes = await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.tiff), tiffField, entry.tiff);
+    try {
+      // The TIFF reader wants an ArrayBuffer of exactly the file, not a view into a larger one.
+      return await readTiffCube(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer);
+    } catch (e) {
+      throw new ManifestError([{ path: tiffField, message: `${quote(entry.tiff)}: ${errorText(e)}` }], entry.tiff);
+    }
   }
   const headerField = keyPath(entryPath, 'header');
   const dataField = keyPath(entryPath, 'data');

@@ -3,7 +3,7 @@
 // a manifest in one go and the app never builds a scene from data it cannot use.
 
 import {
-  Sink, checkUniqueIds, cloneJsonValue, expectArray, expectBoolean, expectEnum, expectId, expectInteger,
+  Sink, checkUniqueIds, cloneJsonValue, describeType, expectArray, expectBoolean, expectEnum, expectId, expectInteger,
   expectNumber, expectNumberTuple, expectRelativePath, expectShape, expectString, hasOwn, indexPath, keyPath, quote,
 } from './checks';
 import type { Range } from './checks';
@@ -252,7 +252,10 @@ function validateMap(sink: Sink, path: string, value: unknown, kind: keyof typeo
     const channels = expectArray(sink, p, v);
     if (!channels) return;
     const same = channels.length === expected.length && channels.every((c, i) => c === expected[i]);
-    if (!same) sink.error(p, `the ${kind} map's channels are fixed: expected ${JSON.stringify(expected)}, got ${quote(JSON.stringify(channels))}`);
+    if (!same) {
+      const got = `[${channels.map((c) => (typeof c === 'string' ? quote(c) : describeType(c))).join(', ')}]`;
+      sink.error(p, `the ${kind} map's channels are fixed: expected ${JSON.stringify(expected)}, got ${got.length > 80 ? `${got.slice(0, 77)}...` : got}`);
+    }
   });
   if (kind === 'normal') field(map, path, 'encoding', (p, v) => expectEnum(sink, p, v, NORMAL_ENCODINGS));
   if (kind === 'roughness') {
