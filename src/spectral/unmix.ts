@@ -121,8 +121,8 @@ interface UnmixRun {
   fcls: FclsGramSolver;
   b: Float64Array;
   a: Float64Array;
-  abundances: Float32Array;
-  rmse: Float32Array;
+  abundances: Float32Array | Float64Array;
+  rmse: Float32Array | Float64Array;
   start: number;
 }
 
@@ -160,6 +160,30 @@ export function unmix(
   endmembers: ArrayLike<number>[],
   options: UnmixOptions,
 ): UnmixResult {
+  const pixels = cube.width * cube.height;
+  const count = (options.pixelEnd ?? pixels) - (options.pixelStart ?? 0);
+  const k = endmembers.length;
+  const result = {
+    abundances: new Float32Array(Math.max(0, count * k)),
+    rmse: new Float32Array(Math.max(0, count)),
+  };
+  unmixInto(cube, endmembers, options, result);
+  return result;
+}
+
+/** Output arrays for unmixInto: views on shared memory, or Float64Array for full precision. */
+export interface UnmixOutput {
+  abundances: Float32Array | Float64Array;
+  rmse: Float32Array | Float64Array;
+}
+
+/** unmix() writing into caller-owned arrays of (pixelEnd - pixelStart) x k and (pixelEnd - pixelStart). */
+export function unmixInto(
+  cube: HyperCube,
+  endmembers: ArrayLike<number>[],
+  options: UnmixOptions,
+  output: UnmixOutput,
+): void {
   const { bands, data } = cube;
   const pixels = cube.width * cube.height;
   if (data.length !== pixels * bands) {
@@ -185,6 +209,9 @@ export function unmix(
   while (padded.length < 3 || (padded.length - 3) % 4 !== 0) padded.push(zero);
 
   const count = end - start;
+  if (output.abundances.length !== count * k || output.rmse.length !== count) {
+    throw new Error(`unmix output must hold ${count} x ${k} abundances and ${count} rmse values`);
+  }
   const run: UnmixRun = {
     method,
     data,
@@ -198,8 +225,8 @@ export function unmix(
     fcls,
     b: new Float64Array(k),
     a: new Float64Array(k),
-    abundances: new Float32Array(count * k),
-    rmse: new Float32Array(count),
+    abundances: output.abundances,
+    rmse: output.rmse,
     start,
   };
   const { onProgress, signal } = options;
@@ -210,6 +237,4 @@ export function unmix(
     onProgress?.((chunkEnd - start) / count);
   }
   if (count === 0) onProgress?.(1);
-  const { abundances, rmse } = run;
-  return { abundances, rmse };
 }
