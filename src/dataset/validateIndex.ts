@@ -2,7 +2,7 @@
 // offers, each with a unique id and a safe path (relative to the datasets folder) to its object.json.
 
 import {
-  Sink, checkUniqueIds, cloneJsonValue, expectArray, expectId, expectRelativePath, expectShape, expectString, hasOwn,
+  Sink, checkUniqueIds, cloneJsonValue, describeType, expectArray, expectId, expectRelativePath, expectShape, expectString, hasOwn,
   indexPath, keyPath, quote,
 } from './checks';
 import { SUPPORTED_INDEX_FORMATS } from './shapes';
@@ -14,9 +14,9 @@ export function validateIndex(json: unknown): IndexValidationResult {
   if (!root) return { ok: false, problems: sink.errors };
   if (hasOwn(root, 'format')) {
     const format = root.format;
-    if (typeof format !== 'string' || !SUPPORTED_INDEX_FORMATS.includes(format)) {
-      sink.error('format', `unsupported index format ${quote(format)}; supported: ${SUPPORTED_INDEX_FORMATS.map((f) => `"${f}"`).join(', ')}`);
-    }
+    const supported = SUPPORTED_INDEX_FORMATS.map((f) => `"${f}"`).join(', ');
+    if (typeof format !== 'string') sink.error('format', `expected a string naming the format version, got ${describeType(format)} (supported: ${supported})`);
+    else if (!SUPPORTED_INDEX_FORMATS.includes(format)) sink.error('format', `unsupported index format ${quote(format)}; supported: ${supported}`);
   }
   if (hasOwn(root, 'objects')) {
     const objects = expectArray(sink, 'objects', root.objects);

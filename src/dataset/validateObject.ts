@@ -57,7 +57,7 @@ export function validateObject(json: unknown): ObjectValidationResult {
 
   field(root, '', 'format', (p, v) => {
     if (typeof v !== 'string') {
-      sink.error(p, `expected a string naming the format version, got ${quote(v)} (supported: ${SUPPORTED_OBJECT_FORMATS.join(', ')})`);
+      sink.error(p, `expected a string naming the format version, got ${describeType(v)} (supported: ${SUPPORTED_OBJECT_FORMATS.map((f) => `"${f}"`).join(', ')})`);
     } else if (!SUPPORTED_OBJECT_FORMATS.includes(v)) {
       sink.error(p, `unsupported format version ${quote(v)}; supported: ${SUPPORTED_OBJECT_FORMATS.map((f) => `"${f}"`).join(', ')}`);
     }

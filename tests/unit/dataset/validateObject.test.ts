@@ -15,6 +15,7 @@ interface Case {
 
 const cases: Case[] = [
   { name: 'unknown format version', mutate: (m) => { m.format = 'fadeatlas/2'; }, path: 'format', reason: 'supported: "fadeatlas/1"' },
+  { name: 'format a number', mutate: (m) => { m.format = 1; }, path: 'format', reason: 'expected a string naming the format version, got number (supported: "fadeatlas/1")' },
   { name: 'format missing', mutate: (m) => { delete m.format; }, path: 'format', reason: 'missing required field' },
   { name: 'id missing', mutate: (m) => { delete m.id; }, path: 'id', reason: 'missing required field' },
   { name: 'id with a slash', mutate: (m) => { m.id = 'kimono/../x'; }, path: 'id', reason: 'must be an id' },
