@@ -1,0 +1,180 @@
+// FugitiveMaterial in real Chromium (WebGL2, SwiftShader) against the CPU reference of the same
+// equations: for each scene the page reports the 8-bit sRGB output and the geometry every pixel
+// was shaded with; the reference shades those pixels and the two must agree within 2/255.
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { encode } from 'fast-png';
+import type { Browser } from 'playwright-core';
+import { labToXyz, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
+import { expectedSrgb8Image, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
+import { transferLab } from '../../src/render/colourTransfer';
+import { FIBRE_DEFAULTS } from '../../src/render/material/fugitiveUniforms';
+import { launchChromium, openPage, waitForReady } from './chromium';
+import type { BrdfScene, BrdfSceneResult } from './pages/brdf';
+
+const baseUrl = inject('baseUrl');
+const resultsDir = new URL('../../test-results/', import.meta.url);
+let browser: Browser;
+let scenes: BrdfSceneResult[] = [];
+let pageErrors: string[] = [];
+
+const bytesOf = (b64: string): Uint8Array => new Uint8Array(Buffer.from(b64, 'base64'));
+const floatsOf = (b64: string): Float32Array => {
+  const b = bytesOf(b64);
+  return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4);
+};
+
+/** Flips the bottom-up readPixels rows for a PNG. */
+function savePng(name: string, rgba: Uint8Array, width: number, height: number): void {
+  const flipped = new Uint8Array(rgba.length);
+  for (let y = 0; y < height; y++) flipped.set(rgba.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  mkdirSync(resultsDir, { recursive: true });
+  writeFileSync(new URL(`brdf-${name}.png`, resultsDir), encode({ width, height, data: flipped, channels: 4, depth: 8 }));
+}
+
+/** The scene's uniform surface as the CPU reads it from the map bytes (object-format packing). */
+function cpuSurface(s: BrdfScene): { params: BrdfParams; normalTangent: Vec3; rotationRad: number } {
+  const sf = s.surface;
+  const lin = (v: [number, number, number]): Vec3 => [srgbToLinear(v[0] / 255), srgbToLinear(v[1] / 255), srgbToLinear(v[2] / 255)];
+  const atlasLinear = lin(s.atlasSrgb8);
+  if (s.mode === 'today') {
+    // Bradford from the capture white to D65, applied to the linear atlas colour.
+    const from = s.captureIlluminant && 'name' in s.captureIlluminant && s.captureIlluminant.name === 'A' ? WHITE_A_XYZ : WHITE_D65_XYZ;
+    const diffuse = xyzToLinearSrgb(adaptBradford(linearSrgbToXyz(atlasLinear), from, WHITE_D65_XYZ));
+    return {
+      params: { diffuseLinear: diffuse, specularLinear: [...FIBRE_DEFAULTS.specularLinear], f0: FIBRE_DEFAULTS.f0, alphaX: FIBRE_DEFAULTS.alphaX, alphaY: FIBRE_DEFAULTS.alphaY },
+      normalTangent: [0, 0, 1],
+      rotationRad: FIBRE_DEFAULTS.rotationRad,
+    };
+  }
+  let diffuse = lin(sf.diffuseSrgb8);
+  if (s.mode === 'transfer' && s.transfer) {
+    const moved = transferLab(srgb8ToLab(s.atlasSrgb8), { meanLab: s.transfer.sourceMeanLab, sdLab: [1, 1, 1] }, { meanLab: s.transfer.targetMeanLab, sdLab: [1, 1, 1] });
+    diffuse = xyzToLinearSrgb(labToXyz(moved, WHITE_D65_XYZ)).map((v) => Math.min(1, Math.max(0, v))) as Vec3;
+  }
+  const [r0, r1] = sf.rotationRangeDeg;
+  return {
+    params: {
+      diffuseLinear: diffuse,
+      specularLinear: lin(sf.specularSrgb8),
+      f0: sf.f0Byte / 255,
+      alphaX: sf.roughnessBytes[0] / 255,
+      alphaY: sf.roughnessBytes[1] / 255,
+    },
+    normalTangent: [sf.normalBytes[0] / 255 * 2 - 1, sf.normalBytes[1] / 255 * 2 - 1, sf.normalBytes[2] / 255 * 2 - 1],
+    rotationRad: ((r0 + (sf.roughnessBytes[2] / 255) * (r1 - r0)) * Math.PI) / 180,
+  };
+}
+
+beforeAll(async () => {
+  browser = await launchChromium();
+  const { page, log } = await openPage(browser, `${baseUrl}tests/e2e/pages/brdf.html`, { width: 320, height: 240 });
+  await waitForReady(page, 170_000);
+  scenes = await page.evaluate(() => window.brdfTest!.scenes);
+  mkdirSync(resultsDir, { recursive: true });
+  await page.locator('canvas').screenshot({ path: new URL('brdf-canvas-last.png', resultsDir).pathname });
+  pageErrors = log.errors;
+  if (pageErrors.length) console.log('requests:', log.requests.join('\n'));
+}, 200_000);
+
+afterAll(async () => {
+  await browser?.close();
+});
+
+describe('FugitiveMaterial against the CPU reference (SwiftShader)', () => {
+  it('renders every scene without page or shader errors', () => {
+    expect(pageErrors).toEqual([]);
+    expect(scenes.length).toBe(8);
+  });
+
+  const names = ['iso-f0-0.02', 'aniso-f0-0.9', 'aniso-derivative-frame', 'grazing-f0-0.02', 'grazing-f0-0.9', 'pbr-neutral-exposure-2', 'today-white-balance-A', 'transfer-lab'];
+  for (const name of names) {
+    it(`${name}: max error <= 2/255 over the drawn pixels, none NaN or black`, () => {
+      const r = scenes.find((s) => s.name === name);
+      expect(r, name).toBeDefined();
+      const s = r!.scene;
+      const gpu = bytesOf(r!.srgb8);
+      const geometry: GeometryBuffers = {
+        width: r!.width, height: r!.height,
+        positionWorld: floatsOf(r!.positionWorld), normal: floatsOf(r!.normal),
+        tangent: floatsOf(r!.tangent), bitangent: floatsOf(r!.bitangent),
+      };
+      const radiance = floatsOf(r!.radianceLinear);
+      const cpu = expectedSrgb8Image(geometry, cpuSurface(s), s.lights, s.camera.position, s.exposure, s.toneMapping);
+      savePng(name, gpu, r!.width, r!.height);
+      savePng(`${name}-cpu`, cpu, r!.width, r!.height);
+
+      let drawn = 0, maxErr = 0, worst = -1, nan = 0, black = 0, bright = 0;
+      const diff = new Uint8Array(gpu.length);
+      for (let i = 0; i < r!.width * r!.height; i++) {
+        const o = i * 4;
+        if (geometry.positionWorld[o + 3] < 0.5) continue;
+        drawn++;
+        for (let c = 0; c < 3; c++) if (!Number.isFinite(radiance[o + c])) nan++;
+        if (gpu[o] + gpu[o + 1] + gpu[o + 2] === 0) black++;
+        if (Math.max(cpu[o], cpu[o + 1], cpu[o + 2]) > 200) bright++;
+        let e = 0;
+        for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(gpu[o + c] - cpu[o + c]));
+        if (e > maxErr) { maxErr = e; worst = i; }
+        diff[o] = diff[o + 1] = diff[o + 2] = Math.min(255, e * 60);
+        diff[o + 3] = 255;
+      }
+      savePng(`${name}-diff`, diff, r!.width, r!.height);
+      const where = worst >= 0 ? ` worst at pixel ${worst % r!.width},${Math.floor(worst / r!.width)}: gpu ${Array.from(gpu.subarray(worst * 4, worst * 4 + 3))} cpu ${Array.from(cpu.subarray(worst * 4, worst * 4 + 3))}` : '';
+      console.log(`${name}: ${drawn} drawn pixels, max |gpu - cpu| = ${maxErr}/255, ${bright} bright (> 200/255) pixels${where}`);
+      // Both the patch and the sphere are on screen (the grazing views see the patch edge-on).
+      expect(drawn).toBeGreaterThan(r!.width * r!.height * 0.1);
+      expect(nan).toBe(0);
+      expect(black).toBe(0);
+      expect(maxErr, where).toBeLessThanOrEqual(2);
+    });
+  }
+
+  it('the scenes exercise highlights: specular peaks reach bright pixels somewhere', () => {
+    // Guards against a test that passes because everything is dim: the aniso F0 0.9 and the grazing
+    // scenes must contain near-saturated highlights.
+    for (const name of ['aniso-f0-0.9', 'grazing-f0-0.9']) {
+      const r = scenes.find((s) => s.name === name)!;
+      const gpu = bytesOf(r.srgb8);
+      let max = 0;
+      for (let i = 0; i < gpu.length; i += 4) max = Math.max(max, gpu[i], gpu[i + 1], gpu[i + 2]);
+      expect(max, name).toBeGreaterThan(200);
+    }
+  });
+
+  it('the geometry pass is the real geometry: sphere normals point away from its centre', () => {
+    const r = scenes.find((s) => s.name === 'iso-f0-0.02')!;
+    const p = floatsOf(r.positionWorld), n = floatsOf(r.normal);
+    let checked = 0;
+    for (let i = 0; i < r.width * r.height; i++) {
+      const o = i * 4;
+      if (p[o + 3] < 0.5 || p[o + 1] < 0.02) continue; // the plane is y = 0
+      const v = [p[o] - 0.55, p[o + 1] - 0.35, p[o + 2] - 0.1];
+      const l = Math.hypot(v[0], v[1], v[2]);
+      expect(Math.abs(l - 0.35)).toBeLessThan(0.002);
+      const cos = (v[0] * n[o] + v[1] * n[o + 1] + v[2] * n[o + 2]) / l;
+      expect(cos).toBeGreaterThan(0.999);
+      checked++;
+    }
+    expect(checked).toBeGreaterThan(500);
+  });
+
+  it('the UV frame on the patch follows its UVs (u along +x, v along -z), from mesh tangents and from derivatives', () => {
+    for (const name of ['aniso-f0-0.9', 'aniso-derivative-frame']) {
+      const r = scenes.find((s) => s.name === name)!;
+      expect(r.scene.useTangent).toBe(name === 'aniso-f0-0.9');
+      const p = floatsOf(r.positionWorld), t = floatsOf(r.tangent), b = floatsOf(r.bitangent);
+      let checked = 0;
+      for (let i = 0; i < r.width * r.height; i++) {
+        const o = i * 4;
+        if (p[o + 3] < 0.5 || Math.abs(p[o + 1]) > 1e-4) continue;
+        const tl = Math.hypot(t[o], t[o + 1], t[o + 2]), bl = Math.hypot(b[o], b[o + 1], b[o + 2]);
+        expect(t[o] / tl, name).toBeGreaterThan(0.999);
+        expect(-b[o + 2] / bl, name).toBeGreaterThan(0.999);
+        checked++;
+      }
+      expect(checked).toBeGreaterThan(1000);
+    }
+  });
+});

@@ -1,0 +1,313 @@
+// Browser half of the BRDF correctness test: renders a flat patch and a sphere with FugitiveMaterial
+// (uniform SVBRDF from 1x1 textures, known lights, exposure 1) into an RGBA8 target, reads the 8-bit
+// sRGB output back, and reads the geometry each pixel was shaded with (debug outputs, float target)
+// so tests/e2e/brdf.test.ts can evaluate the CPU reference on exactly those pixels.
+import {
+  DataTexture,
+  FloatType,
+  Mesh,
+  NearestFilter,
+  NoColorSpace,
+  PerspectiveCamera,
+  PlaneGeometry,
+  RGBAFormat,
+  Scene,
+  SphereGeometry,
+  SRGBColorSpace,
+  UnsignedByteType,
+  WebGLRenderer,
+  WebGLRenderTarget,
+  type BufferGeometry,
+} from 'three';
+import {
+  FugitiveMaterial,
+  packMockupTextures,
+  bindMockupTextures,
+  setLights,
+  setRegion,
+  whiteBalanceMatrix,
+  type FugitiveDebugOutput,
+  type FugitiveMode,
+  type FugitiveToneMapping,
+  type LightParams,
+} from '../../../src/render/material';
+
+const WIDTH = 160;
+const HEIGHT = 120;
+
+/** A uniform SVBRDF as the bytes of its four 1x1 maps (docs/object-format.md packing). */
+export interface SurfaceBytes {
+  diffuseSrgb8: [number, number, number];
+  specularSrgb8: [number, number, number];
+  f0Byte: number;
+  roughnessBytes: [number, number, number]; // ax, ay, rotation
+  normalBytes: [number, number, number];
+  rotationRangeDeg: [number, number];
+}
+
+export interface BrdfScene {
+  name: string;
+  mode: FugitiveMode;
+  useTangent: boolean;
+  toneMapping: FugitiveToneMapping;
+  exposure: number;
+  surface: SurfaceBytes;
+  /** The atlas texel (sRGB 8-bit): the diffuse in 'today' and the source of 'transfer'. */
+  atlasSrgb8: [number, number, number];
+  captureIlluminant?: { name: 'A' | 'D65' } | { kelvin: number; locus: 'planckian' | 'daylight' };
+  transfer?: { sourceMeanLab: [number, number, number]; targetMeanLab: [number, number, number] };
+  lights: LightParams[];
+  camera: { position: [number, number, number]; target: [number, number, number]; fovDeg: number };
+}
+
+const baseSurface: SurfaceBytes = {
+  diffuseSrgb8: [180, 120, 80],
+  specularSrgb8: [255, 255, 255],
+  f0Byte: 5, // 0.0196
+  roughnessBytes: [77, 77, 0], // ax = ay = 0.302
+  normalBytes: [128, 128, 255],
+  rotationRangeDeg: [0, 180],
+};
+
+const front = { position: [0, 1.1, 2.4] as [number, number, number], target: [0, 0.15, 0] as [number, number, number], fovDeg: 40 };
+const grazingCamera = { position: [0.1, 0.09, 2.6] as [number, number, number], target: [0, 0.12, 0] as [number, number, number], fovDeg: 40 };
+
+const scenes: BrdfScene[] = [
+  {
+    name: 'iso-f0-0.02',
+    mode: 'mockup', useTangent: false, toneMapping: 'none', exposure: 1,
+    surface: baseSurface, atlasSrgb8: [128, 128, 128],
+    lights: [
+      { type: 'spot', kelvin: 3500, intensity: 9, position: [1.2, 2.2, 1.6], target: [0, 0, 0], angleDeg: 35, penumbra: 0.3 },
+      { type: 'directional', kelvin: 6600, intensity: 1.2, position: [-2, 3, 1], target: [0, 0, 0] },
+      { type: 'ambient', kelvin: 6500, intensity: 0.12 },
+    ],
+    camera: front,
+  },
+  {
+    name: 'aniso-f0-0.9',
+    mode: 'mockup', useTangent: true, toneMapping: 'none', exposure: 1,
+    surface: {
+      diffuseSrgb8: [60, 70, 90],
+      specularSrgb8: [230, 220, 200],
+      f0Byte: 230, // 0.902
+      roughnessBytes: [26, 128, 43], // ax 0.102, ay 0.502, rotation 43/255 of 180 deg = 30.35 deg
+      normalBytes: [150, 110, 240],
+      rotationRangeDeg: [0, 180],
+    },
+    atlasSrgb8: [128, 128, 128],
+    lights: [
+      { type: 'spot', kelvin: 6600, intensity: 8, position: [-1, 2, 2], target: [0.3, 0.2, 0], angleDeg: 40, penumbra: 0.5 },
+      { type: 'point', kelvin: 2700, intensity: 1.5, position: [1.2, 0.8, 1.2], decay: 2 },
+      { type: 'hemisphere', kelvin: 9000, intensity: 0.1, groundKelvin: 3000, groundIntensity: 0.05 },
+    ],
+    camera: front,
+  },
+  {
+    name: 'aniso-derivative-frame',
+    mode: 'mockup', useTangent: false, toneMapping: 'none', exposure: 1,
+    surface: {
+      diffuseSrgb8: [90, 140, 110],
+      specularSrgb8: [255, 255, 255],
+      f0Byte: 10,
+      roughnessBytes: [160, 20, 200], // ax 0.63, ay 0.078, rotation 141 deg
+      normalBytes: [110, 140, 245],
+      rotationRangeDeg: [0, 180],
+    },
+    atlasSrgb8: [128, 128, 128],
+    lights: [
+      { type: 'directional', kelvin: 5000, intensity: 3, position: [0.5, 1, 2], target: [0, 0, 0] },
+      { type: 'ambient', kelvin: 6500, intensity: 0.1 },
+    ],
+    camera: front,
+  },
+  {
+    name: 'grazing-f0-0.02',
+    mode: 'mockup', useTangent: false, toneMapping: 'none', exposure: 1,
+    surface: { ...baseSurface, roughnessBytes: [51, 90, 0] },
+    atlasSrgb8: [128, 128, 128],
+    lights: [
+      { type: 'directional', kelvin: 6600, intensity: 6, position: [0, 0.15, -2], target: [0, 0, 0] },
+      { type: 'directional', kelvin: 3500, intensity: 4, position: [-3, 0.25, 0], target: [0, 0, 0] },
+      { type: 'ambient', kelvin: 6500, intensity: 0.1 },
+    ],
+    camera: grazingCamera,
+  },
+  {
+    name: 'grazing-f0-0.9',
+    mode: 'mockup', useTangent: true, toneMapping: 'none', exposure: 1,
+    surface: { ...baseSurface, diffuseSrgb8: [40, 40, 40], f0Byte: 230, roughnessBytes: [20, 60, 128] },
+    atlasSrgb8: [128, 128, 128],
+    lights: [
+      { type: 'directional', kelvin: 6600, intensity: 2, position: [0, 0.15, -2], target: [0, 0, 0] },
+      { type: 'spot', kelvin: 3500, intensity: 6, position: [-2.5, 0.2, 0.3], target: [0, 0, 0], angleDeg: 25, penumbra: 0.2 },
+      { type: 'ambient', kelvin: 6500, intensity: 0.15 },
+    ],
+    camera: grazingCamera,
+  },
+  {
+    name: 'pbr-neutral-exposure-2',
+    mode: 'mockup', useTangent: false, toneMapping: 'pbrNeutral', exposure: 2,
+    surface: baseSurface, atlasSrgb8: [128, 128, 128],
+    lights: [
+      { type: 'spot', kelvin: 3500, intensity: 12, position: [1.2, 2.2, 1.6], target: [0, 0, 0], angleDeg: 35, penumbra: 0.3 },
+      { type: 'ambient', kelvin: 6500, intensity: 0.1 },
+    ],
+    camera: front,
+  },
+  {
+    name: 'today-white-balance-A',
+    mode: 'today', useTangent: false, toneMapping: 'none', exposure: 1,
+    surface: baseSurface, atlasSrgb8: [200, 150, 90], captureIlluminant: { name: 'A' },
+    lights: [
+      { type: 'directional', kelvin: 6600, intensity: 2.5, position: [1, 2, 2], target: [0, 0, 0] },
+      { type: 'ambient', kelvin: 6500, intensity: 0.1 },
+    ],
+    camera: front,
+  },
+  {
+    name: 'transfer-lab',
+    mode: 'transfer', useTangent: false, toneMapping: 'none', exposure: 1,
+    surface: baseSurface, atlasSrgb8: [150, 120, 100],
+    // Unit spreads: the region's colour becomes target + (atlas Lab - source mean), which the test
+    // recomputes on the CPU from the atlas bytes; exercises the shader's sRGB-XYZ-Lab chunk both ways.
+    transfer: { sourceMeanLab: [52, 8, 14], targetMeanLab: [55, -30, -10] },
+    lights: [
+      { type: 'directional', kelvin: 5000, intensity: 2.5, position: [1, 2, 2], target: [0, 0, 0] },
+      { type: 'ambient', kelvin: 6500, intensity: 0.1 },
+    ],
+    camera: front,
+  },
+];
+
+function texture1x1(rgba: number[], srgb: boolean, nearest = false): DataTexture {
+  const t = new DataTexture(new Uint8Array(rgba), 1, 1, RGBAFormat, UnsignedByteType);
+  t.colorSpace = srgb ? SRGBColorSpace : NoColorSpace;
+  if (nearest) {
+    t.magFilter = NearestFilter;
+    t.minFilter = NearestFilter;
+  }
+  t.needsUpdate = true;
+  return t;
+}
+
+function base64(bytes: Uint8Array): string {
+  let s = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(s);
+}
+
+export interface BrdfSceneResult {
+  name: string;
+  scene: BrdfScene;
+  width: number;
+  height: number;
+  /** Rows bottom-up (gl.readPixels order), base64 of the raw bytes. */
+  srgb8: string;
+  positionWorld: string;
+  normal: string;
+  tangent: string;
+  bitangent: string;
+  radianceLinear: string;
+}
+
+declare global {
+  interface Window {
+    brdfTest?: { scenes: BrdfSceneResult[]; maxTextures: number };
+  }
+}
+
+function run(): void {
+  const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+  const renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(WIDTH, HEIGHT, false);
+  if (!renderer.extensions.has('EXT_color_buffer_float')) throw new Error('EXT_color_buffer_float is missing');
+
+  const byteTarget = new WebGLRenderTarget(WIDTH, HEIGHT, { type: UnsignedByteType, format: RGBAFormat, colorSpace: NoColorSpace, depthBuffer: true });
+  const floatTarget = new WebGLRenderTarget(WIDTH, HEIGHT, { type: FloatType, format: RGBAFormat, depthBuffer: true });
+
+  const material = new FugitiveMaterial();
+  const plane = new PlaneGeometry(2.4, 2.4, 4, 4).rotateX(-Math.PI / 2);
+  const sphere = new SphereGeometry(0.35, 96, 64).translate(0.55, 0.35, 0.1);
+  const geometries: BufferGeometry[] = [plane, sphere];
+  for (const g of geometries) g.computeTangents();
+  const scene = new Scene();
+  for (const g of geometries) scene.add(new Mesh(g, material));
+
+  const results: BrdfSceneResult[] = [];
+  const bytes = new Uint8Array(WIDTH * HEIGHT * 4);
+  const floats = new Float32Array(WIDTH * HEIGHT * 4);
+  const camera = new PerspectiveCamera(40, WIDTH / HEIGHT, 0.02, 20);
+
+  for (const s of scenes) {
+    const sf = s.surface;
+    const arrays = packMockupTextures([{
+      diffuse: { width: 1, height: 1, channels: 4, data: new Uint8Array([...sf.diffuseSrgb8, 255]) },
+      normal: { width: 1, height: 1, channels: 3, data: new Uint8Array(sf.normalBytes) },
+      specular: { width: 1, height: 1, channels: 4, data: new Uint8Array([...sf.specularSrgb8, sf.f0Byte]) },
+      roughness: { width: 1, height: 1, channels: 3, data: new Uint8Array(sf.roughnessBytes) },
+      specularColourSpace: 'srgb',
+    }]);
+    bindMockupTextures(material, arrays);
+    material.uniforms.atlasMap.value = texture1x1([...s.atlasSrgb8, 255], true);
+    material.uniforms.segmentationMap.value = texture1x1([1, 0, 0, 255], false, true);
+    whiteBalanceMatrix(s.captureIlluminant ?? { name: 'D65' }, material.uniforms.atlasWhiteBalance.value);
+    setRegion(material, 0, {
+      label: 1,
+      mockupLayer: 0,
+      uvRepeat: [3, 3],
+      rotationRangeDeg: sf.rotationRangeDeg,
+      source: s.transfer ? { meanLab: s.transfer.sourceMeanLab, sdLab: [1, 1, 1] } : undefined,
+      target: s.transfer ? { meanLab: s.transfer.targetMeanLab, sdLab: [1, 1, 1] } : undefined,
+    });
+    setLights(material, s.lights);
+    material.setExposure(s.exposure);
+    camera.fov = s.camera.fovDeg;
+    camera.position.set(...s.camera.position);
+    camera.lookAt(...s.camera.target);
+    camera.updateProjectionMatrix();
+    camera.updateMatrixWorld();
+
+    const features = { mode: s.mode, useTangent: s.useTangent, toneMapping: s.toneMapping };
+    material.setFeatures({ ...features, debugOutput: 'none' });
+    renderer.setRenderTarget(byteTarget);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+    renderer.render(scene, camera);
+    renderer.readRenderTargetPixels(byteTarget, 0, 0, WIDTH, HEIGHT, bytes);
+    const result: Partial<BrdfSceneResult> = { name: s.name, scene: s, width: WIDTH, height: HEIGHT, srgb8: base64(bytes) };
+
+    const passes: [FugitiveDebugOutput, keyof BrdfSceneResult][] = [
+      ['position', 'positionWorld'], ['normal', 'normal'], ['tangent', 'tangent'], ['bitangent', 'bitangent'], ['radiance', 'radianceLinear'],
+    ];
+    for (const [debugOutput, key] of passes) {
+      material.setFeatures({ ...features, debugOutput });
+      renderer.setRenderTarget(floatTarget);
+      renderer.clear();
+      renderer.render(scene, camera);
+      renderer.readRenderTargetPixels(floatTarget, 0, 0, WIDTH, HEIGHT, floats);
+      (result as Record<string, unknown>)[key] = base64(new Uint8Array(floats.buffer.slice(0)));
+    }
+    results.push(result as BrdfSceneResult);
+
+    // Also show it on the canvas, for the screenshot.
+    material.setFeatures({ ...features, debugOutput: 'none' });
+    renderer.setRenderTarget(null);
+    renderer.setClearColor(0x202020, 1);
+    renderer.clear();
+    renderer.render(scene, camera);
+    for (const t of Object.values(arrays)) t.dispose();
+  }
+  renderer.setRenderTarget(null);
+  window.brdfTest = { scenes: results, maxTextures: renderer.capabilities.maxTextures };
+}
+
+try {
+  run();
+  document.documentElement.dataset.state = 'ready';
+} catch (e) {
+  document.getElementById('alert')!.textContent = String((e as Error).stack ?? e);
+  document.documentElement.dataset.state = 'error';
+  throw e;
+}
