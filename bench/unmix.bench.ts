@@ -1,6 +1,7 @@
 // Throughput of unmix() on one thread: a synthetic 520 x 680 x 128 cube (353,600 pixels) mixed
 // from 3 smooth endmembers with noise, unmixed by FCLS, NNLS and UCLS; median of 5 runs.
 // Run: npx tsx bench/unmix.bench.ts
+import { cpus, loadavg } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import type { HyperCube } from '../src/spectral/hyperCube';
 import { unmix, type UnmixMethod } from '../src/spectral/unmix';
@@ -75,7 +76,7 @@ export async function runUnmixBench(): Promise<Row[]> {
       median: median(rates),
       unit: 'px/s',
       runs: RUNS,
-      note: `${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}`,
+      note: `${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`,
     });
   }
   return rows;

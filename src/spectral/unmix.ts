@@ -41,9 +41,9 @@ function projectPixel(
   padded: Float64Array[],
   b: Float64Array,
 ): number {
-  // One pass for x.x and the first three endmembers, then four per pass: few passes over the
-  // pixel. Two bands per step give eight independent accumulator chains, which the JIT keeps in
-  // registers; the add latency of one chain per sum was the bottleneck (measured ~1.5x).
+  // One pass for x.x and the first three endmembers, then four per pass. The sums run in the
+  // same order as projectPixelPair, so a pixel gets bit-identical results whether it is
+  // unmixed in a pair or alone (a Worker's slice may start at an odd pixel).
   const r0 = padded[0];
   const r1 = padded[1];
   const r2 = padded[2];
@@ -51,35 +51,13 @@ function projectPixel(
   let s0 = 0;
   let s1 = 0;
   let s2 = 0;
-  let yy = 0;
-  let t0 = 0;
-  let t1 = 0;
-  let t2 = 0;
-  const even = bands & ~1;
-  let i = 0;
-  for (; i < even; i += 2) {
-    const x = data[offset + i];
-    const y = data[offset + i + 1];
-    xx += x * x;
-    s0 += r0[i] * x;
-    s1 += r1[i] * x;
-    s2 += r2[i] * x;
-    yy += y * y;
-    t0 += r0[i + 1] * y;
-    t1 += r1[i + 1] * y;
-    t2 += r2[i + 1] * y;
-  }
-  if (i < bands) {
+  for (let i = 0; i < bands; i++) {
     const x = data[offset + i];
     xx += x * x;
     s0 += r0[i] * x;
     s1 += r1[i] * x;
     s2 += r2[i] * x;
   }
-  xx += yy;
-  s0 += t0;
-  s1 += t1;
-  s2 += t2;
   const k = rows.length;
   b[0] = s0;
   if (k > 1) b[1] = s1;
@@ -121,32 +99,97 @@ interface UnmixRun {
   fcls: FclsGramSolver;
   b: Float64Array;
   a: Float64Array;
+  /** Scratch for projectPixelPair. */
+  pair: Float64Array;
   abundances: Float32Array | Float64Array;
   rmse: Float32Array | Float64Array;
   start: number;
 }
 
+/**
+ * Two neighbouring pixels against up to three endmembers in one pass: each endmember sample is
+ * loaded once for both, and the eight sums are independent chains. Writes
+ * out = [e0.x, e1.x, e2.x, x.x, e0.y, e1.y, e2.y, y.y] for x at offset and y right after it.
+ */
+function projectPixelPair(
+  data: Float32Array,
+  offset: number,
+  bands: number,
+  r0: Float64Array,
+  r1: Float64Array,
+  r2: Float64Array,
+  out: Float64Array,
+): void {
+  const next = offset + bands;
+  let xx = 0;
+  let s0 = 0;
+  let s1 = 0;
+  let s2 = 0;
+  let yy = 0;
+  let t0 = 0;
+  let t1 = 0;
+  let t2 = 0;
+  for (let i = 0; i < bands; i++) {
+    const e0 = r0[i];
+    const e1 = r1[i];
+    const e2 = r2[i];
+    const x = data[offset + i];
+    const y = data[next + i];
+    xx += x * x;
+    s0 += e0 * x;
+    s1 += e1 * x;
+    s2 += e2 * x;
+    yy += y * y;
+    t0 += e0 * y;
+    t1 += e1 * y;
+    t2 += e2 * y;
+  }
+  out[0] = s0;
+  out[1] = s1;
+  out[2] = s2;
+  out[3] = xx;
+  out[4] = t0;
+  out[5] = t1;
+  out[6] = t2;
+  out[7] = yy;
+}
+
+/** Solves one pixel from b = E^T x and xx = x.x, writing its abundances and rmse. */
+function solvePixel(run: UnmixRun, p: number, xx: number): void {
+  const { method, bands, k, gram: G, subsets, nnls, fcls, b, a, abundances, rmse, start } = run;
+  if (method === 'fcls') fcls.solve(b, xx, a);
+  else if (method === 'nnls') nnls.solve(b, xx, a);
+  else subsets.solveUnconstrained((1 << k) - 1, b, a);
+
+  // ||E a - x||^2 = ||x||^2 - 2 a.b + a^T G a: no second pass over the bands.
+  let residual = xx;
+  const out = (p - start) * k;
+  for (let i = 0; i < k; i++) {
+    let gi = 0;
+    for (let j = 0; j < k; j++) gi += G[i * k + j] * a[j];
+    residual += a[i] * (gi - 2 * b[i]);
+    abundances[out + i] = a[i];
+  }
+  rmse[p - start] = Math.sqrt(residual > 0 ? residual / bands : 0);
+}
+
 /** The hot loop over pixels [from, to), a function of its own so the JIT optimises it whole. */
 function unmixPixels(run: UnmixRun, from: number, to: number): void {
-  const { method, data, bands, k, gram: G, rows, padded, subsets, nnls, fcls, b, a, abundances, rmse, start } = run;
-  const full = (1 << k) - 1;
-  for (let p = from; p < to; p++) {
-    const xx = projectPixel(data, p * bands, bands, rows, padded, b);
-    if (method === 'fcls') fcls.solve(b, xx, a);
-    else if (method === 'nnls') nnls.solve(b, xx, a);
-    else subsets.solveUnconstrained(full, b, a);
-
-    // ||E a - x||^2 = ||x||^2 - 2 a.b + a^T G a: no second pass over the bands.
-    let residual = xx;
-    const out = (p - start) * k;
-    for (let i = 0; i < k; i++) {
-      let gi = 0;
-      for (let j = 0; j < k; j++) gi += G[i * k + j] * a[j];
-      residual += a[i] * (gi - 2 * b[i]);
-      abundances[out + i] = a[i];
+  const { data, bands, k, rows, padded, b, pair } = run;
+  let p = from;
+  if (k <= 3) {
+    const r0 = padded[0];
+    const r1 = padded[1];
+    const r2 = padded[2];
+    for (; p + 1 < to; p += 2) {
+      projectPixelPair(data, p * bands, bands, r0, r1, r2, pair);
+      for (let j = 0; j < k; j++) b[j] = pair[j];
+      solvePixel(run, p, pair[3]);
+      for (let j = 0; j < k; j++) b[j] = pair[4 + j];
+      solvePixel(run, p + 1, pair[7]);
     }
-    rmse[p - start] = Math.sqrt(residual > 0 ? residual / bands : 0);
   }
+  for (; p < to; p++) solvePixel(run, p, projectPixel(data, p * bands, bands, rows, padded, b));
 }
 
 function abortError(): Error {
@@ -225,6 +268,7 @@ export function unmixInto(
     fcls,
     b: new Float64Array(k),
     a: new Float64Array(k),
+    pair: new Float64Array(8),
     abundances: output.abundances,
     rmse: output.rmse,
     start,
