@@ -6,19 +6,21 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { encode } from 'fast-png';
 import type { Browser } from 'playwright-core';
-import { labToXyz, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
+import { labToXyz, linearToSrgb, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
 import { expectedSrgb8Image, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
 import { transferLab } from '../../src/render/colourTransfer';
 import { FIBRE_DEFAULTS } from '../../src/render/material/fugitiveUniforms';
 import { launchChromium, openPage, waitForReady } from './chromium';
-import type { BrdfScene, BrdfSceneResult } from './pages/brdf';
+import type { BrdfScene, BrdfSceneResult, RegionsResult } from './pages/brdf';
 
 const baseUrl = inject('baseUrl');
 const resultsDir = new URL('../../test-results/', import.meta.url);
 let browser: Browser;
 let scenes: BrdfSceneResult[] = [];
+let regions: RegionsResult;
 let pageErrors: string[] = [];
 
+const linearToSrgbClamped = (v: number): number => linearToSrgb(Math.min(1, Math.max(0, v)));
 const bytesOf = (b64: string): Uint8Array => new Uint8Array(Buffer.from(b64, 'base64'));
 const floatsOf = (b64: string): Float32Array => {
   const b = bytesOf(b64);
@@ -72,6 +74,7 @@ beforeAll(async () => {
   const { page, log } = await openPage(browser, `${baseUrl}tests/e2e/pages/brdf.html`, { width: 320, height: 240 });
   await waitForReady(page, 170_000);
   scenes = await page.evaluate(() => window.brdfTest!.scenes);
+  regions = await page.evaluate(() => window.brdfTest!.regions);
   mkdirSync(resultsDir, { recursive: true });
   await page.locator('canvas').screenshot({ path: new URL('brdf-canvas-last.png', resultsDir).pathname });
   pageErrors = log.errors;
@@ -176,5 +179,44 @@ describe('FugitiveMaterial against the CPU reference (SwiftShader)', () => {
       }
       expect(checked).toBeGreaterThan(1000);
     }
+  });
+
+  it('regions: bilinear soft edges between label texels, each region its own mockup layer, others the atlas', () => {
+    const r = regions;
+    const gpu = bytesOf(r.srgb8);
+    savePng('regions', gpu, r.width, r.height);
+    const lin = (v: ArrayLike<number>): Vec3 => [srgbToLinear(v[0] / 255), srgbToLinear(v[1] / 255), srgbToLinear(v[2] / 255)];
+    const colourOfLabel = (label: number): Vec3 => {
+      const slot = r.slots.find((s) => s.label === label);
+      return slot && slot.mockupLayer >= 0 ? lin(r.layerDiffuseSrgb8[slot.mockupLayer]) : lin(r.atlasSrgb8);
+    };
+    let maxErr = 0, mixed = 0;
+    for (let y = 0; y < r.height; y++) {
+      for (let x = 0; x < r.width; x++) {
+        const u = (x + 0.5) / r.width;
+        // Independent bilinear blend of the two nearest texels' colours (clamped at the edges).
+        const p = u * r.labels.length - 0.5;
+        const i0 = Math.floor(p), f = p - i0;
+        const c0 = colourOfLabel(r.labels[Math.max(0, i0)]);
+        const c1 = colourOfLabel(r.labels[Math.min(r.labels.length - 1, i0 + 1)]);
+        const o = (y * r.width + x) * 4;
+        let e = 0;
+        for (let c = 0; c < 3; c++) {
+          const expected = Math.round(linearToSrgbClamped(c0[c] * (1 - f) + c1[c] * f) * 255);
+          e = Math.max(e, Math.abs(gpu[o + c] - expected));
+        }
+        maxErr = Math.max(maxErr, e);
+        if (y === 0 && f > 0.3 && f < 0.7 && i0 >= 0 && i0 < 3) mixed++;
+      }
+    }
+    console.log(`regions: max |gpu - cpu| = ${maxErr}/255 over ${r.width * r.height} pixels`);
+    expect(maxErr).toBeLessThanOrEqual(2);
+    expect(mixed).toBeGreaterThan(20);
+    // Left of the first texel centre and right of the last one the clamped lookup is pure: label 1
+    // shows its red mockup, label 3 (a slot without a mockup) keeps the atlas colour.
+    const at = (u: number) => Array.from(gpu.subarray(Math.floor(u * r.width) * 4, Math.floor(u * r.width) * 4 + 3));
+    const near = (a: number[], b: number[]) => a.every((v, i) => Math.abs(v - b[i]) <= 1);
+    expect(near(at(0.05), [220, 40, 40]), String(at(0.05))).toBe(true);
+    expect(near(at(0.95), [100, 100, 200]), String(at(0.95))).toBe(true);
   });
 });

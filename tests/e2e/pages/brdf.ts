@@ -6,6 +6,7 @@ import {
   DataTexture,
   FloatType,
   Mesh,
+  OrthographicCamera,
   NearestFilter,
   NoColorSpace,
   PerspectiveCamera,
@@ -211,10 +212,66 @@ export interface BrdfSceneResult {
   radianceLinear: string;
 }
 
+/** Region blending check: the patch seen from straight above, diffuse-only, a 4x1 label texture. */
+export interface RegionsResult {
+  width: number;
+  height: number;
+  srgb8: string;
+  /** Labels of the 4 texels, left to right (u = 0..1). */
+  labels: number[];
+  /** slot -> label and mockup layer (-1: keeps the atlas colour). */
+  slots: { label: number; mockupLayer: number }[];
+  layerDiffuseSrgb8: [number, number, number][];
+  atlasSrgb8: [number, number, number];
+}
+
 declare global {
   interface Window {
-    brdfTest?: { scenes: BrdfSceneResult[]; maxTextures: number };
+    brdfTest?: { scenes: BrdfSceneResult[]; regions: RegionsResult; maxTextures: number };
   }
+}
+
+const grey1x1 = (v: number[]) => ({ width: 1, height: 1, channels: v.length, data: new Uint8Array(v) });
+
+function renderRegions(renderer: WebGLRenderer, material: FugitiveMaterial, scene: Scene, hide: Mesh, target: WebGLRenderTarget): RegionsResult {
+  const labels = [1, 2, 0, 3];
+  const slots = [{ label: 1, mockupLayer: 0 }, { label: 2, mockupLayer: 1 }, { label: 3, mockupLayer: -1 }];
+  const layerDiffuseSrgb8: [number, number, number][] = [[220, 40, 40], [40, 200, 60]];
+  const atlasSrgb8: [number, number, number] = [100, 100, 200];
+  const arrays = packMockupTextures(layerDiffuseSrgb8.map((d) => ({
+    diffuse: grey1x1([...d, 255]),
+    normal: grey1x1([128, 128, 255]),
+    specular: grey1x1([255, 255, 255, 10]),
+    roughness: grey1x1([80, 80, 0]),
+  })));
+  bindMockupTextures(material, arrays);
+  const seg = new DataTexture(new Uint8Array(labels.flatMap((l) => [l, 0, 0, 255])), 4, 1, RGBAFormat, UnsignedByteType);
+  seg.colorSpace = NoColorSpace;
+  seg.magFilter = NearestFilter;
+  seg.minFilter = NearestFilter;
+  seg.needsUpdate = true;
+  material.uniforms.segmentationMap.value = seg;
+  material.uniforms.atlasMap.value = texture1x1([...atlasSrgb8, 255], true);
+  whiteBalanceMatrix({ name: 'D65' }, material.uniforms.atlasWhiteBalance.value);
+  slots.forEach((s, k) => setRegion(material, k, { label: s.label, mockupLayer: s.mockupLayer }));
+  material.setFeatures({ mode: 'mockup', diffuseOnly: true, debugOutput: 'none', useTangent: false, toneMapping: 'none' });
+  // Straight down on the patch: screen x = world x (u), screen up = world -z (v).
+  const half = 1.2, aspect = WIDTH / HEIGHT;
+  const camera = new OrthographicCamera(-half, half, half / aspect, -half / aspect, 0.1, 10);
+  camera.position.set(0, 5, 0);
+  camera.up.set(0, 0, -1);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  hide.visible = false;
+  const bytes = new Uint8Array(WIDTH * HEIGHT * 4);
+  renderer.setRenderTarget(target);
+  renderer.setClearColor(0x000000, 0);
+  renderer.clear();
+  renderer.render(scene, camera);
+  renderer.readRenderTargetPixels(target, 0, 0, WIDTH, HEIGHT, bytes);
+  hide.visible = true;
+  material.setFeatures({ diffuseOnly: false });
+  return { width: WIDTH, height: HEIGHT, srgb8: base64(bytes), labels, slots, layerDiffuseSrgb8, atlasSrgb8 };
 }
 
 function run(): void {
@@ -233,7 +290,8 @@ function run(): void {
   const geometries: BufferGeometry[] = [plane, sphere];
   for (const g of geometries) g.computeTangents();
   const scene = new Scene();
-  for (const g of geometries) scene.add(new Mesh(g, material));
+  const meshes = geometries.map((g) => new Mesh(g, material));
+  for (const m of meshes) scene.add(m);
 
   const results: BrdfSceneResult[] = [];
   const bytes = new Uint8Array(WIDTH * HEIGHT * 4);
@@ -299,8 +357,9 @@ function run(): void {
     renderer.render(scene, camera);
     for (const t of Object.values(arrays)) t.dispose();
   }
+  const regions = renderRegions(renderer, material, scene, meshes[1], byteTarget);
   renderer.setRenderTarget(null);
-  window.brdfTest = { scenes: results, maxTextures: renderer.capabilities.maxTextures };
+  window.brdfTest = { scenes: results, regions, maxTextures: renderer.capabilities.maxTextures };
 }
 
 try {
