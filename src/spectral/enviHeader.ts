@@ -2,12 +2,7 @@
 // ENVI headers are loosely written in the wild, so the parser is lenient about syntax (case,
 // spacing, comments, multi-line braces) and strict about meaning: anything ambiguous is refused.
 import { CubeFormatError } from './cubeFormatError';
-import {
-  ENVI_DATA_TYPE_NAMES,
-  enviBytesPerSample,
-  isEnviDataType,
-  type EnviDataType,
-} from './enviDataType';
+import { ENVI_DATA_TYPE_NAMES, isEnviDataType, type EnviDataType } from './enviDataType';
 import { assertWavelengthsIncreasing } from './wavelengthChecks';
 import { isMicrometreUnit, nanometresPerUnit } from './wavelengthUnits';
 
@@ -20,8 +15,9 @@ export interface EnviHeader {
   /** Bytes to skip at the start of the data file. */
   headerOffset: number;
   dataType: EnviDataType;
+  /** 'bsq' when the header has none, as in GDAL. */
   interleave: EnviInterleave;
-  /** 0 = little-endian, 1 = big-endian. */
+  /** 0 = little-endian, 1 = big-endian (0 when the header has none, as in GDAL). */
   byteOrder: 0 | 1;
   /** Band centres converted to nanometres, or null when the header has none. */
   wavelengths: Float64Array | null;
@@ -146,13 +142,10 @@ export function parseEnviHeader(text: string): EnviHeader {
   }
   const dataType = dataTypeCode;
 
+  // Absent interleave and byte order default as in GDAL's ENVI driver (bsq, little-endian).
   const interleaveRaw = fields.get('interleave');
-  let interleave: EnviInterleave;
-  if (interleaveRaw === undefined) {
-    // With one band every interleave is the same byte layout.
-    if (bands !== 1) throw new CubeFormatError('interleave', 'the header has no "interleave" (bsq, bil or bip)');
-    interleave = 'bsq';
-  } else {
+  let interleave: EnviInterleave = 'bsq';
+  if (interleaveRaw !== undefined) {
     const lower = interleaveRaw.trim().toLowerCase();
     if (lower !== 'bsq' && lower !== 'bil' && lower !== 'bip') {
       throw new CubeFormatError('interleave', `unsupported interleave ${JSON.stringify(interleaveRaw)} (expected bsq, bil or bip)`);
@@ -160,18 +153,11 @@ export function parseEnviHeader(text: string): EnviHeader {
     interleave = lower;
   }
 
-  const byteOrderCode = parseInteger(fields, 'byte order', 0);
-  let byteOrder: 0 | 1;
-  if (byteOrderCode === null) {
-    if (enviBytesPerSample(dataType) !== 1) {
-      throw new CubeFormatError('byte order', 'the header has no "byte order" (0 = little-endian, 1 = big-endian)');
-    }
-    byteOrder = 0;
-  } else if (byteOrderCode === 0 || byteOrderCode === 1) {
-    byteOrder = byteOrderCode;
-  } else {
+  const byteOrderCode = parseInteger(fields, 'byte order', 0) ?? 0;
+  if (byteOrderCode !== 0 && byteOrderCode !== 1) {
     throw new CubeFormatError('byte order', `unsupported byte order ${byteOrderCode} (expected 0 = little-endian or 1 = big-endian)`);
   }
+  const byteOrder: 0 | 1 = byteOrderCode;
 
   const wavelengthUnits = fields.get('wavelength units') ?? null;
   let wavelengths = parseNumberList(fields, 'wavelength');

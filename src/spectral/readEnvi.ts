@@ -129,19 +129,6 @@ export function readEnvi(
   const header = parseEnviHeader(headerText);
   const { samples: width, lines: height, bands } = header;
 
-  let wavelengths: Float64Array;
-  if (options.wavelengthsNm !== undefined) {
-    wavelengths = Float64Array.from(options.wavelengthsNm);
-    if (wavelengths.length !== bands) {
-      throw new CubeFormatError('wavelength', `${wavelengths.length} wavelengths were given for a cube of ${bands} bands`);
-    }
-    assertWavelengthsIncreasing(wavelengths, 'wavelength', 'band');
-  } else if (header.wavelengths !== null) {
-    wavelengths = header.wavelengths;
-  } else {
-    throw new CubeFormatError('wavelength', 'the header has no "wavelength" list and none was given');
-  }
-
   assertCubeWithinLimit(width, height, bands, options.maxBytes ?? DEFAULT_MAX_CUBE_BYTES);
 
   const bytes =
@@ -162,6 +149,19 @@ export function readEnvi(
       'size',
       `data size differs from the header: expected ${expected} bytes (header offset ${header.headerOffset} + ${width} samples x ${height} lines x ${bands} bands x ${size} bytes of ${ENVI_DATA_TYPE_NAMES[header.dataType]}) but the data has ${bytes.byteLength} bytes${hint}`,
     );
+  }
+
+  let wavelengths: Float64Array;
+  if (options.wavelengthsNm !== undefined) {
+    wavelengths = Float64Array.from(options.wavelengthsNm);
+    if (wavelengths.length !== bands) {
+      throw new CubeFormatError('wavelength', `${wavelengths.length} wavelengths were given for a cube of ${bands} bands`);
+    }
+    assertWavelengthsIncreasing(wavelengths, 'wavelength', 'band');
+  } else if (header.wavelengths !== null) {
+    wavelengths = header.wavelengths;
+  } else {
+    throw new CubeFormatError('wavelength', 'the header has no "wavelength" list and none was given');
   }
 
   const out = new Float32Array(count);

@@ -93,6 +93,9 @@ describe('light dose on display', () => {
     // "259 h = 2.5 years" at 50 lx, 8 h/day, 300 days/year = 300,000 lx h; half the hours, half the dose
     expect(equivalentDose({ hours: 259, displayYears: 2.5, display })).toBeCloseTo(300000, 6);
     expect(equivalentDose({ hours: 259, displayYears: 2.5, display }, 129.5)).toBeCloseTo(150000, 6);
+    expect(equivalentDose({ hours: 259, displayYears: 2.5 }, display)).toBeCloseTo(300000, 6);
+    expect(equivalentDose({ hours: 259, displayYears: 2.5 }, 518, display)).toBeCloseTo(600000, 6);
     expect(() => equivalentDose({ illuminanceLux: 50000 })).toThrow(/ageing hours/);
+    expect(() => equivalentDose({ hours: 259, displayYears: 2.5 })).toThrow(/display conditions/);
   });
 });

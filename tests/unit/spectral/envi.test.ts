@@ -92,6 +92,13 @@ sensor type = Unknown
     expect(errorOf(() => parseEnviHeader(minimalHeader().replace('= nm', '= Wavenumber'))).message).toMatch(/unsupported wavelength units/);
   });
 
+  it('defaults a missing interleave to bsq and byte order to little-endian, as GDAL does', () => {
+    const h = parseEnviHeader(minimalHeader().replace('interleave = bip\n', '').replace('byte order = 0\n', ''));
+    expect(h.interleave).toBe('bsq');
+    expect(h.byteOrder).toBe(0);
+    expect(h.headerOffset).toBe(0);
+  });
+
   it('refuses a header without the ENVI magic line', () => {
     expect(errorOf(() => parseEnviHeader(minimalHeader().replace('ENVI', 'samples = 2'))).message).toMatch(/first line must be "ENVI"/);
   });
@@ -104,7 +111,6 @@ sensor type = Unknown
       [minimalHeader().replace('data type = 4', 'data type = 6'), 'data type', /unsupported data type 6/],
       [minimalHeader().replace('interleave = bip', 'interleave = bsx'), 'interleave', /unsupported interleave/],
       [minimalHeader().replace('byte order = 0', 'byte order = 2'), 'byte order', /unsupported byte order 2/],
-      [minimalHeader().replace('byte order = 0\n', ''), 'byte order', /no "byte order"/],
       [minimalHeader().replace('samples = 2\n', ''), 'samples', /no "samples"/],
       [minimalHeader().replace('lines = 3', 'lines = three'), 'lines', /must be an integer/],
       [minimalHeader().replace('{400, 500, 600, 700}', '{400, 500, 600, 700'), 'wavelength', /never closed/],
@@ -223,13 +229,14 @@ describe('readEnvi refuses inconsistent files', () => {
 
   it('a cube over the size limit, before allocating', () => {
     const header = `ENVI\nsamples = 100000\nlines = 100000\nbands = 128\ndata type = 4\ninterleave = bsq\nbyte order = 0\n`;
-    const error = errorOf(() => readEnvi(header, new ArrayBuffer(16), { maxBytes: 1024 ** 3, wavelengthsNm: Float64Array.from({ length: 128 }, (_, i) => 400 + i) }));
+    // no wavelength list either: the size is checked first
+    const error = errorOf(() => readEnvi(header, new ArrayBuffer(16), { maxBytes: 1024 ** 3 }));
     expect(error.field).toBe('size');
     expect(error.message).toContain('100000 x 100000 x 128');
     expect(error.message).toContain(String(100000 * 100000 * 128 * 4));
     expect(error.message).toContain('limit of 1073741824 bytes');
     // A cube just under the default limit is not refused for its size but for the missing bytes.
-    const small = errorOf(() => readEnvi(header.replace('100000', '10'), new ArrayBuffer(16), { wavelengthsNm: Float64Array.from({ length: 128 }, (_, i) => 400 + i) }));
+    const small = errorOf(() => readEnvi(header.replace('100000', '10'), new ArrayBuffer(16)));
     expect(small.message).toMatch(/data size differs/);
   });
 

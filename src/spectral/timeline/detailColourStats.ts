@@ -1,0 +1,178 @@
+// CIELAB statistics of the HSI detail's fugitive region at a time on the timeline and under a
+// light: per channel mean and standard deviation (the target of the region's colour transfer),
+// today's statistics under the same light, and the CIEDE2000 of the mean colour against today.
+// One pass over the region's pixels per call; the per-light XYZ tables are cached on the model.
+import { deltaE2000, LAB_EPSILON, LAB_KAPPA, type IlluminantOption } from '../../colour';
+import type { DisplayConditions } from '../displayDose';
+import { AbundanceStepper } from './abundanceStepper';
+import { lightTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
+import type { SpectralModel } from './spectralModel';
+import { doseAtYears } from './timelineDose';
+
+export interface DetailColourStats {
+  tYears: number;
+  doseLuxHours: number;
+  /** The dose lies beyond the mockup's last measured step: the fitted model, not a measurement. */
+  extrapolated: boolean;
+  /** Region pixels counted. */
+  count: number;
+  /** D65 CIELAB, population statistics over the region's pixels. */
+  meanLab: Float64Array;
+  sdLab: Float64Array;
+  /** Mean per-pixel chroma C*ab. */
+  meanChroma: number;
+  todayMeanLab: Float64Array;
+  todaySdLab: Float64Array;
+  /** CIEDE2000 between meanLab and todayMeanLab. */
+  deltaE00VsToday: number;
+}
+
+export function createDetailColourStats(): DetailColourStats {
+  return {
+    tYears: 0,
+    doseLuxHours: 0,
+    extrapolated: false,
+    count: 0,
+    meanLab: new Float64Array(3),
+    sdLab: new Float64Array(3),
+    meanChroma: 0,
+    todayMeanLab: new Float64Array(3),
+    todaySdLab: new Float64Array(3),
+    deltaE00VsToday: 0,
+  };
+}
+
+interface Scratch {
+  stepper: AbundanceStepper;
+  a: Float64Array;
+  combined: Float64Array;
+  sums: Float64Array;
+}
+const scratchByModel = new WeakMap<SpectralModel, Scratch>();
+
+function scratchFor(model: SpectralModel): Scratch {
+  let s = scratchByModel.get(model);
+  if (!s) {
+    s = { stepper: new AbundanceStepper(model), a: new Float64Array(model.k), combined: new Float64Array(model.k * 3), sums: new Float64Array(7) };
+    scratchByModel.set(model, s);
+  }
+  return s;
+}
+
+function labF(t: number): number {
+  return t > LAB_EPSILON ? Math.cbrt(t) : (LAB_KAPPA * t + 16) / 116;
+}
+
+/** sums = [ΣL, Σa, Σb, ΣL², Σa², Σb², ΣC] over the region at the stepper's prepared dose. */
+function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: Scratch): Float64Array {
+  const { k, regionAbundances } = model;
+  const n = model.regionPixels.length;
+  const { stepper, a, combined, sums } = scratch;
+  const xyz = table.xyz;
+  const wx = 1 / table.whiteXyz[0];
+  const wy = 1 / table.whiteXyz[1];
+  const wz = 1 / table.whiteXyz[2];
+  const restoring = stepper.restoring;
+  if (!restoring) {
+    // No clean-up needed: XYZ = (XYZ_E T) a, one 3 x k matrix for every pixel.
+    const T = stepper.matrix;
+    for (let j = 0; j < k; j++) {
+      let x = 0;
+      let y = 0;
+      let z = 0;
+      for (let i = 0; i < k; i++) {
+        const t = T[i * k + j];
+        x += xyz[i * 3] * t;
+        y += xyz[i * 3 + 1] * t;
+        z += xyz[i * 3 + 2] * t;
+      }
+      combined[j * 3] = x;
+      combined[j * 3 + 1] = y;
+      combined[j * 3 + 2] = z;
+    }
+  }
+  const m = restoring ? xyz : combined;
+  let sL = 0, sA = 0, sB = 0, qL = 0, qA = 0, qB = 0, sC = 0;
+  for (let p = 0; p < n; p++) {
+    const o = p * k;
+    let X = 0;
+    let Y = 0;
+    let Z = 0;
+    if (restoring) {
+      stepper.apply(regionAbundances, o, a);
+      for (let j = 0; j < k; j++) {
+        const v = a[j];
+        X += v * m[j * 3];
+        Y += v * m[j * 3 + 1];
+        Z += v * m[j * 3 + 2];
+      }
+    } else {
+      for (let j = 0; j < k; j++) {
+        const v = regionAbundances[o + j];
+        X += v * m[j * 3];
+        Y += v * m[j * 3 + 1];
+        Z += v * m[j * 3 + 2];
+      }
+    }
+    const fx = labF(X * wx);
+    const fy = labF(Y * wy);
+    const fz = labF(Z * wz);
+    const L = 116 * fy - 16;
+    const A = 500 * (fx - fy);
+    const B = 200 * (fy - fz);
+    sL += L;
+    sA += A;
+    sB += B;
+    qL += L * L;
+    qA += A * A;
+    qB += B * B;
+    sC += Math.sqrt(A * A + B * B);
+  }
+  sums[0] = sL; sums[1] = sA; sums[2] = sB; sums[3] = qL; sums[4] = qA; sums[5] = qB; sums[6] = sC;
+  return sums;
+}
+
+function writeStats(sums: Float64Array, n: number, mean: Float64Array, sd: Float64Array): number {
+  for (let c = 0; c < 3; c++) {
+    mean[c] = sums[c] / n;
+    sd[c] = Math.sqrt(Math.max(0, sums[3 + c] / n - mean[c] * mean[c]));
+  }
+  return sums[6] / n;
+}
+
+interface TodayStats {
+  meanLab: Float64Array;
+  sdLab: Float64Array;
+}
+
+/** Statistics of the detail's region at tYears from today (negative = past) under the light. */
+export function detailColourStats(
+  model: SpectralModel,
+  tYears: number,
+  display: DisplayConditions = model.display,
+  light: IlluminantOption = 'D65',
+  out: DetailColourStats = createDetailColourStats(),
+  lightOptions: LightOptions = {},
+): DetailColourStats {
+  const table = lightTristimulus(model, light, lightOptions);
+  const scratch = scratchFor(model);
+  const n = model.regionPixels.length;
+  let today = table.today as TodayStats | undefined;
+  if (!today) {
+    scratch.stepper.prepare(model.todayDoseLuxHours);
+    today = { meanLab: new Float64Array(3), sdLab: new Float64Array(3) };
+    writeStats(regionLabSums(model, table, scratch), n, today.meanLab, today.sdLab);
+    table.today = today;
+  }
+  const dose = doseAtYears(model, tYears, display);
+  scratch.stepper.prepare(dose);
+  out.meanChroma = writeStats(regionLabSums(model, table, scratch), n, out.meanLab, out.sdLab);
+  out.tYears = tYears;
+  out.doseLuxHours = dose;
+  out.extrapolated = dose > model.maxMeasuredDoseLuxHours;
+  out.count = n;
+  out.todayMeanLab.set(today.meanLab);
+  out.todaySdLab.set(today.sdLab);
+  out.deltaE00VsToday = deltaE2000(out.meanLab, today.meanLab);
+  return out;
+}
