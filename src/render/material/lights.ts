@@ -8,19 +8,20 @@ import { LIGHT_MAX_KELVIN, LIGHT_MIN_KELVIN, type LightParams } from './lightPar
 
 const TYPE_CODE = { directional: 0, point: 1, spot: 2 } as const;
 
-// lightColourLinearSrgb integrates Planck's law over the CMFs; cache per kelvin and locus so a
-// per-frame setLights with unchanged temperatures does no colour science and allocates nothing.
-const colourCache = new Map<string, readonly [number, number, number]>();
+// lightColourLinearSrgb integrates Planck's law over the CMFs; cache per kelvin (numeric keys, one
+// map per locus) so a per-frame setLights with unchanged temperatures does no colour science and
+// allocates nothing.
+const colourCache = { planckian: new Map<number, readonly [number, number, number]>(), daylight: new Map<number, readonly [number, number, number]>() };
 function lightColour(kelvin: number, locus: 'planckian' | 'daylight'): readonly [number, number, number] {
   if (!(kelvin >= LIGHT_MIN_KELVIN && kelvin <= LIGHT_MAX_KELVIN)) {
     throw new RangeError(`setLights: kelvin must be ${LIGHT_MIN_KELVIN}-${LIGHT_MAX_KELVIN}, got ${kelvin}`);
   }
-  const key = `${locus}:${kelvin}`;
-  let c = colourCache.get(key);
+  const cache = colourCache[locus];
+  let c = cache.get(kelvin);
   if (!c) {
     c = lightColourLinearSrgb(kelvin, locus);
-    if (colourCache.size > 256) colourCache.clear();
-    colourCache.set(key, c);
+    if (cache.size > 256) cache.clear();
+    cache.set(kelvin, c);
   }
   return c;
 }
