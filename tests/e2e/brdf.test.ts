@@ -8,7 +8,6 @@ import { encode } from 'fast-png';
 import type { Browser } from 'playwright-core';
 import { labToXyz, linearToSrgb, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
 import { expectedSrgb8Image, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
-import { transferLab } from '../../src/render/colourTransfer';
 import { FIBRE_DEFAULTS } from '../../src/render/material/fugitiveUniforms';
 import { launchChromium, openPage, waitForReady } from './chromium';
 import type { BrdfScene, BrdfSceneResult, RegionsResult } from './pages/brdf';
@@ -52,7 +51,10 @@ function cpuSurface(s: BrdfScene): { params: BrdfParams; normalTangent: Vec3; ro
   }
   let diffuse = lin(sf.diffuseSrgb8);
   if (s.mode === 'transfer' && s.transfer) {
-    const moved = transferLab(srgb8ToLab(s.atlasSrgb8), { meanLab: s.transfer.sourceMeanLab, sdLab: [1, 1, 1] }, { meanLab: s.transfer.targetMeanLab, sdLab: [1, 1, 1] });
+    const atlasLab = srgb8ToLab(s.atlasSrgb8);
+    const t = s.transfer;
+    // Written out rather than through transferLab, so the test does not trust the module it checks against.
+    const moved = [0, 1, 2].map((c) => t.targetMeanLab[c] + ((atlasLab[c] - t.sourceMeanLab[c]) * t.targetSdLab[c]) / t.sourceSdLab[c]);
     diffuse = xyzToLinearSrgb(labToXyz(moved, WHITE_D65_XYZ)).map((v) => Math.min(1, Math.max(0, v))) as Vec3;
   }
   const [r0, r1] = sf.rotationRangeDeg;

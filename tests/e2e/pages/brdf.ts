@@ -56,7 +56,7 @@ export interface BrdfScene {
   /** The atlas texel (sRGB 8-bit): the diffuse in 'today' and the source of 'transfer'. */
   atlasSrgb8: [number, number, number];
   captureIlluminant?: { name: 'A' | 'D65' } | { kelvin: number; locus: 'planckian' | 'daylight' };
-  transfer?: { sourceMeanLab: [number, number, number]; targetMeanLab: [number, number, number] };
+  transfer?: { sourceMeanLab: [number, number, number]; sourceSdLab: [number, number, number]; targetMeanLab: [number, number, number]; targetSdLab: [number, number, number] };
   lights: LightParams[];
   camera: { position: [number, number, number]; target: [number, number, number]; fovDeg: number };
 }
@@ -170,9 +170,9 @@ const scenes: BrdfScene[] = [
     name: 'transfer-lab',
     mode: 'transfer', useTangent: false, toneMapping: 'none', exposure: 1,
     surface: baseSurface, atlasSrgb8: [150, 120, 100],
-    // Unit spreads: the region's colour becomes target + (atlas Lab - source mean), which the test
-    // recomputes on the CPU from the atlas bytes; exercises the shader's sRGB-XYZ-Lab chunk both ways.
-    transfer: { sourceMeanLab: [52, 8, 14], targetMeanLab: [55, -30, -10] },
+    // The region's colour becomes target + (atlas Lab - source mean) * target sd / source sd, which
+    // the test recomputes on the CPU from the atlas bytes; exercises the shader's sRGB-XYZ-Lab chunk both ways.
+    transfer: { sourceMeanLab: [48, 4, 20], sourceSdLab: [2, 4, 3], targetMeanLab: [55, -30, -10], targetSdLab: [3, 1, 2] },
     lights: [
       { type: 'directional', kelvin: 5000, intensity: 2.5, position: [1, 2, 2], target: [0, 0, 0] },
       { type: 'ambient', kelvin: 6500, intensity: 0.1 },
@@ -316,8 +316,8 @@ function run(): void {
       mockupLayer: 0,
       uvRepeat: [3, 3],
       rotationRangeDeg: sf.rotationRangeDeg,
-      source: s.transfer ? { meanLab: s.transfer.sourceMeanLab, sdLab: [1, 1, 1] } : undefined,
-      target: s.transfer ? { meanLab: s.transfer.targetMeanLab, sdLab: [1, 1, 1] } : undefined,
+      source: s.transfer ? { meanLab: s.transfer.sourceMeanLab, sdLab: s.transfer.sourceSdLab } : undefined,
+      target: s.transfer ? { meanLab: s.transfer.targetMeanLab, sdLab: s.transfer.targetSdLab } : undefined,
     });
     setLights(material, s.lights);
     material.setExposure(s.exposure);
