@@ -2,16 +2,10 @@
 // algorithm to unmix hyperspectral data", IEEE TGRS 43(4). Finds k pixels at the vertices of the
 // data simplex by repeated projection onto a direction orthogonal to the vertices found so far;
 // the SNR test chooses between the paper's two projections, as in the authors' MATLAB code.
-import { EigenvalueDecomposition, Matrix } from 'ml-matrix';
+import { cubeStatistics, leadingEigenvectors } from './cubeStatistics';
+import type { EndmemberExtraction } from './endmemberExtraction';
 import type { HyperCube } from './hyperCube';
 import { seededRandom } from './seededRandom';
-
-export interface EndmemberExtraction {
-  /** The spectra of the chosen pixels, as in the cube (length bands each). */
-  endmembers: Float64Array[];
-  /** The chosen pixels, y * width + x, in the order they were found. */
-  pixelIndices: number[];
-}
 
 export interface VcaOptions {
   seed?: number;
@@ -19,15 +13,6 @@ export interface VcaOptions {
   subspaceSamples?: number;
   /** Signal-to-noise ratio in dB; estimated from the data when omitted. */
   snrDb?: number;
-}
-
-/** The d leading eigenvectors (as columns of an L x d array, row-major) of a symmetric matrix. */
-function leadingEigenvectors(matrix: Matrix, d: number): Float64Array[] {
-  const evd = new EigenvalueDecomposition(matrix, { assumeSymmetric: true });
-  const values = evd.realEigenvalues;
-  const order = values.map((_, i) => i).sort((i, j) => values[j] - values[i]);
-  const vectors = evd.eigenvectorMatrix;
-  return order.slice(0, d).map((column) => Float64Array.from(vectors.getColumn(column)));
 }
 
 export function vca(cube: HyperCube, k: number, options: VcaOptions = {}): EndmemberExtraction {
@@ -38,39 +23,9 @@ export function vca(cube: HyperCube, k: number, options: VcaOptions = {}): Endme
   if (k > pixels) throw new Error(`vca cannot find ${k} endmembers among ${pixels} pixels`);
   const random = seededRandom(options.seed ?? 1);
 
-  // Subspace statistics: mean, correlation R R^T / N and covariance, on a regular sample.
-  const sampleTarget = options.subspaceSamples ?? 65536;
-  const stride = Math.max(1, Math.floor(pixels / sampleTarget));
-  const mean = new Float64Array(bands);
-  const correlation = new Float64Array(bands * bands);
-  let samples = 0;
-  let power = 0;
-  for (let p = 0; p < pixels; p += stride) {
-    const o = p * bands;
-    for (let i = 0; i < bands; i++) {
-      const xi = data[o + i];
-      mean[i] += xi;
-      power += xi * xi;
-      for (let j = i; j < bands; j++) correlation[i * bands + j] += xi * data[o + j];
-    }
-    samples++;
-  }
-  for (let i = 0; i < bands; i++) mean[i] /= samples;
-  const correlationMatrix = new Matrix(bands, bands);
-  const covarianceMatrix = new Matrix(bands, bands);
-  for (let i = 0; i < bands; i++) {
-    for (let j = i; j < bands; j++) {
-      const r = correlation[i * bands + j] / samples;
-      const c = r - mean[i] * mean[j];
-      correlationMatrix.set(i, j, r);
-      correlationMatrix.set(j, i, r);
-      covarianceMatrix.set(i, j, c);
-      covarianceMatrix.set(j, i, c);
-    }
-  }
-  power /= samples;
-
-  const covarianceBasis = leadingEigenvectors(covarianceMatrix, k);
+  const stats = cubeStatistics(cube, options.subspaceSamples ?? 65536);
+  const { mean, power, samples, stride } = stats;
+  const covarianceBasis = leadingEigenvectors(stats.covariance, k);
   let snrDb = options.snrDb;
   if (snrDb === undefined) {
     // P_x: power of the projection onto the k-dimensional signal subspace (plus the mean).
@@ -113,7 +68,7 @@ export function vca(cube: HyperCube, k: number, options: VcaOptions = {}): Endme
   } else {
     // High SNR: project onto the k leading axes of R R^T / N, then perspective-project onto the
     // hyperplane u^T y = 1 with u the mean projection.
-    const basis = leadingEigenvectors(correlationMatrix, k);
+    const basis = leadingEigenvectors(stats.correlation, k);
     const u = new Float64Array(k);
     for (let p = 0; p < pixels; p++) {
       const o = p * bands;

@@ -3,6 +3,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import {
   meanSpectrum,
+  nfindr,
   polygonPixels,
   readEnvi,
   readSpectraCsv,
@@ -123,8 +124,20 @@ describe('vca', () => {
     expect([...c.pixelIndices].sort((x, y) => x - y)).toEqual(pure);
   });
 
+  it('N-FINDR finds the same pure pixels from any seed, noisy or not', () => {
+    for (const [noise, seed] of [[0, 5], [0.002, 8]] as const) {
+      const { cube, pure } = cubeWithPurePixels(4, 40, noise, seed);
+      for (const s of [1, 2, 3]) {
+        const found = nfindr(cube, 4, { seed: s });
+        expect([...found.pixelIndices].sort((a, b) => a - b)).toEqual(pure);
+        found.pixelIndices.forEach((p, n) => expect(Array.from(found.endmembers[n])).toEqual(Array.from(cube.data.subarray(p * 40, p * 40 + 40))));
+      }
+    }
+  });
+
   it('refuses impossible requests', () => {
     const { cube } = cubeWithPurePixels(3, 10, 0, 1);
+    expect(() => nfindr(cube, 1)).toThrow(/at least 2/);
     expect(() => vca(cube, 0)).toThrow(/positive/);
     expect(() => vca(cube, 11)).toThrow(/in 10 bands/);
   });
@@ -135,7 +148,7 @@ describe('vca on the Samson benchmark (../shared)', () => {
   const present = existsSync(fileURLToPath(new URL('samson_cube.hdr', dir)));
   if (!present) console.log(`skipping the Samson VCA test: ${fileURLToPath(dir)} is absent`);
 
-  it.skipIf(!present)('finds one soil, one tree and one water endmember, and FCLS fits the scene', () => {
+  it.skipIf(!present)('VCA and N-FINDR each find one soil, one tree and one water endmember, and FCLS fits the scene', () => {
     const cube = readEnvi(readFileSync(new URL('samson_cube.hdr', dir), 'utf8'), readFileSync(new URL('samson_cube.raw', dir)));
     const library = readSpectraCsv(readFileSync(new URL('samson_candidate_endmember_library.csv', dir), 'utf8'));
     const angle = (a: ArrayLike<number>, b: ArrayLike<number>) => {
@@ -149,19 +162,20 @@ describe('vca on the Samson benchmark (../shared)', () => {
       }
       return Math.acos(Math.min(1, ab / Math.sqrt(aa * bb)));
     };
-    const { endmembers } = vca(cube, 3, { seed: 1 });
-    const classes = endmembers.map((e) => {
-      let best = library.series[0];
-      for (const s of library.series) if (angle(e, s.values) < angle(e, best.values)) best = s;
-      expect(angle(e, best.values)).toBeLessThan(0.05); // radians
-      return best.name.split('_')[0];
-    });
-    expect(classes.sort()).toEqual(['soil', 'tree', 'water']);
-    const { abundances, rmse } = unmix(cube, endmembers, { method: 'fcls' });
-    const meanRmse = rmse.reduce((s, v) => s + v, 0) / rmse.length;
-    expect(meanRmse).toBeLessThan(0.02); // reflectance units; the scene's mean reflectance is ~0.2
-    for (let p = 0; p < 95 * 95; p++) {
-      expect(abundances[p * 3] + abundances[p * 3 + 1] + abundances[p * 3 + 2]).toBeCloseTo(1, 5);
+    for (const { endmembers } of [vca(cube, 3, { seed: 1 }), nfindr(cube, 3, { seed: 1 })]) {
+      const classes = endmembers.map((e) => {
+        let best = library.series[0];
+        for (const s of library.series) if (angle(e, s.values) < angle(e, best.values)) best = s;
+        expect(angle(e, best.values)).toBeLessThan(0.05); // radians
+        return best.name.split('_')[0];
+      });
+      expect(classes.sort()).toEqual(['soil', 'tree', 'water']);
+      const { abundances, rmse } = unmix(cube, endmembers, { method: 'fcls' });
+      const meanRmse = rmse.reduce((s, v) => s + v, 0) / rmse.length;
+      expect(meanRmse).toBeLessThan(0.02); // reflectance units; the scene's mean reflectance is ~0.2
+      for (let p = 0; p < 95 * 95; p++) {
+        expect(abundances[p * 3] + abundances[p * 3 + 1] + abundances[p * 3 + 2]).toBeCloseTo(1, 5);
+      }
     }
   });
 });

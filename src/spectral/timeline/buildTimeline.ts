@@ -1,0 +1,91 @@
+// What the timeline UI needs, as numbers: how far back "made" lies and how far ahead the slider
+// runs (in years at the display conditions), where the measured ageing range ends, when the fade
+// becomes noticeable (CIEDE2000 of the mean colour against today crossing a JND), and samples.
+// Labels ("made 1992", "+10 years at 50 lux") are the UI's business.
+import type { IlluminantOption } from '../../colour';
+import { yearsFromDose, type DisplayConditions } from '../displayDose';
+import { createDetailColourStats, detailColourStats } from './detailColourStats';
+import type { SpectralModel } from './spectralModel';
+import { yearsSinceMade } from './timelineDose';
+
+export interface TimelineSample {
+  years: number;
+  doseLuxHours: number;
+  deltaE00: number;
+  extrapolated: boolean;
+}
+
+export interface Timeline {
+  /** Years from "made" (dose 0) to today at the display conditions. */
+  pastYears: number;
+  futureYears: number;
+  /** Where the mockup's measured dose range ends, in years from today (negative: already passed). */
+  extrapolatedFromYears: number;
+  /** First future time the mean colour differs from today's by jndDeltaE; null if not within range. */
+  noticeableAtYears: number | null;
+  todayDoseLuxHours: number;
+  jndDeltaE: number;
+  display: DisplayConditions;
+  samples: TimelineSample[];
+}
+
+export interface TimelineOptions {
+  /** Just-noticeable CIEDE2000 (default 1.6). */
+  jndDeltaE?: number;
+  /** Default: the larger of 10 years, the past span and the time to the end of the measured range. */
+  futureYears?: number;
+  /** Samples over [-pastYears, futureYears], today included (default 101). */
+  sampleCount?: number;
+  /** Light for the ΔE00 (default D65). */
+  light?: IlluminantOption;
+}
+
+export function buildTimeline(model: SpectralModel, display: DisplayConditions = model.display, options: TimelineOptions = {}): Timeline {
+  const jnd = options.jndDeltaE ?? 1.6;
+  if (!(jnd > 0)) throw new RangeError(`jndDeltaE must be > 0, got ${jnd}`);
+  const light = options.light ?? 'D65';
+  const pastYears = yearsSinceMade(model, display);
+  const extrapolatedFromYears = yearsFromDose(display, model.maxMeasuredDoseLuxHours - model.todayDoseLuxHours);
+  const futureYears = options.futureYears ?? Math.max(10, pastYears, extrapolatedFromYears);
+  if (!(futureYears >= 0 && Number.isFinite(futureYears))) throw new RangeError(`futureYears must be finite and >= 0, got ${futureYears}`);
+  const count = Math.max(3, Math.round(options.sampleCount ?? 101));
+
+  const stats = createDetailColourStats();
+  const deltaAt = (years: number): number => detailColourStats(model, years, display, light, stats).deltaE00VsToday;
+
+  const years: number[] = [];
+  for (let i = 0; i < count; i++) years.push(-pastYears + ((pastYears + futureYears) * i) / (count - 1));
+  if (!years.includes(0)) years.push(0);
+  years.sort((a, b) => a - b);
+  const samples = years.map((y): TimelineSample => {
+    detailColourStats(model, y, display, light, stats);
+    return { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
+  });
+
+  // First future crossing of the JND, refined by bisection between the bracketing samples.
+  let noticeableAtYears: number | null = null;
+  for (let i = 1; i < samples.length; i++) {
+    const prev = samples[i - 1];
+    const cur = samples[i];
+    if (cur.years <= 0 || cur.deltaE00 < jnd) continue;
+    let lo = Math.max(0, prev.years);
+    let hi = cur.years;
+    for (let it = 0; it < 40 && hi - lo > 1e-6 * Math.max(1, hi); it++) {
+      const mid = 0.5 * (lo + hi);
+      if (deltaAt(mid) >= jnd) hi = mid;
+      else lo = mid;
+    }
+    noticeableAtYears = hi;
+    break;
+  }
+  return {
+    pastYears,
+    futureYears,
+    extrapolatedFromYears,
+    noticeableAtYears,
+    todayDoseLuxHours: model.todayDoseLuxHours,
+    jndDeltaE: jnd,
+    display: { ...display },
+    samples,
+  };
+}

@@ -1,0 +1,51 @@
+// The HSI detail drawn as an sRGB image at a time on the timeline and under a light, for the app to
+// show beside today's: every pixel (region or not) remixed, adapted to D65, encoded 8-bit RGBA.
+import { linearToSrgb, XYZ_TO_SRGB_MATRIX, type IlluminantOption } from '../../colour';
+import type { DisplayConditions } from '../displayDose';
+import { AbundanceStepper } from './abundanceStepper';
+import { lightTristimulus, type LightOptions } from './lightTristimulus';
+import type { SpectralModel } from './spectralModel';
+import { doseAtYears } from './timelineDose';
+
+function encode8(linear: number): number {
+  const v = linear <= 0 ? 0 : linear >= 1 ? 1 : linearToSrgb(linear);
+  return Math.round(v * 255);
+}
+
+/** RGBA bytes, row-major width x height, alpha 255; out-of-gamut colours are clipped. */
+export function detailImageSrgb(
+  model: SpectralModel,
+  tYears: number,
+  display: DisplayConditions = model.display,
+  light: IlluminantOption = 'D65',
+  out: Uint8ClampedArray = new Uint8ClampedArray(model.width * model.height * 4),
+  lightOptions: LightOptions = {},
+): Uint8ClampedArray {
+  const pixels = model.width * model.height;
+  if (out.length !== pixels * 4) throw new Error(`detailImageSrgb: out holds ${out.length} bytes, needs ${pixels * 4}`);
+  const { k, abundancesToday } = model;
+  const xyz = lightTristimulus(model, light, lightOptions).xyz;
+  const stepper = new AbundanceStepper(model).prepare(doseAtYears(model, tYears, display));
+  const M = XYZ_TO_SRGB_MATRIX;
+  const a = new Float64Array(k);
+  for (let p = 0; p < pixels; p++) {
+    stepper.apply(abundancesToday, p * k, a);
+    let X = 0;
+    let Y = 0;
+    let Z = 0;
+    for (let j = 0; j < k; j++) {
+      X += a[j] * xyz[j * 3];
+      Y += a[j] * xyz[j * 3 + 1];
+      Z += a[j] * xyz[j * 3 + 2];
+    }
+    X /= 100;
+    Y /= 100;
+    Z /= 100;
+    const o = p * 4;
+    out[o] = encode8(M[0] * X + M[1] * Y + M[2] * Z);
+    out[o + 1] = encode8(M[3] * X + M[4] * Y + M[5] * Z);
+    out[o + 2] = encode8(M[6] * X + M[7] * Y + M[8] * Z);
+    out[o + 3] = 255;
+  }
+  return out;
+}
