@@ -1,5 +1,7 @@
 // Throughput of unmix() on one thread: a synthetic 520 x 680 x 128 cube (353,600 pixels) mixed
-// from 3 smooth endmembers with noise, unmixed by FCLS, NNLS and UCLS; median of 5 runs.
+// from 3 smooth endmembers with noise, unmixed by FCLS, NNLS and UCLS (and FCLS with 6
+// endmembers for scale); median of 5 runs. A share of pixels lies outside the simplex, so the
+// active sets do work.
 // Run: npx tsx bench/unmix.bench.ts
 import { cpus, loadavg } from 'node:os';
 import { pathToFileURL } from 'node:url';
@@ -17,7 +19,6 @@ export interface Row {
 const WIDTH = 520;
 const HEIGHT = 680;
 const BANDS = 128;
-const K = 3;
 const RUNS = 5;
 
 function mulberry32(seed: number): () => number {
@@ -30,11 +31,11 @@ function mulberry32(seed: number): () => number {
   };
 }
 
-function syntheticCube(): { cube: HyperCube; endmembers: Float64Array[] } {
+function syntheticCube(K: number): { cube: HyperCube; endmembers: Float64Array[] } {
   const random = mulberry32(7);
   const wavelengths = Float64Array.from({ length: BANDS }, (_, b) => 400 + (600 * b) / (BANDS - 1));
   const endmembers = Array.from({ length: K }, (_, j) =>
-    wavelengths.map((w) => 0.2 + 0.6 / (1 + Math.exp(-(w - (480 + 150 * j)) / 25)) + 0.05 * Math.sin(w / (40 + 13 * j))),
+    wavelengths.map((w) => 0.2 + 0.6 / (1 + Math.exp(-(w - (450 + (450 * j) / K)) / 25)) + 0.05 * Math.sin(w / (40 + 13 * j))),
   );
   const data = new Float32Array(WIDTH * HEIGHT * BANDS);
   const a = new Float64Array(K);
@@ -42,7 +43,7 @@ function syntheticCube(): { cube: HyperCube; endmembers: Float64Array[] } {
     // Abundances on a slightly enlarged simplex so that a share of pixels hit the constraints.
     let sum = 0;
     for (let j = 0; j < K; j++) {
-      a[j] = -Math.log(1 - random()) - 0.15;
+      a[j] = -Math.log(1 - random()) - 0.45 / K;
       sum += a[j];
     }
     for (let b = 0; b < BANDS; b++) {
@@ -60,11 +61,13 @@ function median(values: number[]): number {
 }
 
 export async function runUnmixBench(): Promise<Row[]> {
-  const { cube, endmembers } = syntheticCube();
-  const pixels = cube.width * cube.height;
   const rows: Row[] = [];
-  for (const method of ['fcls', 'nnls', 'ucls'] as UnmixMethod[]) {
-    unmix(cube, endmembers, { method, pixelEnd: 20000 }); // warm up the JIT
+  for (const [method, K] of [['fcls', 3], ['nnls', 3], ['ucls', 3], ['fcls', 6]] as [UnmixMethod, number][]) {
+    const { cube, endmembers } = syntheticCube(K);
+    const pixels = cube.width * cube.height;
+    let outside = 0;
+    const warm = unmix(cube, endmembers, { method, pixelEnd: 20000 }); // warm up the JIT
+    for (let i = 0; i < warm.abundances.length; i++) if (warm.abundances[i] === 0) outside++;
     const rates: number[] = [];
     for (let run = 0; run < RUNS; run++) {
       const t0 = performance.now();
@@ -76,7 +79,7 @@ export async function runUnmixBench(): Promise<Row[]> {
       median: median(rates),
       unit: 'px/s',
       runs: RUNS,
-      note: `${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`,
+      note: `${Math.round((100 * outside) / (20000 * K))}% of abundances at 0; ${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`,
     });
   }
   return rows;

@@ -32,21 +32,21 @@ export interface UnmixResult {
 
 const PROGRESS_PIXELS = 16384;
 
-/** Writes b_j = e_j . x for the pixel at data[offset..offset+bands) and returns ||x||^2. */
-function projectPixel(
+/**
+ * One pixel against three endmember rows: out[o + j] = e_j . x and out[o + 3] = x . x.
+ * The sums run in the same order as projectPixelPair, so a pixel gets bit-identical results
+ * whether it is unmixed in a pair or alone (a Worker's slice may start at an odd pixel).
+ */
+function projectPixelGroup(
   data: Float32Array,
   offset: number,
   bands: number,
-  rows: Float64Array[],
-  padded: Float64Array[],
-  b: Float64Array,
-): number {
-  // One pass for x.x and the first three endmembers, then four per pass. The sums run in the
-  // same order as projectPixelPair, so a pixel gets bit-identical results whether it is
-  // unmixed in a pair or alone (a Worker's slice may start at an odd pixel).
-  const r0 = padded[0];
-  const r1 = padded[1];
-  const r2 = padded[2];
+  r0: Float64Array,
+  r1: Float64Array,
+  r2: Float64Array,
+  out: Float64Array,
+  o: number,
+): void {
   let xx = 0;
   let s0 = 0;
   let s1 = 0;
@@ -58,58 +58,16 @@ function projectPixel(
     s1 += r1[i] * x;
     s2 += r2[i] * x;
   }
-  const k = rows.length;
-  b[0] = s0;
-  if (k > 1) b[1] = s1;
-  if (k > 2) b[2] = s2;
-  for (let j = 3; j < k; j += 4) {
-    const q0 = padded[j];
-    const q1 = padded[j + 1];
-    const q2 = padded[j + 2];
-    const q3 = padded[j + 3];
-    let t0 = 0;
-    let t1 = 0;
-    let t2 = 0;
-    let t3 = 0;
-    for (let i = 0; i < bands; i++) {
-      const x = data[offset + i];
-      t0 += q0[i] * x;
-      t1 += q1[i] * x;
-      t2 += q2[i] * x;
-      t3 += q3[i] * x;
-    }
-    b[j] = t0;
-    if (j + 1 < k) b[j + 1] = t1;
-    if (j + 2 < k) b[j + 2] = t2;
-    if (j + 3 < k) b[j + 3] = t3;
-  }
-  return xx;
-}
-
-interface UnmixRun {
-  method: UnmixMethod;
-  data: Float32Array;
-  bands: number;
-  k: number;
-  gram: Float64Array;
-  rows: Float64Array[];
-  padded: Float64Array[];
-  subsets: SubsetSolver;
-  nnls: NnlsGramSolver;
-  fcls: FclsGramSolver;
-  b: Float64Array;
-  a: Float64Array;
-  /** Scratch for projectPixelPair. */
-  pair: Float64Array;
-  abundances: Float32Array | Float64Array;
-  rmse: Float32Array | Float64Array;
-  start: number;
+  out[o] = s0;
+  out[o + 1] = s1;
+  out[o + 2] = s2;
+  out[o + 3] = xx;
 }
 
 /**
- * Two neighbouring pixels against up to three endmembers in one pass: each endmember sample is
- * loaded once for both, and the eight sums are independent chains. Writes
- * out = [e0.x, e1.x, e2.x, x.x, e0.y, e1.y, e2.y, y.y] for x at offset and y right after it.
+ * Two neighbouring pixels against three endmember rows in one pass: each endmember sample is
+ * loaded once for both, and the eight sums are independent chains (measured ~1.3x over one
+ * pixel at a time). Writes the first pixel's sums at out[oa..oa+3], the second's at out[ob..].
  */
 function projectPixelPair(
   data: Float32Array,
@@ -119,6 +77,8 @@ function projectPixelPair(
   r1: Float64Array,
   r2: Float64Array,
   out: Float64Array,
+  oa: number,
+  ob: number,
 ): void {
   const next = offset + bands;
   let xx = 0;
@@ -144,19 +104,45 @@ function projectPixelPair(
     t1 += e1 * y;
     t2 += e2 * y;
   }
-  out[0] = s0;
-  out[1] = s1;
-  out[2] = s2;
-  out[3] = xx;
-  out[4] = t0;
-  out[5] = t1;
-  out[6] = t2;
-  out[7] = yy;
+  out[oa] = s0;
+  out[oa + 1] = s1;
+  out[oa + 2] = s2;
+  out[oa + 3] = xx;
+  out[ob] = t0;
+  out[ob + 1] = t1;
+  out[ob + 2] = t2;
+  out[ob + 3] = yy;
 }
 
-/** Solves one pixel from b = E^T x and xx = x.x, writing its abundances and rmse. */
-function solvePixel(run: UnmixRun, p: number, xx: number): void {
-  const { method, bands, k, gram: G, subsets, nnls, fcls, b, a, abundances, rmse, start } = run;
+interface UnmixRun {
+  method: UnmixMethod;
+  data: Float32Array;
+  bands: number;
+  k: number;
+  gram: Float64Array;
+  /** Endmember rows padded with zero rows to a multiple of three (one kernel pass each). */
+  padded: Float64Array[];
+  subsets: SubsetSolver;
+  nnls: NnlsGramSolver;
+  fcls: FclsGramSolver;
+  b: Float64Array;
+  a: Float64Array;
+  /**
+   * Kernel output for two pixels: per pixel a block of `stride` values, the dot products of
+   * group g at 4g..4g+2 and x.x at 4g+3 (every group computes it; the copy in group 0 is used).
+   */
+  sums: Float64Array;
+  stride: number;
+  abundances: Float32Array | Float64Array;
+  rmse: Float32Array | Float64Array;
+  start: number;
+}
+
+/** Solves pixel p from its kernel sums at sums[o..], writing its abundances and rmse. */
+function solvePixel(run: UnmixRun, p: number, o: number): void {
+  const { method, bands, k, gram: G, subsets, nnls, fcls, b, a, sums, abundances, rmse, start } = run;
+  for (let j = 0; j < k; j++) b[j] = sums[o + j + (j - (j % 3)) / 3];
+  const xx = sums[o + 3];
   if (method === 'fcls') fcls.solve(b, xx, a);
   else if (method === 'nnls') nnls.solve(b, xx, a);
   else subsets.solveUnconstrained((1 << k) - 1, b, a);
@@ -175,21 +161,22 @@ function solvePixel(run: UnmixRun, p: number, xx: number): void {
 
 /** The hot loop over pixels [from, to), a function of its own so the JIT optimises it whole. */
 function unmixPixels(run: UnmixRun, from: number, to: number): void {
-  const { data, bands, k, rows, padded, b, pair } = run;
+  const { data, bands, padded, sums, stride } = run;
+  const groups = padded.length / 3;
   let p = from;
-  if (k <= 3) {
-    const r0 = padded[0];
-    const r1 = padded[1];
-    const r2 = padded[2];
-    for (; p + 1 < to; p += 2) {
-      projectPixelPair(data, p * bands, bands, r0, r1, r2, pair);
-      for (let j = 0; j < k; j++) b[j] = pair[j];
-      solvePixel(run, p, pair[3]);
-      for (let j = 0; j < k; j++) b[j] = pair[4 + j];
-      solvePixel(run, p + 1, pair[7]);
+  for (; p + 1 < to; p += 2) {
+    for (let g = 0; g < groups; g++) {
+      projectPixelPair(data, p * bands, bands, padded[3 * g], padded[3 * g + 1], padded[3 * g + 2], sums, 4 * g, stride + 4 * g);
     }
+    solvePixel(run, p, 0);
+    solvePixel(run, p + 1, stride);
   }
-  for (; p < to; p++) solvePixel(run, p, projectPixel(data, p * bands, bands, rows, padded, b));
+  if (p < to) {
+    for (let g = 0; g < groups; g++) {
+      projectPixelGroup(data, p * bands, bands, padded[3 * g], padded[3 * g + 1], padded[3 * g + 2], sums, 4 * g);
+    }
+    solvePixel(run, p, 0);
+  }
 }
 
 function abortError(): Error {
@@ -249,7 +236,8 @@ export function unmixInto(
   const fcls = new FclsGramSolver(system, subsets);
   const zero = new Float64Array(bands);
   const padded = system.rows.slice();
-  while (padded.length < 3 || (padded.length - 3) % 4 !== 0) padded.push(zero);
+  while (padded.length % 3 !== 0) padded.push(zero);
+  const stride = (padded.length / 3) * 4;
 
   const count = end - start;
   if (output.abundances.length !== count * k || output.rmse.length !== count) {
@@ -261,14 +249,14 @@ export function unmixInto(
     bands,
     k,
     gram: system.gram,
-    rows: system.rows,
     padded,
     subsets,
     nnls,
     fcls,
     b: new Float64Array(k),
     a: new Float64Array(k),
-    pair: new Float64Array(8),
+    sums: new Float64Array(2 * stride),
+    stride,
     abundances: output.abundances,
     rmse: output.rmse,
     start,

@@ -26,3 +26,9 @@ export { detailImageSrgb } from './detailImageSrgb';
 export { remixCube } from './remixCube';
 export type { Timeline, TimelineOptions, TimelineSample } from './buildTimeline';
 export { buildTimeline } from './buildTimeline';
+export type {
+  LoadedSpectralAssets,
+  SpectralModelFromObjectOptions,
+  ObjectManifest as SpectralObjectManifest,
+} from './buildSpectralModelFromObject';
+export { buildSpectralModelFromObject, ageingDoseLuxHours } from './buildSpectralModelFromObject';

@@ -1,0 +1,180 @@
+// Wires an object.json (format fadeatlas/1) into a spectral model: the region's ageing series and
+// endmember CSVs, the HSI cube, the ageing dose of each step and the default display conditions.
+// Which endmember is the substrate and which fibre state holds which dye is not in the format, so
+// it is inferred (documented below) unless the caller says.
+import { equivalentDose } from '../equivalentDose';
+import type { HyperCube } from '../hyperCube';
+import { readSpectraCsv } from '../readSpectraCsv';
+import { resampleSpectrum } from '../resampleSpectrum';
+import { unmix } from '../unmix';
+import type { EndmemberInput } from './endmemberSet';
+import type { TodayDoseOptions } from './estimateTodayDose';
+import { buildSpectralModel, DEFAULT_DISPLAY, type AgeingSpectrumStep, type SpectralModel } from './spectralModel';
+
+// The parts of object.json read here, structurally (src/spectral may not import src/dataset): an
+// ObjectManifest from validateObject fits these types as it is.
+export interface AgeingSpec {
+  illuminanceLux?: number;
+  hours?: number;
+  equivalence?: { hours: number; displayYears: number };
+  display?: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number };
+}
+export interface SpectraSpec {
+  id: string;
+  path: string;
+  series: readonly { column: string; ageingHours: number }[];
+  dyes?: readonly { id: string; path: string }[];
+}
+export interface RegionSpec {
+  id: string;
+  fugitive?: boolean;
+  mockups?: readonly string[];
+  spectra?: string;
+  hyperspectral?: string;
+}
+export interface ObjectManifest {
+  id: string;
+  regions?: readonly RegionSpec[];
+  mockups?: readonly { id: string; fibre?: string }[];
+  spectra?: readonly SpectraSpec[];
+  ageing?: AgeingSpec;
+}
+
+export interface LoadedSpectralAssets {
+  /** CSV text of every spectra file the region names, keyed by its path as written in object.json. */
+  spectraCsvTexts: Record<string, string> | ReadonlyMap<string, string>;
+  /** The region's HSI cube, already read (readEnvi / readTiffCube). */
+  cube: HyperCube;
+}
+
+export interface SpectralModelFromObjectOptions {
+  /** Default: the first fugitive region that names both spectra and a hyperspectral detail. */
+  regionId?: string;
+  /** Default: the endmember named like the region's mockup fibre, else the brightest one. */
+  substrateId?: string;
+  /** Fugitive dyes and the dyes each fibre state holds; default inferred from the series. */
+  dyes?: { dyeIds: string[]; holds: Record<string, string[]> };
+  extraEndmembers?: number;
+  today?: TodayDoseOptions;
+  regionMask?: ArrayLike<number>;
+}
+
+/** A fibre state has "appeared" in the series once it gains this much abundance over the unaged step. */
+const APPEARS_ABUNDANCE = 0.02;
+
+function csvText(texts: LoadedSpectralAssets['spectraCsvTexts'], path: string): string {
+  const text = texts instanceof Map ? texts.get(path) : (texts as Record<string, string>)[path];
+  if (typeof text !== 'string') throw new Error(`the spectra file ${JSON.stringify(path)} was not loaded`);
+  return text;
+}
+
+function pickRegion(manifest: ObjectManifest, regionId: string | undefined): RegionSpec {
+  const regions = manifest.regions ?? [];
+  if (regionId !== undefined) {
+    const r = regions.find((x) => x.id === regionId);
+    if (!r) throw new Error(`object ${manifest.id} has no region ${JSON.stringify(regionId)}`);
+    if (!r.spectra) throw new Error(`region ${JSON.stringify(regionId)} names no spectra (ageing series)`);
+    return r;
+  }
+  const r = regions.find((x) => x.fugitive !== false && x.spectra && x.hyperspectral);
+  if (!r) throw new Error(`object ${manifest.id} has no fugitive region with both spectra and a hyperspectral detail`);
+  return r;
+}
+
+/** Dose (lx h) of an accelerated-ageing time, from the object's ageing block. */
+export function ageingDoseLuxHours(ageing: AgeingSpec | undefined, hours: number): number {
+  if (ageing?.illuminanceLux !== undefined) return equivalentDose({ illuminanceLux: ageing.illuminanceLux }, hours);
+  if (ageing?.equivalence) {
+    const display = ageing.display ?? DEFAULT_DISPLAY;
+    return equivalentDose({ hours: ageing.equivalence.hours, displayYears: ageing.equivalence.displayYears, display }, hours);
+  }
+  throw new Error('ageing: neither illuminanceLux nor an equivalence is given, so the ageing steps have no light dose');
+}
+
+function seriesSteps(spec: SpectraSpec, text: string, ageing: AgeingSpec | undefined): AgeingSpectrumStep[] {
+  const table = readSpectraCsv(text);
+  return spec.series.map((s) => {
+    const column = table.series.find((c) => c.name === s.column);
+    if (!column) throw new Error(`${spec.path}: no column ${JSON.stringify(s.column)} (has ${table.series.map((c) => c.name).join(', ')})`);
+    return { doseLuxHours: ageingDoseLuxHours(ageing, s.ageingHours), wavelengthsNm: table.wavelengthsNm, values: column.values };
+  });
+}
+
+/**
+ * Dye composition from the series, when not given: the unaged mockup is mostly one fibre state M.
+ * If no other dyed state appears while it ages, M is a single dye holding itself (the dress). If
+ * some do (the kimono's yellow-only and indigo-only fibre as the green loses one dye or the other),
+ * those are the dyes, each holding itself, and M holds them all (an over-dyed fibre).
+ */
+function inferDyes(cube: HyperCube, endmembers: EndmemberInput[], substrateId: string, steps: AgeingSpectrumStep[]): { dyeIds: string[]; holds: Record<string, string[]> } {
+  const values = endmembers.map((e) => resampleSpectrum(e.wavelengthsNm, e.values, cube.wavelengths));
+  const bands = cube.bands;
+  const data = new Float32Array(steps.length * bands);
+  steps.forEach((s, i) => data.set(resampleSpectrum(s.wavelengthsNm, s.values, cube.wavelengths), i * bands));
+  const k = endmembers.length;
+  const { abundances } = unmix({ width: steps.length, height: 1, bands, wavelengths: cube.wavelengths, data }, values, { method: 'fcls' });
+  const first = steps.reduce((best, s, i) => (s.doseLuxHours < steps[best].doseLuxHours ? i : best), 0);
+  let main = -1;
+  endmembers.forEach((e, j) => {
+    if (e.id === substrateId) return;
+    if (main < 0 || abundances[first * k + j] > abundances[first * k + main]) main = j;
+  });
+  const appeared = endmembers
+    .map((e, j) => ({ e, j }))
+    .filter(({ e, j }) => {
+      if (e.id === substrateId || j === main) return false;
+      for (let i = 0; i < steps.length; i++) if (abundances[i * k + j] - abundances[first * k + j] > APPEARS_ABUNDANCE) return true;
+      return false;
+    })
+    .map(({ e }) => e.id);
+  const mainId = endmembers[main].id;
+  if (appeared.length === 0) return { dyeIds: [mainId], holds: { [mainId]: [mainId] } };
+  const holds: Record<string, string[]> = { [mainId]: appeared };
+  for (const id of appeared) holds[id] = [id];
+  return { dyeIds: appeared, holds };
+}
+
+export function buildSpectralModelFromObject(
+  manifest: ObjectManifest,
+  loaded: LoadedSpectralAssets,
+  options: SpectralModelFromObjectOptions = {},
+): SpectralModel {
+  const region = pickRegion(manifest, options.regionId);
+  const spec = (manifest.spectra ?? []).find((s) => s.id === region.spectra);
+  if (!spec) throw new Error(`region ${JSON.stringify(region.id)}: no spectra entry ${JSON.stringify(region.spectra)}`);
+  if (!spec.dyes || spec.dyes.length < 2) {
+    throw new Error(`spectra ${JSON.stringify(spec.id)}: the timeline needs endmember CSVs (dyes[]) for at least the substrate and one dyed fibre`);
+  }
+  const steps = seriesSteps(spec, csvText(loaded.spectraCsvTexts, spec.path), manifest.ageing);
+
+  const endmembers: EndmemberInput[] = spec.dyes.map((d) => {
+    const table = readSpectraCsv(csvText(loaded.spectraCsvTexts, d.path));
+    if (table.series.length !== 1) throw new Error(`${d.path}: an endmember CSV holds one spectrum, found ${table.series.length} columns`);
+    return { id: d.id, wavelengthsNm: table.wavelengthsNm, values: table.series[0].values };
+  });
+
+  let substrateId = options.substrateId;
+  if (substrateId === undefined) {
+    const fibres = new Set((manifest.mockups ?? []).filter((m) => region.mockups?.includes(m.id)).map((m) => m.fibre?.toLowerCase()));
+    substrateId = endmembers.find((e) => fibres.has(e.id.toLowerCase()))?.id;
+  }
+  if (substrateId === undefined) {
+    // The undyed fibre is the brightest material.
+    const mean = (e: EndmemberInput): number => Array.from(e.values).reduce((s, v) => s + v, 0) / e.values.length;
+    substrateId = endmembers.reduce((best, e) => (mean(e) > mean(best) ? e : best)).id;
+  }
+  const dyes = options.dyes ?? inferDyes(loaded.cube, endmembers, substrateId, steps);
+  for (const e of endmembers) e.dyes = dyes.holds[e.id] ?? [];
+
+  return buildSpectralModel({
+    cube: loaded.cube,
+    endmembers,
+    dyeIds: dyes.dyeIds,
+    substrateId,
+    ageing: { spectra: steps },
+    extraEndmembers: options.extraEndmembers,
+    regionMask: options.regionMask,
+    today: options.today,
+    display: manifest.ageing?.display ?? DEFAULT_DISPLAY,
+  });
+}
