@@ -169,7 +169,7 @@ class KimonoSurface implements SurfaceModel {
       const pos = this.tmp;
       p.position(s, t, pos);
       const covered = smoothstep(-0.01, 0.01, pos[0] - overEdgeX(t));
-      exposure *= 1 - 0.88 * covered;
+      exposure *= 1 - 0.97 * covered;
       occlusion *= 1 - 0.25 * covered;
     }
     exposure *= (1 - 0.55 * hollow) * (1 + 0.04 * valueNoise(xMm / 120, yMm / 120, this.seed, 31 + panelIndex));

@@ -1,0 +1,197 @@
+// Physics of the generated objects, recomputed independently of the generator's shortcuts: atlas
+// texels equal the colour of their spectral mix, the dyes follow first-order kinetics, indigo goes
+// first on the kimono, the HSI pixels are the same mix plus the stated noise, the dress's flaps
+// protected the ground, and the HSV rule of object.json finds the true fugitive ground.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { adaptBradford, illuminantWhiteXyz, linearToSrgb, rgbToHsvInto, spectrumToXyz, xyzToLinearSrgb } from '../../../src/colour';
+import { readEnvi } from '../../../src/spectral/readEnvi';
+import { readCsv, readFloat32, readJson, readPng, testScaleFixture } from './generatedFixture';
+
+interface Probe {
+  x: number;
+  y: number;
+  label: number;
+  exposure: number;
+  shading: number;
+  abundance0: number[];
+  abundanceToday: number[];
+}
+interface Truth {
+  atlasSizePx: number;
+  doseTodayMlxh: number;
+  captureIlluminant: { kelvin: number; locus: 'daylight' | 'planckian' };
+  dyes: Array<{ id: string; kPerMlxh: number }>;
+  endmembers: Array<{ id: string; dyes: string[] }>;
+  regions: Array<{ id: string; boxes: Array<{ h: [number, number]; s: [number, number]; v: [number, number] }> }>;
+}
+interface Manifest {
+  spectra: Array<{ path: string; series: Array<{ column: string; ageingHours: number }>; dyes: Array<{ id: string; path: string }> }>;
+  regions: Array<{ id: string; rule: { boxes: Array<{ h: [number, number]; s: [number, number]; v: [number, number] }> } }>;
+}
+
+const fx = testScaleFixture();
+const load = (id: string) => {
+  const truth = readJson<Truth>(join(fx.truthDir, id, 'truth.json'));
+  const manifest = readJson<Manifest>(join(fx.outDir, id, 'object.json'));
+  const ends = manifest.spectra[0].dyes.map((d) => readCsv(join(fx.outDir, id, d.path)));
+  return {
+    truth,
+    manifest,
+    wavelengthsNm: ends[0].wavelengthsNm,
+    endmembers: ends.map((e) => e.columns.reflectance),
+    atlas: readPng(join(fx.outDir, id, 'atlas.png')),
+    probes: readJson<Probe[]>(join(fx.truthDir, id, 'atlas-probes.json')),
+    exposure: readFloat32(join(fx.truthDir, id, 'exposure.bin')),
+    mask: readPng(join(fx.truthDir, id, 'fugitive-mask.png')),
+  };
+};
+
+function srgb8OfMix(wavelengthsNm: number[], endmembers: number[][], a: number[], shading: number, illuminant: { kelvin: number; locus: 'daylight' | 'planckian' }): number[] {
+  const r = wavelengthsNm.map((_, i) => endmembers.reduce((s, e, j) => s + a[j] * e[i], 0));
+  const xyz = adaptBradford(spectrumToXyz(wavelengthsNm, r, { illuminant }), illuminantWhiteXyz({ illuminant }), illuminantWhiteXyz({ illuminant: 'D65' }));
+  return xyzToLinearSrgb(xyz).map((v) => Math.round(255 * Math.min(1, Math.max(0, linearToSrgb(v * shading)))));
+}
+
+function hsvAt(rgb: Uint8Array, k: number, out: number[]): number[] {
+  return rgbToHsvInto(rgb[k * 3] / 255, rgb[k * 3 + 1] / 255, rgb[k * 3 + 2] / 255, out);
+}
+
+describe.each(['kimono', 'dress'])('%s physics', (id) => {
+  const d = load(id);
+
+  it('atlas texels equal spectrum -> XYZ (capture light) -> Bradford D65 -> sRGB of their mix, within 1/255', () => {
+    expect(d.probes.length).toBeGreaterThan(30);
+    for (const p of d.probes) {
+      const expected = srgb8OfMix(d.wavelengthsNm, d.endmembers, p.abundanceToday, p.shading, d.truth.captureIlluminant);
+      const k = (p.y * d.truth.atlasSizePx + p.x) * 3;
+      for (let c = 0; c < 3; c++) expect(Math.abs(d.atlas.data[k + c] - expected[c]), `probe ${p.x},${p.y}`).toBeLessThanOrEqual(1);
+    }
+  });
+
+  it('an unexposed mix gives the unfaded colour: abundances today follow exp(-k exposure D) per dye', () => {
+    const k = Object.fromEntries(d.truth.dyes.map((x) => [x.id, x.kPerMlxh]));
+    for (const p of d.probes) {
+      const dose = p.exposure * d.truth.doseTodayMlxh;
+      expect(p.abundanceToday.reduce((a, b) => a + b, 0)).toBeCloseTo(1, 9);
+      for (const dye of d.truth.dyes) {
+        const holding = d.truth.endmembers.map((e, j) => (e.dyes.includes(dye.id) ? j : -1)).filter((j) => j >= 0);
+        const before = holding.reduce((s, j) => s + p.abundance0[j], 0);
+        const after = holding.reduce((s, j) => s + p.abundanceToday[j], 0);
+        expect(after).toBeCloseTo(before * Math.exp(-k[dye.id] * dose), 9);
+      }
+    }
+  });
+
+  it("the object.json HSV rule segments the true fugitive ground with IoU >= 0.97", () => {
+    const rule = d.manifest.regions.find((r) => r.id === 'ground')!.rule;
+    const hsv = [0, 0, 0];
+    let inter = 0;
+    let union = 0;
+    const n = d.truth.atlasSizePx * d.truth.atlasSizePx;
+    for (let k = 0; k < n; k++) {
+      hsvAt(d.atlas.data, k, hsv);
+      const inRule = rule.boxes.some((b) => {
+        const hIn = b.h[0] <= b.h[1] ? hsv[0] >= b.h[0] && hsv[0] <= b.h[1] : hsv[0] >= b.h[0] || hsv[0] <= b.h[1];
+        return hIn && hsv[1] >= b.s[0] && hsv[1] <= b.s[1] && hsv[2] >= b.v[0] && hsv[2] <= b.v[1];
+      });
+      const truth = d.mask.data[k] === 255;
+      if (inRule && truth) inter++;
+      if (inRule || truth) union++;
+    }
+    expect(union).toBeGreaterThan(n / 4);
+    expect(inter / union).toBeGreaterThanOrEqual(0.97);
+  });
+
+  it('HSI pixels are the true abundances times the endmembers, plus noise of the stated sigma', () => {
+    const header = readFileSync(join(fx.outDir, id, 'hsi/detail.hdr'), 'utf8');
+    const raw = readFileSync(join(fx.outDir, id, 'hsi/detail.raw'));
+    const cube = readEnvi(header, raw);
+    const meta = readJson<{ width: number; height: number; endmembers: string[]; noiseSigmaPerBand: number[] }>(join(fx.truthDir, id, 'hsi-abundances.json'));
+    const ab = readFloat32(join(fx.truthDir, id, 'hsi-abundances.bin'));
+    expect(cube.bands).toBe(128);
+    expect(cube.wavelengths[0]).toBeCloseTo(400, 6);
+    expect(cube.wavelengths[127]).toBeCloseTo(1000, 6);
+    expect([cube.width, cube.height]).toEqual([meta.width, meta.height]);
+    expect(meta.endmembers).toEqual(d.truth.endmembers.map((e) => e.id));
+    // Endmembers at the band centres by linear interpolation of the 5 nm CSVs (computed here).
+    const w = d.wavelengthsNm;
+    const atBand = d.endmembers.map((e) => Array.from(cube.wavelengths, (x) => {
+      let i = 0;
+      while (i < w.length - 2 && w[i + 1] < x) i++;
+      return e[i] + ((x - w[i]) / (w[i + 1] - w[i])) * (e[i + 1] - e[i]);
+    }));
+    const nE = meta.endmembers.length;
+    const sumSq = new Float64Array(cube.bands);
+    const sum = new Float64Array(cube.bands);
+    const pixels = cube.width * cube.height;
+    for (let p = 0; p < pixels; p++) {
+      for (let b = 0; b < cube.bands; b++) {
+        let model = 0;
+        for (let j = 0; j < nE; j++) model += ab[p * nE + j] * atBand[j][b];
+        const r = cube.data[p * cube.bands + b] - model;
+        sum[b] += r;
+        sumSq[b] += r * r;
+      }
+    }
+    for (const b of [10, 40, 64, 90, 120]) {
+      const rms = Math.sqrt(sumSq[b] / pixels);
+      expect(rms / meta.noiseSigmaPerBand[b], `band ${b}`).toBeGreaterThan(0.8);
+      expect(rms / meta.noiseSigmaPerBand[b], `band ${b}`).toBeLessThan(1.2);
+      expect(Math.abs(sum[b] / pixels)).toBeLessThan((4 * meta.noiseSigmaPerBand[b]) / Math.sqrt(pixels) + 2e-4);
+    }
+    // Noise is higher at the ends of the range than in the middle.
+    expect(meta.noiseSigmaPerBand[0]).toBeGreaterThan(1.5 * meta.noiseSigmaPerBand[64]);
+  });
+});
+
+describe('fading behaviour', () => {
+  it('kimono: indigo fades faster than the yellow, so exposed ground turns from green towards yellow', () => {
+    const d = load('kimono');
+    const k = Object.fromEntries(d.truth.dyes.map((x) => [x.id, x.kPerMlxh]));
+    expect(k.indigo).toBeGreaterThan(k.yellow);
+    const hsv = [0, 0, 0];
+    const hue = { high: [] as number[], low: [] as number[] };
+    for (let i = 0; i < d.exposure.length; i++) {
+      if (d.mask.data[i] !== 255) continue;
+      hsvAt(d.atlas.data, i, hsv);
+      if (d.exposure[i] > 0.8) hue.high.push(hsv[0]);
+      else if (d.exposure[i] < 0.06) hue.low.push(hsv[0]);
+    }
+    const mean = (a: number[]): number => a.reduce((s, v) => s + v, 0) / a.length;
+    expect(hue.high.length).toBeGreaterThan(100);
+    expect(hue.low.length).toBeGreaterThan(100);
+    // Green (~90-130 deg) where kept, yellow-brown (~30-60 deg) where exposed.
+    expect(mean(hue.low)).toBeGreaterThan(80);
+    expect(mean(hue.high)).toBeLessThan(65);
+    expect(mean(hue.high)).toBeGreaterThan(20);
+  });
+
+  it('kimono mockup series: the 259 h spectrum lost more in the red (indigo band) than in the blue (yellow band)', () => {
+    const d = load('kimono');
+    const s = readCsv(join(fx.outDir, 'kimono', d.manifest.spectra[0].path));
+    const at = (col: string, nm: number): number => s.columns[col][s.wavelengthsNm.indexOf(nm)];
+    const redGain = at('h259', 650) / at('h0', 650);
+    const blueGain = at('h259', 450) / at('h0', 450);
+    expect(redGain).toBeGreaterThan(blueGain);
+    // Columns are monotonic in time at the indigo band: reflectance rises as indigo goes.
+    const cols = d.manifest.spectra[0].series.map((x) => x.column);
+    for (let i = 1; i < cols.length; i++) expect(at(cols[i], 650)).toBeGreaterThan(at(cols[i - 1], 650));
+  });
+
+  it('dress: the ground the flaps protected is more saturated than the exposed ground', () => {
+    const d = load('dress');
+    const hsv = [0, 0, 0];
+    const sat = { kept: [] as number[], exposed: [] as number[] };
+    for (let i = 0; i < d.exposure.length; i++) {
+      if (d.mask.data[i] !== 255) continue;
+      hsvAt(d.atlas.data, i, hsv);
+      if (d.exposure[i] < 0.1) sat.kept.push(hsv[1]);
+      else if (d.exposure[i] > 0.7) sat.exposed.push(hsv[1]);
+    }
+    const mean = (a: number[]): number => a.reduce((s, v) => s + v, 0) / a.length;
+    expect(sat.kept.length).toBeGreaterThan(50);
+    expect(mean(sat.kept)).toBeGreaterThan(mean(sat.exposed) + 0.2);
+  });
+});

@@ -1,0 +1,279 @@
+// Generates one demo object: the served dataset folder (model, atlas, mockups, spectra, HSI cube,
+// reference photos, object.json) and, apart from it, the ground truth the generator knows.
+import { join } from 'node:path';
+import { writeEnvi } from '../../src/spectral/writeEnvi';
+import type { ObjectManifest } from '../../src/dataset/types';
+import { layoutAtlas } from './atlasLayout';
+import { renderAtlas } from './atlasRender';
+import { CaptureColour } from './captureColour';
+import type { DemoScale } from './demoScale';
+import { DyeFading } from './dyeFading';
+import { FIBRE_WAVELENGTHS_NM } from './fibreSpectra';
+import type { Garment } from './garment';
+import { buildGarmentMesh } from './garmentMesh';
+import { writeGlb } from './glb';
+import { renderHsiPatch } from './hsiPatch';
+import { writeFileMkdir, writePng } from './pngFile';
+import { renderPhoto } from './referencePhoto';
+import { fresnelF0, weaveMaps, type WeaveSpec } from './weaveMaps';
+
+export const CAPTURE_ILLUMINANT = { kelvin: 5000, locus: 'daylight' as const };
+const LUX_HOURS_PER_MLXH = 1e6;
+
+const WEAVES: Record<'satin' | 'plain', WeaveSpec> = {
+  // Silk satin: long warp floats, smooth and glossy; n ~ 1.55.
+  satin: { kind: 'satin', threads: 130, crimp: 0.35, alongAlpha: 0.16, acrossAlpha: 0.42, specular: 0.85, f0: fresnelF0(1.55) },
+  // Cotton plain weave: short floats, matte; n ~ 1.53.
+  plain: { kind: 'plain', threads: 100, crimp: 0.6, alongAlpha: 0.38, acrossAlpha: 0.62, specular: 0.35, f0: fresnelF0(1.53) },
+};
+
+const fmt6 = (v: number): string => (Math.round(v * 1e6) / 1e6).toFixed(6);
+
+function spectrumCsv(columns: string[], rows: ReadonlyArray<ArrayLike<number>>): string {
+  const lines = [`wavelength_nm,${columns.join(',')}`];
+  FIBRE_WAVELENGTHS_NM.forEach((w, i) => lines.push(`${w},${rows.map((r) => fmt6(r[i])).join(',')}`));
+  return lines.join('\n') + '\n';
+}
+
+export interface GenerateObjectResult {
+  files: string[];
+  triangles: number;
+  ms: number;
+}
+
+export function generateObject(garment: Garment, scale: DemoScale, seed: number, outRoot: string, truthRoot: string): GenerateObjectResult {
+  const t0 = performance.now();
+  const out = join(outRoot, garment.id);
+  const truth = join(truthRoot, garment.id);
+  const files: string[] = [];
+  const put = (rel: string, data: string | Uint8Array): void => {
+    writeFileMkdir(join(out, rel), data);
+    files.push(rel);
+  };
+  const png = (rel: string, w: number, h: number, ch: 1 | 3 | 4, data: Uint8Array): void => {
+    writePng(join(out, rel), w, h, ch, data);
+    files.push(rel);
+  };
+  const profile = process.env.FADEATLAS_DEMO_PROFILE === '1';
+  let tStage = performance.now();
+  const stage = (name: string): void => {
+    if (profile) console.log(`demo:     ${garment.id} ${name}: ${(performance.now() - tStage).toFixed(0)} ms`);
+    tStage = performance.now();
+  };
+  const fading = new DyeFading(garment.endmembers, garment.dyes);
+  const nE = garment.endmembers.length;
+
+  // Mesh and atlas.
+  const layout = layoutAtlas(garment.panels, scale.atlasPx, scale.gutterPx);
+  const mesh = buildGarmentMesh(garment.panels, layout, scale.targetTriangles);
+  put('model.glb', writeGlb({ ...mesh, name: garment.id, materialName: `${garment.id}-atlas` }));
+  stage('mesh + glb');
+  const camera = new CaptureColour(FIBRE_WAVELENGTHS_NM, garment.endmemberSpectra, CAPTURE_ILLUMINANT);
+  const atlas = renderAtlas(garment, layout, camera, fading, seed, scale.probes);
+  stage('atlas render');
+  png('atlas.png', layout.sizePx, layout.sizePx, 3, atlas.rgb);
+  stage('atlas png');
+
+  // Spectra: per-endmember CSVs and the mockup's ageing series.
+  const stem = garment.info.mockupStem;
+  garment.endmembers.forEach((e, j) => put(`spectra/endmember-${e.id}.csv`, spectrumCsv(['reflectance'], [garment.endmemberSpectra[j]])));
+  const ageDose = (hours: number): number => (garment.ageing.illuminanceLux * hours) / LUX_HOURS_PER_MLXH;
+  const mixAt = (hours: number): Float64Array => fading.apply(garment.mockupAbundance, ageDose(hours), new Float64Array(nE));
+  const spectrumOf = (a: Float64Array): Float64Array =>
+    Float64Array.from(FIBRE_WAVELENGTHS_NM, (_, i) => garment.endmemberSpectra.reduce((sum, e, j) => sum + a[j] * e[i], 0));
+  const series = garment.ageing.seriesHours.map((h) => spectrumOf(mixAt(h)));
+  put(`spectra/${stem}-ageing.csv`, spectrumCsv(garment.ageing.seriesHours.map((h) => `h${h}`), series));
+
+  // Mockups: 13-channel SVBRDF per ageing step, diffuse from that step's spectrum.
+  const mockups: NonNullable<ObjectManifest['mockups']> = [];
+  const lin = new Float64Array(3);
+  for (const h of garment.ageing.mockupHours) {
+    const id = h === 0 ? `${stem}-unaged` : `${stem}-aged-${h}h`;
+    camera.mixLinear(mixAt(h), 1, lin);
+    const maps = weaveMaps(WEAVES[garment.info.weave], scale.mockupPx, [lin[0], lin[1], lin[2]], seed);
+    const dir = `mockups/${id}`;
+    png(`${dir}/diffuse.png`, maps.sizePx, maps.sizePx, 3, maps.diffuse);
+    png(`${dir}/normal.png`, maps.sizePx, maps.sizePx, 3, maps.normal);
+    png(`${dir}/specular.png`, maps.sizePx, maps.sizePx, 4, maps.specular);
+    png(`${dir}/roughness.png`, maps.sizePx, maps.sizePx, 3, maps.roughness);
+    mockups.push({
+      id,
+      label: `${garment.info.fibre === 'silk' ? 'Silk' : 'Cotton'}, ${garment.info.dyeLabel}, ${h === 0 ? 'unaged' : `aged ${h} h`}`,
+      fibre: garment.info.fibre,
+      dye: garment.info.dyeLabel,
+      ageingHours: h,
+      sizeMm: [50, 50],
+      maps: {
+        diffuse: { path: `${dir}/diffuse.png`, colourSpace: 'srgb', channels: ['r', 'g', 'b'] },
+        normal: { path: `${dir}/normal.png`, colourSpace: 'linear', channels: ['x', 'y', 'z'], encoding: 'unorm-tangent' },
+        specular: { path: `${dir}/specular.png`, colourSpace: 'srgb', channels: ['r', 'g', 'b', 'f0'] },
+        roughness: { path: `${dir}/roughness.png`, colourSpace: 'linear', channels: ['ax', 'ay', 'rotation'], rotationRange: [0, 180] },
+      },
+    });
+  }
+
+  stage('spectra + mockups');
+  // HSI detail cube (uint16, reflectance x 10000, BIP).
+  const hsi = renderHsiPatch(garment, layout, fading, scale.hsiPixelMm, seed);
+  const envi = writeEnvi(hsi.cube, {
+    interleave: 'bip',
+    dataType: 12,
+    byteOrder: 0,
+    reflectanceScaleFactor: 10000,
+    description: `fadeatlas demo ${garment.id}: ${garment.hsiPatch.widthMm} x ${garment.hsiPatch.heightMm} mm detail, ${hsi.pixelMm} mm/px`,
+  });
+  put('hsi/detail.hdr', envi.header);
+  put('hsi/detail.raw', new Uint8Array(envi.data));
+
+  stage('hsi');
+  // Dated reference photographs.
+  const photos: NonNullable<ObjectManifest['photos']> = [];
+  const flat = (r: number): Float64Array => new Float64Array(FIBRE_WAVELENGTHS_NM.length).fill(r);
+  const truthPhotos: object[] = [];
+  for (const plan of garment.photos) {
+    const photoCamera = new CaptureColour(FIBRE_WAVELENGTHS_NM, garment.endmemberSpectra, plan.illuminant, plan.whiteBalanceGain);
+    const neutral = new CaptureColour(FIBRE_WAVELENGTHS_NM, [flat(0.18), flat(0.3)], plan.illuminant, plan.whiteBalanceGain);
+    const e = neutral.endmemberLinear;
+    const regionPanel = garment.panels.findIndex((p) => p.id === (plan.side === 'front' ? (garment.id === 'kimono' ? 'front-left' : 'bodice-front') : (garment.id === 'kimono' ? 'back' : 'bodice-back')));
+    const photo = renderPhoto(garment, mesh, fading, {
+      side: plan.side,
+      widthPx: scale.photoWidthPx,
+      doseMlxh: plan.doseFraction * garment.doseTodayMlxh,
+      camera: photoCamera,
+      greyLinear: [e[0] * 0.92, e[1] * 0.92, e[2] * 0.92],
+      backdropLinear: [e[3] * 0.8, e[4] * 0.8, e[5] * 0.8],
+      regionPanel,
+      regionSt: garment.id === 'kimono' && plan.side === 'front' ? [0.45, 0.35, 0.85, 0.6] : [0.3, 0.3, 0.7, 0.7],
+      seed: seed + plan.year,
+    });
+    const rel = `photos/${plan.id}.png`;
+    png(rel, photo.width, photo.height, 3, photo.rgb);
+    photos.push({ id: plan.id, date: String(plan.year), side: plan.side, path: rel, region: photo.region, greyPatch: photo.greyPatch, regionId: 'ground' });
+    truthPhotos.push({ ...plan, doseMlxh: plan.doseFraction * garment.doseTodayMlxh, widthPx: photo.width, heightPx: photo.height });
+  }
+
+  stage('photos');
+  // object.json
+  const ageingDoseMlxh = ageDose(garment.ageing.hours);
+  const d = garment.ageing.display;
+  const displayMlxhPerYear = (d.illuminanceLux * d.hoursPerDay * d.daysPerYear) / LUX_HOURS_PER_MLXH;
+  const manifest: ObjectManifest = {
+    format: 'fadeatlas/1',
+    id: garment.id,
+    title: garment.info.title,
+    date: garment.info.date,
+    description: garment.info.description,
+    credits:
+      'Generated by tools/demo (fadeatlas) from dye reflectance spectra and first-order fading kinetics; indigo and berberine absorption shapes and ' +
+      'the fading rates fitted to RCE microfading data (g-patin/microfading, GPL-3.0). Not a scan of a real object.',
+    licence: 'GPL-3.0-only',
+    accession: garment.info.accession,
+    model: {
+      gltf: 'model.glb',
+      metresPerUnit: 1,
+      atlas: { path: 'atlas.png', widthPx: layout.sizePx, heightPx: layout.sizePx },
+      captureIlluminant: CAPTURE_ILLUMINANT,
+    },
+    regions: garment.regions.map((r, i) => ({
+      id: r.id,
+      label: r.label,
+      fugitive: r.fugitive,
+      priority: r.priority,
+      rule: { boxes: r.boxes.map((b) => ({ h: [...b.h], s: [...b.s], v: [...b.v] })) },
+      ...(i === 0 ? { mockups: mockups.map((m) => m.id), spectra: `${stem}-ageing`, hyperspectral: 'detail' } : {}),
+    })),
+    mockups,
+    spectra: [
+      {
+        id: `${stem}-ageing`,
+        path: `spectra/${stem}-ageing.csv`,
+        quantity: 'reflectance',
+        series: garment.ageing.seriesHours.map((h) => ({ column: `h${h}`, ageingHours: h })),
+        dyes: garment.endmembers.map((e) => ({ id: e.id, path: `spectra/endmember-${e.id}.csv` })),
+      },
+    ],
+    ageing: {
+      illuminanceLux: garment.ageing.illuminanceLux,
+      hours: garment.ageing.hours,
+      equivalence: { hours: garment.ageing.hours, displayYears: Math.round((ageingDoseMlxh / displayMlxhPerYear) * 100) / 100 },
+      display: { ...d },
+    },
+    hyperspectral: [
+      {
+        id: 'detail',
+        header: 'hsi/detail.hdr',
+        data: 'hsi/detail.raw',
+        sizeMm: [garment.hsiPatch.widthMm, garment.hsiPatch.heightMm],
+        region: 'ground',
+        atlasRect: hsi.atlasRect.map((v) => Math.round(v * 1e6) / 1e6) as [number, number, number, number],
+      },
+    ],
+    photos,
+    camera: garment.id === 'kimono'
+      ? { position: [0, 1.0, 3.4], target: [0, 1.0, 0], fovDeg: 38 }
+      : { position: [0, 0.85, 2.9], target: [0, 0.8, 0], fovDeg: 38 },
+    lights: [
+      { type: 'spot', kelvin: 6600, intensity: 3, position: [1.5, 2.6, 2.2], target: [0, 1, 0], angleDeg: 35, penumbra: 0.35 },
+      { type: 'ambient', kelvin: 6500, intensity: 0.25 },
+    ],
+  };
+  put('object.json', JSON.stringify(manifest, null, 2) + '\n');
+
+  // Ground truth (never served).
+  const n = layout.sizePx;
+  const mask = new Uint8Array(n * n);
+  const exposure8 = new Uint8Array(n * n);
+  for (let k = 0; k < n * n; k++) {
+    mask[k] = atlas.labels[k] === 1 ? 255 : 0;
+    exposure8[k] = Math.round(255 * atlas.exposure[k]);
+  }
+  const truthFiles: string[] = [];
+  const tput = (rel: string, data: string | Uint8Array): void => {
+    writeFileMkdir(join(truth, rel), data);
+    truthFiles.push(rel);
+  };
+  writePng(join(truth, 'fugitive-mask.png'), n, n, 1, mask);
+  writePng(join(truth, 'labels.png'), n, n, 1, atlas.labels);
+  writePng(join(truth, 'exposure.png'), n, n, 1, exposure8);
+  truthFiles.push('fugitive-mask.png', 'labels.png', 'exposure.png');
+  tput('exposure.bin', new Uint8Array(atlas.exposure.buffer));
+  tput('hsi-abundances.bin', new Uint8Array(hsi.abundances.buffer));
+  tput('hsi-abundances.json', JSON.stringify({
+    width: hsi.cube.width,
+    height: hsi.cube.height,
+    layout: 'float32 little-endian, pixel-major: [(y * width + x) * endmembers.length + j]',
+    endmembers: garment.endmembers.map((e) => e.id),
+    pixelMm: hsi.pixelMm,
+    noiseSigmaPerBand: Array.from(hsi.noiseSigma, (v) => Math.round(v * 1e6) / 1e6),
+  }, null, 2) + '\n');
+  tput('atlas-probes.json', JSON.stringify(atlas.probes) + '\n');
+  const truthJson = {
+    id: garment.id,
+    seed,
+    scale: scale.name,
+    atlasSizePx: n,
+    gutterPx: layout.gutterPx,
+    texelMm: layout.texelM * 1000,
+    triangleCount: mesh.indices.length / 3,
+    vertexCount: mesh.positions.length / 3,
+    charts: garment.panels.map((p, i) => ({ panel: p.id, side: p.side, ...layout.charts[i] })),
+    atlasBackgroundSrgb8: 28,
+    captureIlluminant: CAPTURE_ILLUMINANT,
+    whiteBalance: 'Bradford from the capture white to D65, then IEC 61966-2-1 sRGB',
+    doseTodayMlxh: garment.doseTodayMlxh,
+    doseTodayLuxHours: garment.doseTodayMlxh * LUX_HOURS_PER_MLXH,
+    doseRule: 'texel dose = exposure(texel) x doseToday; a photo of year Y uses doseFraction(Y) x doseToday',
+    dates: { made: garment.info.madeYear, today: garment.info.todayYear },
+    dyes: garment.dyes.map((k) => ({ ...k, kPerLuxHour: k.kPerMlxh / LUX_HOURS_PER_MLXH })),
+    endmembers: garment.endmembers,
+    mockupAbundance: Array.from(garment.mockupAbundance),
+    ageing: { ...garment.ageing, doseMlxh: ageingDoseMlxh },
+    photos: truthPhotos,
+    regions: garment.regions,
+    hsi: { panel: garment.panels[garment.hsiPatch.panelIndex].id, ...garment.hsiPatch, widthPx: hsi.cube.width, heightPx: hsi.cube.height },
+    files: { served: files, truth: truthFiles },
+  };
+  tput('truth.json', JSON.stringify(truthJson, null, 2) + '\n');
+  stage('object.json + truth');
+  return { files, triangles: mesh.indices.length / 3, ms: performance.now() - t0 };
+}
