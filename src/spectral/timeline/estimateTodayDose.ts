@@ -7,22 +7,25 @@ import { dyeAmounts, type SpectralModel } from './spectralModel';
 
 export interface TodayDoseOptions {
   /**
-   * What "unfaded" means. 'mockup' (default when the series was unmixed from spectra): the
-   * unaged mockup's amount of each dye. 'percentile': the well-kept part of the detail itself, the
-   * unfadedPercentile of each dye's amount over the region's pixels.
+   * What "unfaded" means. 'percentile' (default): the well-kept part of the detail itself, the
+   * unfadedPercentile of each dye's amount over the region's pixels (the paper restores "to a
+   * good-state green from the inner folds"). 'mockup': the unaged mockup's amount of each dye
+   * (only when the series was unmixed from spectra; reads older where the object was dyed paler).
    */
   unfaded?: 'mockup' | 'percentile';
   /** Default 99. */
   unfadedPercentile?: number;
   /**
-   * How the region's amount today is summarised: 'mean', or a percentile of the per-pixel amount
-   * (low = the most faded, most exposed part). Default 'mean'.
+   * How the region's amount today is summarised: a percentile of the per-pixel amount, default
+   * { percentile: 5 }, the most faded (most exposed) part of the detail: "made" is then when that
+   * part was as the well-kept part is, so restoring it by the dose brings it back; 'mean' gives
+   * the detail's average dose instead (too little to restore the exposed part).
    */
   todayAmount?: 'mean' | { percentile: number };
   /**
    * How the dyes' doses combine. 'amount-rate' (default): weights unfaded amount x rate constant,
    * i.e. how fast each dye's amount moves with dose, so a slow dye (whose dose is poorly
-   * determined) counts less. 'amount': weights the unfaded amount only.
+   * determined, and most biased by uneven dyeing) counts less. 'amount': unfaded amount only.
    */
   weighting?: 'amount-rate' | 'amount';
   /** Skip the estimate and take this dose (lx h). */
@@ -55,7 +58,7 @@ export function estimateTodayDose(model: ModelCore, options: TodayDoseOptions = 
   const { endmembers, k, dyeIds, dyes, regionAbundances } = model;
   const dyeCount = dyeIds.length;
   const n = model.regionPixels.length;
-  const unfaded = options.unfaded ?? (model.ageingSteps.length > 0 ? 'mockup' : 'percentile');
+  const unfaded = options.unfaded ?? 'percentile';
   if (unfaded !== 'mockup' && unfaded !== 'percentile') throw new Error(`unfaded must be 'mockup' or 'percentile', got ${JSON.stringify(unfaded)}`);
   const weighting = options.weighting ?? 'amount-rate';
 
@@ -70,7 +73,7 @@ export function estimateTodayDose(model: ModelCore, options: TodayDoseOptions = 
   const perDye = dyes.map((curve, d): DyeTodayEstimate => {
     const values = perPixel[d];
     let todayAmount: number;
-    const spec = options.todayAmount ?? 'mean';
+    const spec = options.todayAmount ?? { percentile: 5 };
     if (spec === 'mean') {
       let s = 0;
       for (let i = 0; i < n; i++) s += values[i];
