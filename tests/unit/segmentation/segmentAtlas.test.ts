@@ -43,7 +43,7 @@ describe('segmentAtlasSync', () => {
   };
 
   it('equals segmentRegions -> restrict -> openCloseLabels -> components -> holes -> dilateIntoGutter', () => {
-    let l = segmentRegions(rgba, W, H, rules).map((v, i) => (coverage[i] ? v : 0));
+    let l: Uint8Array = segmentRegions(rgba, W, H, rules).map((v, i) => (coverage[i] ? v : 0));
     l = openCloseLabels(l, W, H, { openRadius: 1, closeRadius: 2, element: 'disc', labelCount: 2, priorities: [1, 2], coverage });
     l = removeSmallComponents(l, W, H, 6, { coverage });
     l = fillHoles(l, W, H, 12, { coverage });
