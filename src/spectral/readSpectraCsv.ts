@@ -78,10 +78,11 @@ export function readSpectraCsv(text: string): SpectraTable {
   const wavelengthsNm = new Float64Array(rows.length);
   const values = seriesColumns.map(() => new Float64Array(rows.length));
   rows.forEach(({ lineNumber, cells }, r) => {
+    const where = `data row ${r + 1} (line ${lineNumber})`;
     if (cells.length !== header.length) {
       throw new CubeFormatError(
         'rows',
-        `ragged row: line ${lineNumber} has ${cells.length} cells but the header has ${header.length} columns`,
+        `ragged row: ${where} has ${cells.length} cells but the header has ${header.length} columns`,
       );
     }
     const parse = (column: number): number => {
@@ -89,17 +90,17 @@ export function readSpectraCsv(text: string): SpectraTable {
       if (decimalComma) cell = cell.replace(',', '.');
       const name = header[column];
       if (/^[+-]?nan$/i.test(cell)) {
-        throw new CubeFormatError(name, `NaN at line ${lineNumber}, column ${JSON.stringify(name)}`);
+        throw new CubeFormatError(name, `NaN at ${where}, column ${column + 1} ${JSON.stringify(name)}`);
       }
       if (!NUMBER_PATTERN.test(cell)) {
         throw new CubeFormatError(
           name,
-          `non-numeric cell ${JSON.stringify(cells[column])} at line ${lineNumber}, column ${JSON.stringify(name)}`,
+          `non-numeric cell ${JSON.stringify(cells[column])} at ${where}, column ${column + 1} ${JSON.stringify(name)}`,
         );
       }
       const value = Number(cell);
       if (!Number.isFinite(value)) {
-        throw new CubeFormatError(name, `value out of range at line ${lineNumber}, column ${JSON.stringify(name)}`);
+        throw new CubeFormatError(name, `value out of range at ${where}, column ${column + 1} ${JSON.stringify(name)}`);
       }
       return value;
     };
@@ -107,12 +108,12 @@ export function readSpectraCsv(text: string): SpectraTable {
     if (r > 0) {
       const previous = wavelengthsNm[r - 1];
       if (wavelengthsNm[r] === previous) {
-        throw new CubeFormatError('wavelength', `duplicate wavelength ${previous} nm at line ${lineNumber}`);
+        throw new CubeFormatError('wavelength', `duplicate wavelength ${previous} nm at ${where}`);
       }
       if (wavelengthsNm[r] < previous) {
         throw new CubeFormatError(
           'wavelength',
-          `unsorted wavelengths: ${wavelengthsNm[r]} nm at line ${lineNumber} follows ${previous} nm; wavelengths must increase`,
+          `unsorted wavelengths: ${wavelengthsNm[r]} nm at ${where} follows ${previous} nm; wavelengths must increase`,
         );
       }
     }

@@ -37,12 +37,12 @@ describe('readSpectraCsv', () => {
 
   it('names each error with its line and column', () => {
     const cases: [string, RegExp][] = [
-      ['wavelength_nm,a\n400,0.1\n410,abc\n', /non-numeric cell "abc" at line 3, column "a"/],
-      ['wavelength_nm,a\n400,0.1\n410,\n', /non-numeric cell "" at line 3/],
-      ['wavelength_nm,a\n400,NaN\n', /NaN at line 2, column "a"/],
-      ['wavelength_nm,a\n400,0.1\n390,0.2\n', /unsorted wavelengths: 390 nm at line 3 follows 400 nm/],
-      ['wavelength_nm,a\n400,0.1\n400,0.2\n', /duplicate wavelength 400 nm at line 3/],
-      ['wavelength_nm,a,b\n400,0.1,0.2\n410,0.1\n', /ragged row: line 3 has 2 cells but the header has 3 columns/],
+      ['wavelength_nm,a\n400,0.1\n410,abc\n', /non-numeric cell "abc" at data row 2 \(line 3\), column 2 "a"/],
+      ['wavelength_nm,a\n400,0.1\n410,\n', /non-numeric cell "" at data row 2 \(line 3\)/],
+      ['wavelength_nm,a\n400,NaN\n', /NaN at data row 1 \(line 2\), column 2 "a"/],
+      ['wavelength_nm,a\n400,0.1\n390,0.2\n', /unsorted wavelengths: 390 nm at data row 2 \(line 3\) follows 400 nm/],
+      ['wavelength_nm,a\n400,0.1\n400,0.2\n', /duplicate wavelength 400 nm at data row 2 \(line 3\)/],
+      ['wavelength_nm,a,b\n400,0.1,0.2\n410,0.1\n', /ragged row: data row 2 \(line 3\) has 2 cells but the header has 3 columns/],
       ['wavelength_nm\n400\n410\n', /no series columns/],
       ['x,y\n1,2\n', /no wavelength column/],
       ['wavelength_nm,a,a\n400,1,2\n', /two columns are named "a"/],
