@@ -38,6 +38,14 @@ const FLAP_THETA: ReadonlyArray<[number, number]> = [[-1.0, -0.3], [0.3, 1.0]];
 const SKIRT_TOP = 1.0;
 const SKIRT_H = 0.96;
 
+/**
+ * Angle on an ellipse (x = rx sin θ, z = rz cos θ) for a parameter φ spaced evenly in arc length,
+ * to first order: the cloth's pattern coordinate then follows the cloth, and emblems stay round.
+ */
+function ellipseAngle(phi: number, rx: number, rz: number): number {
+  return phi - ((rx - rz) / (2 * (rx + rz))) * Math.sin(2 * phi);
+}
+
 const halfEllipsePerimeter = (a: number, b: number): number => Math.PI * Math.sqrt((a * a + b * b) / 2);
 
 function skirtRadii(t: number, back: boolean, out: Float64Array): void {
@@ -62,7 +70,7 @@ function makePanels(seed: number): DressPanel[] {
     position(s, t, o) {
       const y = BODICE_TOP - BODICE_H * t;
       bodiceRadii(y, r);
-      const th = (back ? Math.PI / 2 : -Math.PI / 2) + Math.PI * s;
+      const th = ellipseAngle((back ? Math.PI / 2 : -Math.PI / 2) + Math.PI * s, r[0], r[1]);
       o[0] = r[0] * Math.sin(th);
       o[1] = y;
       o[2] = r[1] * Math.cos(th);
@@ -74,8 +82,8 @@ function makePanels(seed: number): DressPanel[] {
         return;
       }
       const y = BODICE_TOP - BODICE_H * t;
-      const th = -Math.PI / 2 + Math.PI * s;
       bodiceRadii(y, r);
+      const th = ellipseAngle(-Math.PI / 2 + Math.PI * s, r[0], r[1]);
       const rm = 0.5 * (r[0] + r[1]);
       let covered = 0;
       for (const [a, b] of FLAP_THETA) {
@@ -128,14 +136,15 @@ function makePanels(seed: number): DressPanel[] {
     },
     position(s, t, o) {
       skirtRadii(t, back, r);
-      const th = (back ? Math.PI / 2 : -Math.PI / 2) + Math.PI * s;
+      const th = ellipseAngle((back ? Math.PI / 2 : -Math.PI / 2) + Math.PI * s, r[0], r[1]);
       const fold = (0.003 + 0.03 * t) * Math.sin(16 * th + phase);
       o[0] = (r[0] + fold) * Math.sin(th);
       o[1] = SKIRT_TOP - SKIRT_H * t;
       o[2] = (r[1] + fold) * Math.cos(th);
     },
     light(s, t, o) {
-      const th = (back ? Math.PI / 2 : -Math.PI / 2) + Math.PI * s;
+      skirtRadii(t, back, r);
+      const th = ellipseAngle((back ? Math.PI / 2 : -Math.PI / 2) + Math.PI * s, r[0], r[1]);
       const hollow = Math.min(1, (0.003 + 0.03 * t) / 0.03) * 0.5 * (1 - Math.sin(16 * th + phase));
       const facing = Math.max(0, Math.cos(th));
       o[0] = (back ? 0.28 : 0.35 + 0.6 * facing) * (0.8 + 0.2 * (1 - t)) * (1 - 0.5 * hollow);
@@ -270,8 +279,8 @@ export const DRESS_DYES: readonly DyeKinetics[] = [
 
 export const DRESS_REGIONS: readonly RegionTruth[] = [
   { id: 'ground', label: 'Turquoise ground', fugitive: true, priority: 1, boxes: [{ h: [140, 220], s: [0.1, 1], v: [0.15, 1] }] },
-  { id: 'emblem-red', label: 'Red emblems', fugitive: false, priority: 2, boxes: [{ h: [325, 15], s: [0.3, 1], v: [0.15, 1] }] },
-  { id: 'emblem-brown', label: 'Brown emblems', fugitive: false, priority: 2, boxes: [{ h: [15, 55], s: [0.2, 1], v: [0.1, 0.8] }] },
+  { id: 'emblem-red', label: 'Red emblems', fugitive: false, priority: 2, boxes: [{ h: [325, 20], s: [0.15, 1], v: [0.15, 1] }] },
+  { id: 'emblem-brown', label: 'Brown emblems', fugitive: false, priority: 2, boxes: [{ h: [20, 60], s: [0.1, 1], v: [0.1, 0.85] }] },
 ];
 
 const TURQUOISE_CONCENTRATION = 5;
