@@ -65,39 +65,65 @@ function makeSampleArray(type: EnviDataType, buffer: ArrayBufferLike, byteOffset
   }
 }
 
-/** The file's samples as a native typed array: a view when possible, else an aligned, byte-swapped copy. */
+/** The file's samples as a native typed array: a view when possible, else an aligned copy. */
 function decodeSamples(header: EnviHeader, bytes: Uint8Array, count: number): SampleArray {
   const size = enviBytesPerSample(header.dataType);
   const start = bytes.byteOffset + header.headerOffset;
-  const fileLittleEndian = header.byteOrder === 0;
-  if (size === 1 || (fileLittleEndian === HOST_LITTLE_ENDIAN && start % size === 0)) {
+  const little = header.byteOrder === 0;
+  if (size === 1 || (little === HOST_LITTLE_ENDIAN && start % size === 0)) {
     return makeSampleArray(header.dataType, bytes.buffer, start, count);
   }
-  const copy = new Uint8Array(count * size);
-  const source = bytes.subarray(header.headerOffset, header.headerOffset + count * size);
-  if (fileLittleEndian === HOST_LITTLE_ENDIAN) {
-    copy.set(source);
-  } else {
-    for (let i = 0; i < copy.length; i += size) {
-      for (let j = 0; j < size; j++) copy[i + j] = source[i + size - 1 - j];
+  // DataView getters swap bytes and tolerate any alignment; one tight loop per type.
+  const view = new DataView(bytes.buffer, start, count * size);
+  switch (header.dataType) {
+    case 2: {
+      const out = new Int16Array(count);
+      for (let i = 0; i < count; i++) out[i] = view.getInt16(2 * i, little);
+      return out;
+    }
+    case 12: {
+      const out = new Uint16Array(count);
+      for (let i = 0; i < count; i++) out[i] = view.getUint16(2 * i, little);
+      return out;
+    }
+    case 3: {
+      const out = new Int32Array(count);
+      for (let i = 0; i < count; i++) out[i] = view.getInt32(4 * i, little);
+      return out;
+    }
+    case 4: {
+      const out = new Float32Array(count);
+      for (let i = 0; i < count; i++) out[i] = view.getFloat32(4 * i, little);
+      return out;
+    }
+    default: {
+      const out = new Float64Array(count);
+      for (let i = 0; i < count; i++) out[i] = view.getFloat64(8 * i, little);
+      return out;
     }
   }
-  return makeSampleArray(header.dataType, copy.buffer, 0, count);
 }
+
+/** Pixels per tile when scattering band planes, so the output being written stays in cache. */
+const BSQ_TILE_PIXELS = 1024;
 
 function reorderToBip(header: EnviHeader, samples: SampleArray, out: Float32Array, scale: number): void {
   const width = header.samples;
   const height = header.lines;
   const bands = header.bands;
   const pixels = width * height;
-  let src = 0;
   if (header.interleave === 'bip') {
     for (let i = 0; i < out.length; i++) out[i] = samples[i] / scale;
   } else if (header.interleave === 'bsq') {
-    for (let b = 0; b < bands; b++) {
-      for (let p = 0, dst = b; p < pixels; p++, dst += bands) out[dst] = samples[src++] / scale;
+    for (let p0 = 0; p0 < pixels; p0 += BSQ_TILE_PIXELS) {
+      const p1 = Math.min(pixels, p0 + BSQ_TILE_PIXELS);
+      for (let b = 0; b < bands; b++) {
+        let src = b * pixels + p0;
+        for (let p = p0, dst = p0 * bands + b; p < p1; p++, dst += bands) out[dst] = samples[src++] / scale;
+      }
     }
   } else {
+    let src = 0;
     for (let y = 0; y < height; y++) {
       for (let b = 0; b < bands; b++) {
         for (let x = 0, dst = y * width * bands + b; x < width; x++, dst += bands) out[dst] = samples[src++] / scale;

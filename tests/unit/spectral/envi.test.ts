@@ -257,6 +257,13 @@ describe('readEnvi refuses inconsistent files', () => {
 
   it('writeEnvi refuses values the integer type cannot hold', () => {
     expect(() => writeEnvi(cube, { dataType: 1, reflectanceScaleFactor: 10000 })).toThrow(/does not fit uint8/);
+    for (const interleave of ['bsq', 'bil', 'bip'] as const) {
+      const negative = { ...cube, data: cube.data.slice() };
+      negative.data[(2 * 4 + 3) * 5 + 1] = -0.5; // x=3, y=2, band 1
+      expect(() => writeEnvi(negative, { interleave, dataType: 12, reflectanceScaleFactor: 1000 })).toThrow(
+        'value -0.5 at pixel x=3, y=2, band 1 does not fit uint16',
+      );
+    }
   });
 
   it('micrometre wavelengths written and read back as nanometres', () => {
