@@ -110,3 +110,12 @@ describe('readTiffCube', () => {
     await expect(readTiffCube(tiff, { wavelengthsNm: [400, 410, 420, 430, 440] })).rejects.toThrow(/pixel x=2, y=1, band 4/);
   });
 });
+
+describe('geotiff loading', () => {
+  it('is imported dynamically, so loading the spectral module does not load geotiff', async () => {
+    const { readFileSync } = await import('node:fs');
+    const source = readFileSync(new URL('../../../src/spectral/readTiffCube.ts', import.meta.url), 'utf8');
+    expect(source).toMatch(/await import\('geotiff'\)/);
+    expect(source).not.toMatch(/^import[^;]*from 'geotiff'/m);
+  });
+});
