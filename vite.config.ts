@@ -49,9 +49,43 @@ function inputs(): Record<string, string> {
   return out;
 }
 
+/**
+ * The built app's Content-Security-Policy (a meta tag, so any static host serves it): no
+ * 'unsafe-eval' — only 'wasm-unsafe-eval' for the Draco/Basis/meshopt WASM decoders; workers from
+ * our origin or blob: (three's DRACOLoader builds its worker from a blob). Extra origins for
+ * `?object=` come from FADEATLAS_ALLOWED_ORIGINS at build time (space-separated), none by default.
+ */
+export const CONTENT_SECURITY_POLICY = [
+  "default-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "worker-src 'self' blob:",
+  "img-src 'self' blob: data:",
+  "style-src 'self' 'unsafe-inline'",
+  `connect-src 'self' blob: data: ${process.env.FADEATLAS_ALLOWED_ORIGINS ?? ''}`.trim(),
+  "object-src 'none'",
+  "base-uri 'self'",
+  "form-action 'none'",
+].join('; ');
+
+function contentSecurityPolicy(): Plugin {
+  return {
+    name: 'fadeatlas-csp',
+    apply: 'build',
+    transformIndexHtml(html) {
+      return html.replace(
+        '<meta charset="utf-8" />',
+        `<meta charset="utf-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CONTENT_SECURITY_POLICY}" />`,
+      );
+    },
+  };
+}
+
 export default defineConfig({
   base: './',
-  plugins: [ownOriginDecoders()],
+  plugins: [ownOriginDecoders(), contentSecurityPolicy()],
+  define: {
+    __FADEATLAS_ALLOWED_ORIGINS__: JSON.stringify((process.env.FADEATLAS_ALLOWED_ORIGINS ?? '').split(/\s+/).filter(Boolean)),
+  },
   build: {
     target: 'es2022',
     outDir: process.env.FADEATLAS_OUT_DIR ?? 'dist',

@@ -37,14 +37,47 @@ export interface ObjectListing {
   path: string;
 }
 
+export interface ModeOptions {
+  /** Reference mode: which photo (object.json photos[].id); default the first. */
+  photoId?: string;
+  /** Any mode's diffuse colour alone, unlit. */
+  diffuseOnly?: boolean;
+  /** Tint each segmented region (for checking the segmentation). */
+  overlay?: boolean;
+  /** Mockup mode: the mockup's own maps ('replace') or the atlas pattern with its colour statistics. */
+  mockupVariant?: 'replace' | 'keepPattern';
+  /** Mockup mode: a fixed mockup (object.json mockups[].id) instead of the timeline's choice. */
+  mockupId?: string;
+}
+
+export interface CompareSetting {
+  mode: ModeName;
+  timeYears?: number;
+  photoId?: string;
+  /** 0..1 of the width where the wipe is; default 0.5. */
+  split?: number;
+}
+
 export interface FadeatlasApi {
   ready: Promise<void>;
   getState(): AppStateSnapshot;
   listObjects(): ObjectListing[];
   loadObject(id: string): Promise<void>;
+  setMode(mode: ModeName, options?: ModeOptions): void;
+  /** Years relative to today; negative = past. */
+  setTime(years: number): void;
+  setLight(light: Partial<LightSetting>): void;
+  /** The before/after wipe: the current state on the left, this one on the right (null: off). */
+  setCompare(state: CompareSetting | null): void;
   stats(): RenderStats;
+  /** Hasler & Suesstrunk colourfulness of the rendered object alone (masked) and of the whole frame. */
+  colourfulness(): Promise<{ object: number; frame: number }>;
   /** Renders one frame now and resolves when it is on screen. */
   frame(): Promise<void>;
+  /** A link that reopens the current object, mode, time, light, camera and comparison. */
+  shareUrl(): string;
+  /** Kiosk status, or null outside kiosk mode. */
+  kiosk(): { attracting: boolean; resets: number } | null;
 }
 
 declare global {

@@ -1,30 +1,39 @@
-// Composition root: builds the viewer, reads the object index, opens the requested object and
-// publishes window.fadeatlas. A failed object load shows why and keeps the object already open.
-import {
-  AmbientLight,
-  CylinderGeometry,
-  Mesh,
-  MeshStandardMaterial,
-  SpotLight,
-  type Group,
-} from 'three';
+// Composition root: builds the viewer, reads the object index, opens the requested object, wires
+// the visitor controls (and kiosk mode) to the appearance state, and publishes window.fadeatlas.
+// A failed object load shows why and keeps the object already open.
+import { AmbientLight, Color, CylinderGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, SpotLight, type Object3D } from 'three';
+import { lightColourLinearSrgb, colourfulness as measureColourfulness } from '../colour';
+import { yearsFromDose } from '../spectral';
 import { Viewer } from '../render/viewer';
 import { openObjectScene, type ObjectScene } from '../render/objectScene';
-import { STRINGS } from '../ui/strings';
+import { applyAppearance, type AppearanceState } from '../render/appearance';
+import type { FugitiveMaterial } from '../render/material';
+import { STRINGS, type ModeKey } from '../ui/strings';
+import { createVisitorPanel, type ModeChoice, type TimelineConfig } from '../ui/visitorPanel';
+import { startKiosk, kioskOptionsFromUrl, type KioskController } from '../ui/kiosk';
 import { fetchIndex, fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
+import { createTargets, displayOf, loadPhotoStats, type SpectralEvidence } from './targets';
+import { loadSpectralEvidence } from './spectralEvidence';
+import { parseUrlState, formatUrlState, type UrlState } from './urlState';
 import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState, RenderStats } from './api';
+import type { TargetProvider } from '../render/appearance';
 import { collectStats } from '../render/stats';
 
-interface AppModel {
-  state: PageState;
-  index: IndexEntry[];
-  current: ObjectScene | null;
-  mode: ModeName;
-  diffuseOnly: boolean;
-  timeYears: number;
-  light: LightSetting;
-  errors: string[];
+interface OpenObject {
+  scene: ObjectScene;
+  targets: TargetProvider;
+  spectral: SpectralEvidence | null;
+  timeline: TimelineConfig;
 }
+
+interface CompareState {
+  mode: ModeName;
+  timeYears: number;
+  photoId: string | null;
+  split: number;
+}
+
+const CURRENT_YEAR = new Date().getFullYear();
 
 function setPageState(state: PageState): void {
   document.documentElement.dataset.state = state;
@@ -36,6 +45,52 @@ function element<T extends HTMLElement>(id: string): T {
   return el as T;
 }
 
+function defaultAppearance(): AppearanceState {
+  return {
+    mode: 'original',
+    photoId: null,
+    diffuseOnly: false,
+    overlay: false,
+    timeYears: 0,
+    mockupVariant: 'keepPattern',
+    mockupId: null,
+    light: { kelvin: 3500, intensity: 3, type: 'spot' },
+    exposure: 1,
+    toneMapping: 'none',
+  };
+}
+
+/** The timeline an object offers: from its spectral model when it has one, else from its date. */
+function timelineFor(scene: ObjectScene, spectral: SpectralEvidence | null): TimelineConfig {
+  const m = scene.manifest;
+  const display = displayOf(m);
+  const madeYear = Number.parseInt(m.date ?? '', 10);
+  const madeLabel = Number.isFinite(madeYear) ? STRINGS.timeMade(String(madeYear)) : STRINGS.timeMade('?');
+  let pastYears = Number.isFinite(madeYear) ? Math.max(1, CURRENT_YEAR - madeYear) : 30;
+  if (spectral) pastYears = Math.max(0.5, yearsFromDose(display, spectral.todayDoseLuxHours));
+  return {
+    pastYears: Math.round(pastYears * 10) / 10,
+    futureYears: Math.max(10, Math.round(pastYears)),
+    madeLabel,
+    extrapolatedFromYears: null,
+    noticeableAtYears: null,
+    displayLux: display.illuminanceLux,
+  };
+}
+
+function modeChoicesFor(scene: ObjectScene, spectral: SpectralEvidence | null): ModeChoice[] {
+  const S = STRINGS.modes;
+  const out: ModeChoice[] = [{ mode: 'original', label: S.original.label, help: S.original.help }];
+  if (scene.mockups.length) out.push({ mode: 'mockup', label: S.mockup.label, help: S.mockup.help });
+  if (spectral) out.push({ mode: 'spectral', label: S.spectral.label, help: S.spectral.help });
+  for (const p of scene.manifest.photos ?? []) {
+    const side = p.side === 'reverse' ? ' (reverse)' : '';
+    out.push({ mode: 'reference', photoId: p.id, label: `${S.reference.label} ${p.date ?? p.id}${side}`, help: S.reference.help });
+  }
+  if (spectral || scene.mockups.length) out.push({ mode: 'future', label: S.future.label, help: S.future.help });
+  return out;
+}
+
 export async function boot(): Promise<void> {
   setPageState('loading');
   const alertBox = element<HTMLDivElement>('alert');
@@ -43,6 +98,10 @@ export async function boot(): Promise<void> {
   const meta = element<HTMLParagraphElement>('object-meta');
   const summary = element<HTMLParagraphElement>('scene-summary');
   const canvas = element<HTMLCanvasElement>('canvas');
+  const viewport = element<HTMLDivElement>('viewport');
+  const controls = element<HTMLElement>('controls');
+  const url = parseUrlState(location.search);
+  const params = new URLSearchParams(location.search);
 
   let resolveReady!: () => void;
   let rejectReady!: (e: unknown) => void;
@@ -52,60 +111,241 @@ export async function boot(): Promise<void> {
   });
   ready.catch(() => undefined); // the page shows the error; an unawaited ready must not be "unhandled"
 
-  const model: AppModel = {
-    state: 'loading',
-    index: [],
-    current: null,
-    mode: 'original',
-    diffuseOnly: false,
-    timeYears: 0,
-    light: { kelvin: 3500, intensity: 3, type: 'spot' },
-    errors: [],
-  };
+  let pageState: PageState = 'loading';
+  let index: IndexEntry[] = [];
+  let current: OpenObject | null = null;
+  let errors: string[] = [];
+  let appearance = defaultAppearance();
+  let compare: CompareState | null = null;
   let viewer: Viewer | null = null;
+  let kiosk: KioskController | null = null;
+  let loadGeneration = 0;
 
   const showAlert = (lines: string[]): void => {
-    model.errors = lines;
+    errors = lines;
     alertBox.textContent = lines.join('\n');
     alertBox.hidden = lines.length === 0;
   };
-
   const setState = (s: PageState): void => {
-    model.state = s;
+    pageState = s;
     setPageState(s);
   };
 
+  // ---- appearance --------------------------------------------------------------------------
+  const compareAppearance = (): AppearanceState | null =>
+    compare ? { ...appearance, mode: compare.mode, timeYears: compare.timeYears, photoId: compare.photoId } : null;
+
+  const describeMode = (mode: ModeName, photoId: string | null): string => {
+    if (mode === 'reference') {
+      const p = current?.scene.manifest.photos?.find((x) => x.id === photoId) ?? current?.scene.manifest.photos?.[0];
+      return `${STRINGS.modes.reference.label} ${p?.date ?? ''}`.trim();
+    }
+    return STRINGS.modes[mode as ModeKey].label;
+  };
+
+  const refresh = (): void => {
+    if (!current || !viewer) return;
+    applyAppearance(current.scene, current.scene.materials, appearance, current.targets);
+    const cmp = compareAppearance();
+    if (cmp) applyAppearance(current.scene, current.scene.compareMaterials, cmp, current.targets);
+    syncStageLights();
+    summary.textContent = STRINGS.summaryState(
+      current.scene.title,
+      describeMode(appearance.mode, appearance.photoId),
+      panel.timeLabel(appearance.timeYears),
+      Math.round(appearance.light.kelvin),
+    );
+    viewer.requestRender();
+  };
+
+  const setMeshMaterials = (materials: FugitiveMaterial[]): void => {
+    current?.scene.meshes.forEach((m, i) => {
+      m.material = materials[i];
+    });
+  };
+
+  const updateSplit = (): void => {
+    if (!viewer) return;
+    viewport.classList.toggle('comparing', !!compare);
+    if (!compare || !current) {
+      viewer.setSplit(null);
+      return;
+    }
+    const scene = current.scene;
+    handle.style.left = `${compare.split * 100}%`;
+    leftLabel.textContent = `${describeMode(appearance.mode, appearance.photoId)} · ${panel.timeLabel(appearance.timeYears)}`;
+    rightLabel.textContent = `${describeMode(compare.mode, compare.photoId)} · ${panel.timeLabel(compare.timeYears)}`;
+    viewer.setSplit({
+      fraction: compare.split,
+      enter: () => setMeshMaterials(scene.compareMaterials),
+      leave: () => setMeshMaterials(scene.materials),
+    });
+  };
+
+  // ---- the stage: plinth and three.js lights for it (the object uses FugitiveMaterial's own) ----
+  const plinth = new Mesh(new CylinderGeometry(0.6, 0.6, 0.04, 64), new MeshStandardMaterial({ color: 0x3a3d44, roughness: 0.9 }));
+  plinth.name = 'plinth';
+  plinth.position.y = -0.02;
+  const stageSpot = new SpotLight(0xffffff, 40, 0, Math.PI / 6, 0.4, 2);
+  stageSpot.position.set(1.5, 3, 2.5);
+  const stageAmbient = new AmbientLight(0xffffff, 0.35);
+  const syncStageLights = (): void => {
+    const [r, g, b] = lightColourLinearSrgb(appearance.light.kelvin);
+    stageSpot.color.setRGB(r, g, b);
+    stageSpot.intensity = 13 * appearance.light.intensity;
+  };
+
+  // ---- visitor controls ----------------------------------------------------------------------
+  const panel = createVisitorPanel(controls, {
+    onMode: (choice) => {
+      appearance = { ...appearance, mode: choice.mode, photoId: choice.photoId ?? null };
+      if (choice.mode === 'original') appearance.timeYears = 0;
+      if ((choice.mode === 'mockup' || choice.mode === 'spectral') && appearance.timeYears >= 0 && current) {
+        appearance.timeYears = -current.timeline.pastYears;
+      }
+      if (choice.mode === 'future' && appearance.timeYears <= 0 && current) appearance.timeYears = Math.min(10, current.timeline.futureYears);
+      panel.setTime(appearance.timeYears);
+      refresh();
+      updateSplit();
+    },
+    onTime: (years) => {
+      appearance.timeYears = years;
+      // The timeline drives the time-dependent modes; from "today" it switches to the spectral past/future.
+      if (appearance.mode === 'original' && Math.abs(years) > 0.05 && current) {
+        appearance.mode = current.spectral ? 'spectral' : current.scene.mockups.length ? 'mockup' : 'original';
+        const choice = choices.find((c) => c.mode === appearance.mode);
+        if (choice) panel.setActive(choice);
+      }
+      refresh();
+      updateSplit();
+    },
+    onKelvin: (kelvin) => {
+      appearance.light = { ...appearance.light, kelvin };
+      refresh();
+    },
+    onResetView: () => resetView(),
+    onCompare: (on) => {
+      compare = on ? { mode: 'original', timeYears: 0, photoId: null, split: 0.5 } : null;
+      if (on && appearance.mode === 'original' && current) {
+        // A useful first comparison: the restored past on the left, today on the right.
+        appearance.mode = current.spectral ? 'spectral' : current.scene.mockups.length ? 'mockup' : 'original';
+        appearance.timeYears = -current.timeline.pastYears;
+        panel.setTime(appearance.timeYears);
+        const choice = choices.find((c) => c.mode === appearance.mode);
+        if (choice) panel.setActive(choice);
+      }
+      refresh();
+      updateSplit();
+    },
+    onDiffuseOnly: (on) => {
+      appearance.diffuseOnly = on;
+      refresh();
+    },
+  });
+  let choices: ModeChoice[] = [];
+
+  // The compare wipe's handle: draggable by mouse and touch, and by arrow keys.
+  const handle = document.createElement('div');
+  handle.className = 'compare-handle';
+  handle.tabIndex = 0;
+  handle.setAttribute('role', 'slider');
+  handle.setAttribute('aria-label', STRINGS.compareHandle);
+  handle.setAttribute('aria-valuemin', '0');
+  handle.setAttribute('aria-valuemax', '100');
+  const leftLabel = document.createElement('div');
+  leftLabel.className = 'compare-label left';
+  const rightLabel = document.createElement('div');
+  rightLabel.className = 'compare-label right';
+  viewport.append(handle, leftLabel, rightLabel);
+  const setSplitFraction = (f: number): void => {
+    if (!compare) return;
+    compare.split = Math.min(0.98, Math.max(0.02, f));
+    handle.setAttribute('aria-valuenow', String(Math.round(compare.split * 100)));
+    updateSplit();
+  };
+  handle.addEventListener('pointerdown', (e) => {
+    handle.setPointerCapture(e.pointerId);
+    e.stopPropagation();
+  });
+  handle.addEventListener('pointermove', (e) => {
+    if (!handle.hasPointerCapture(e.pointerId)) return;
+    const r = viewport.getBoundingClientRect();
+    setSplitFraction((e.clientX - r.left) / r.width);
+  });
+  handle.addEventListener('keydown', (e) => {
+    if (!compare) return;
+    if (e.key === 'ArrowLeft') setSplitFraction(compare.split - 0.05);
+    else if (e.key === 'ArrowRight') setSplitFraction(compare.split + 0.05);
+  });
+
+  const resetView = (): void => {
+    if (!current || !viewer) return;
+    const cam = current.scene.manifest.camera;
+    viewer.frameObject(current.scene.root, cam ? { ...cam } : undefined);
+  };
+
+  // ---- objects -------------------------------------------------------------------------------
   async function loadObject(id: string): Promise<void> {
     if (!viewer) throw new Error('the viewer is not running');
     const v = viewer;
-    const entry = resolveObjectRequest(id, model.index);
-    const previous = model.current;
-    const wasReady = model.state === 'ready';
+    const generation = ++loadGeneration;
+    const previous = current;
+    const wasReady = pageState === 'ready';
     setState('loading');
-    summary.textContent = STRINGS.summaryLoading(entry.title);
     try {
+      const entry = resolveObjectRequest(id, index);
+      summary.textContent = STRINGS.summaryLoading(entry.title);
       const { manifest, baseUrl } = await fetchManifest(entry);
       const scene = await openObjectScene(manifest, baseUrl, v.renderer);
-      if (previous) {
-        v.scene.remove(previous.root);
-        previous.dispose();
+      let photoStats;
+      let spectral: SpectralEvidence | null;
+      try {
+        [photoStats, spectral] = await Promise.all([loadPhotoStats(scene), loadSpectralEvidence(scene)]);
+      } catch (e) {
+        scene.dispose();
+        throw e;
       }
-      model.current = scene;
+      if (generation !== loadGeneration) {
+        scene.dispose(); // a newer request won; this one is dropped
+        return;
+      }
+      if (previous) {
+        v.scene.remove(previous.scene.root);
+        previous.scene.dispose();
+      }
+      const display = () => displayOf(manifest);
+      current = {
+        scene,
+        spectral,
+        targets: createTargets(scene, photoStats, spectral, display),
+        timeline: timelineFor(scene, spectral),
+      };
       v.scene.add(scene.root);
-      v.frameObject(scene.root, manifest.camera ? { ...manifest.camera } : undefined);
       picker.value = entry.id;
-      meta.textContent = [manifest.date, manifest.credits].filter(Boolean).join(' · ');
-      summary.textContent = STRINGS.summaryReady(manifest.title);
+      meta.textContent = [manifest.date, manifest.accession].filter(Boolean).join(' · ');
+      meta.title = manifest.credits ?? '';
+      choices = modeChoicesFor(scene, spectral);
+      panel.setModes(choices, choices[0]);
+      panel.configureTimeline(current.timeline);
+      appearance = { ...appearance, mode: 'original', photoId: null, timeYears: 0, light: { ...appearance.light, kelvin: manifest.lights?.find((l) => l.type !== 'ambient')?.kelvin ?? appearance.light.kelvin } };
+      panel.setKelvin(appearance.light.kelvin);
+      panel.setTime(0);
+      compare = null;
+      panel.setCompare(false);
+      resetView();
       showAlert([]);
+      refresh();
+      updateSplit();
       await v.nextFrame();
       setState('ready');
     } catch (e) {
-      const lines = e instanceof ObjectLoadError ? [STRINGS.loadFailed, ...e.lines] : [STRINGS.loadFailed, String((e as Error)?.message ?? e)];
+      const reason = e instanceof ObjectLoadError ? e.lines : [String((e as Error)?.message ?? e)];
+      const lines = [STRINGS.loadFailed, ...reason];
       if (previous) lines.push(STRINGS.keptPrevious);
       showAlert(lines);
-      if (previous && previous === model.current) {
-        picker.value = previous.id;
-        summary.textContent = STRINGS.summaryReady(previous.title);
+      if (previous) {
+        picker.value = previous.scene.id;
+        summary.textContent = STRINGS.summaryReady(previous.scene.title);
       }
       setState(wasReady || previous ? 'ready' : 'error');
       v.requestRender();
@@ -113,46 +353,139 @@ export async function boot(): Promise<void> {
     }
   }
 
+  // ---- automation API -------------------------------------------------------------------------
   const snapshot = (): AppStateSnapshot => ({
-    state: model.state,
-    objectId: model.current?.id ?? null,
-    objectTitle: model.current?.title ?? null,
-    mode: model.mode,
-    diffuseOnly: model.diffuseOnly,
-    timeYears: model.timeYears,
-    light: { ...model.light },
+    state: pageState,
+    objectId: current?.scene.id ?? null,
+    objectTitle: current?.scene.title ?? null,
+    mode: appearance.mode,
+    diffuseOnly: appearance.diffuseOnly,
+    timeYears: appearance.timeYears,
+    light: { ...appearance.light },
     camera: viewer
-      ? {
-          position: viewer.camera.position.toArray(),
-          target: viewer.controls.target.toArray(),
-          fovDeg: viewer.camera.fov,
-        }
+      ? { position: viewer.camera.position.toArray(), target: viewer.controls.target.toArray(), fovDeg: viewer.camera.fov }
       : { position: [0, 0, 0], target: [0, 0, 0], fovDeg: 35 },
-    errors: [...model.errors],
+    errors: [...errors],
   });
+
+  const readCanvas = (v: Viewer): { data: Uint8Array; width: number; height: number } => {
+    const gl = v.renderer.getContext();
+    const width = gl.drawingBufferWidth;
+    const height = gl.drawingBufferHeight;
+    const data = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    return { data, width, height };
+  };
+
+  const maskMaterial = new MeshBasicMaterial({ color: 0xffffff });
+  const colourfulness = async (): Promise<{ object: number; frame: number }> => {
+    if (!viewer || !current) return { object: 0, frame: 0 };
+    const v = viewer;
+    v.renderNow();
+    const frame = readCanvas(v);
+    // The object's mask: the same view with the object in flat white on black, the plinth hidden.
+    const background = v.renderer.getClearColor(new Color()).getHex();
+    const hidden: Object3D[] = [plinth];
+    hidden.forEach((o) => (o.visible = false));
+    v.scene.overrideMaterial = maskMaterial;
+    v.renderer.setClearColor(0x000000, 1);
+    v.renderNow();
+    const maskPixels = readCanvas(v);
+    v.scene.overrideMaterial = null;
+    v.renderer.setClearColor(background, 1);
+    hidden.forEach((o) => (o.visible = true));
+    v.renderNow();
+    const mask = new Uint8Array(frame.width * frame.height);
+    for (let i = 0; i < mask.length; i++) mask[i] = maskPixels.data[i * 4] > 127 ? 1 : 0;
+    return {
+      object: measureColourfulness(frame.data, frame.width, frame.height, mask),
+      frame: measureColourfulness(frame.data, frame.width, frame.height),
+    };
+  };
 
   const api: FadeatlasApi = {
     ready,
     getState: snapshot,
-    listObjects: () => model.index.map((e) => ({ id: e.id, title: e.title, path: e.path })),
+    listObjects: () => index.map((e) => ({ id: e.id, title: e.title, path: e.path })),
     loadObject,
+    setMode: (mode, options = {}) => {
+      const valid: ModeName[] = ['original', 'mockup', 'spectral', 'reference', 'future'];
+      if (!valid.includes(mode)) throw new Error(`unknown mode "${mode}" (one of ${valid.join(', ')})`);
+      appearance = {
+        ...appearance,
+        mode,
+        photoId: options.photoId ?? (mode === 'reference' ? appearance.photoId : null),
+        diffuseOnly: options.diffuseOnly ?? appearance.diffuseOnly,
+        overlay: options.overlay ?? appearance.overlay,
+        mockupVariant: options.mockupVariant ?? appearance.mockupVariant,
+        mockupId: options.mockupId ?? null,
+      };
+      const choice = choices.find((c) => c.mode === mode && (mode !== 'reference' || !appearance.photoId || c.photoId === appearance.photoId));
+      if (choice) panel.setActive(choice);
+      refresh();
+      updateSplit();
+    },
+    setTime: (years) => {
+      if (!Number.isFinite(years)) throw new Error(`setTime needs a finite number of years, got ${years}`);
+      appearance.timeYears = years;
+      panel.setTime(years);
+      refresh();
+      updateSplit();
+    },
+    setLight: (light) => {
+      const next: LightSetting = { ...appearance.light, ...light };
+      if (!(next.kelvin >= 1500 && next.kelvin <= 20000)) throw new Error(`light kelvin must be 1500-20000, got ${next.kelvin}`);
+      if (!(next.intensity >= 0)) throw new Error(`light intensity must be >= 0, got ${next.intensity}`);
+      appearance.light = next;
+      panel.setKelvin(next.kelvin);
+      refresh();
+    },
+    setCompare: (state) => {
+      compare = state ? { mode: state.mode, timeYears: state.timeYears ?? 0, photoId: state.photoId ?? null, split: state.split ?? 0.5 } : null;
+      panel.setCompare(!!compare);
+      refresh();
+      updateSplit();
+    },
     stats: (): RenderStats =>
       viewer
         ? collectStats(viewer)
         : { frameMs: 0, drawCalls: 0, triangles: 0, textures: 0, geometries: 0, gpuBytesEstimate: 0, jsHeapBytes: null },
+    colourfulness,
     frame: () => (viewer ? viewer.nextFrame() : Promise.resolve()),
+    shareUrl: () => {
+      const s: UrlState = {
+        object: current?.scene.id,
+        mode: appearance.mode,
+        photo: appearance.photoId ?? undefined,
+        diffuse: appearance.diffuseOnly || undefined,
+        t: appearance.timeYears,
+        kelvin: appearance.light.kelvin,
+      };
+      if (viewer) {
+        s.camera = {
+          position: viewer.camera.position.toArray() as [number, number, number],
+          target: viewer.controls.target.toArray() as [number, number, number],
+        };
+      }
+      if (compare) s.compare = { mode: compare.mode, t: compare.timeYears, photo: compare.photoId ?? undefined, split: compare.split };
+      const q = formatUrlState(s);
+      return `${location.origin}${location.pathname}?${q}`;
+    },
+    kiosk: () => (kiosk ? { attracting: kiosk.attracting, resets: kiosk.resets } : null),
   };
   window.fadeatlas = api;
 
+  // ---- start ---------------------------------------------------------------------------------
   try {
     try {
       viewer = new Viewer(canvas);
     } catch (e) {
       throw new Error(`${STRINGS.webglMissing} (${(e as Error).message})`);
     }
-    addStage(viewer);
-    model.index = await fetchIndex();
-    for (const entry of model.index) {
+    const v = viewer;
+    v.scene.add(plinth, stageSpot, stageSpot.target, stageAmbient);
+    index = await fetchIndex();
+    for (const entry of index) {
       const option = document.createElement('option');
       option.value = entry.id;
       option.textContent = entry.title;
@@ -161,30 +494,69 @@ export async function boot(): Promise<void> {
     picker.addEventListener('change', () => {
       void loadObject(picker.value).catch(() => undefined);
     });
-    const requested = new URLSearchParams(location.search).get('object');
-    const first = requested ?? model.index[0]?.id;
+    const first = url.object ?? index[0]?.id;
     if (!first) throw new Error(STRINGS.noObjects);
     await loadObject(first);
+    applyUrlState(url);
+    if (params.get('kiosk') === '1') startKioskMode();
     resolveReady();
   } catch (e) {
-    if (!model.errors.length) showAlert([String((e as Error)?.message ?? e)]);
+    if (!errors.length) showAlert([String((e as Error)?.message ?? e)]);
     setState('error');
     rejectReady(e);
   }
-}
 
-/** The display plinth and the light set that frame every object. */
-function addStage(viewer: Viewer): Group | void {
-  const plinth = new Mesh(
-    new CylinderGeometry(0.6, 0.6, 0.04, 64),
-    new MeshStandardMaterial({ color: 0x3a3d44, roughness: 0.9 }),
-  );
-  plinth.name = 'plinth';
-  plinth.position.y = -0.02;
-  viewer.scene.add(plinth);
-  const spot = new SpotLight(0xffe2c0, 40, 0, Math.PI / 6, 0.4, 2);
-  spot.position.set(1.5, 3, 2.5);
-  spot.name = 'key-spot';
-  viewer.scene.add(spot, spot.target);
-  viewer.scene.add(new AmbientLight(0xffffff, 0.35));
+  function applyUrlState(s: UrlState): void {
+    if (!current || !viewer) return;
+    if (s.mode) api.setMode(s.mode, { photoId: s.photo, diffuseOnly: s.diffuse });
+    if (s.t !== undefined) api.setTime(s.t);
+    if (s.kelvin !== undefined) api.setLight({ kelvin: s.kelvin });
+    if (s.camera) {
+      viewer.camera.position.set(...s.camera.position);
+      viewer.controls.target.set(...s.camera.target);
+      viewer.controls.update();
+    }
+    if (s.compare) api.setCompare({ mode: s.compare.mode, timeYears: s.compare.t, photoId: s.compare.photo, split: s.compare.split });
+  }
+
+  function startKioskMode(): void {
+    if (!viewer) return;
+    const v = viewer;
+    const opts = kioskOptionsFromUrl(params);
+    const startObject = current?.scene.id ?? null;
+    kiosk = startKiosk(opts, {
+      attractStart: () => {
+        if (!opts.reducedMotion) v.controls.autoRotate = true;
+        v.controls.autoRotateSpeed = 0.6;
+      },
+      attractStep: (elapsed, dt) => {
+        if (!current) return;
+        if (!opts.reducedMotion) v.controls.update(dt);
+        // Sweep the timeline from the restored past to the future and back, one cycle per 40 s.
+        const tl = current.timeline;
+        const phase = (1 - Math.cos((2 * Math.PI * elapsed) / 40)) / 2;
+        appearance.timeYears = -tl.pastYears + phase * (tl.pastYears + tl.futureYears);
+        if (appearance.mode === 'original') appearance.mode = current.spectral ? 'spectral' : current.scene.mockups.length ? 'mockup' : 'original';
+        panel.setTime(appearance.timeYears);
+        refresh();
+      },
+      attractStop: () => {
+        v.controls.autoRotate = false;
+      },
+      reset: () => {
+        compare = null;
+        panel.setCompare(false);
+        appearance = { ...defaultAppearance(), light: appearance.light };
+        const done = () => {
+          panel.setTime(0);
+          if (choices[0]) panel.setActive(choices[0]);
+          resetView();
+          refresh();
+          updateSplit();
+        };
+        if (startObject && current?.scene.id !== startObject) void loadObject(startObject).then(done, () => undefined);
+        else done();
+      },
+    });
+  }
 }

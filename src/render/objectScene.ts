@@ -1,8 +1,53 @@
 // Builds the three.js scene graph of one object from its validated manifest: the glTF model, its
-// atlas, and the material that shows it. Everything it creates is released by dispose().
-import { Group, Mesh, MeshStandardMaterial, type Material, type Texture, type WebGLRenderer } from 'three';
-import type { ObjectManifest } from '../dataset';
-import { loadGltf, loadTexture } from './loaders';
+// atlas, the segmentation atlas (baked, or segmented in a Worker when the object has none yet),
+// the mockups' SVBRDF maps and one FugitiveMaterial per mesh (plus a twin for the compare view).
+// Everything it creates is released by dispose(); no decoded pixels are kept once uploaded.
+import {
+  DataTexture,
+  Group,
+  Mesh,
+  NearestFilter,
+  RedFormat,
+  Texture,
+  UnsignedByteType,
+  ClampToEdgeWrapping,
+  NoColorSpace,
+  type BufferGeometry,
+  type Material,
+  type WebGLRenderer,
+} from 'three';
+import type { MockupSpec, ObjectManifest } from '../dataset';
+import { decodeSegmentationPng, type RegionRule } from '../segmentation';
+import { applyMatrix3ToRgba8 } from './whiteBalancePixels';
+import { loadGltf, configureTexture } from './loaders';
+import { fetchBytes, decodePng, decodeBitmap, bitmapRgba, toRgba8 } from './imagePixels';
+import {
+  FugitiveMaterial,
+  packMockupTextures,
+  bindMockupTextures,
+  uvRepeatForPhysicalSize,
+  whiteBalanceMatrix,
+  type MockupMapImages,
+  type MockupTextureArrays,
+  type CaptureIlluminant,
+} from './material';
+import { regionLabStats, type RegionLabStats } from './colourTransfer';
+import { runJob } from '../workers/client';
+import type { SegmentationJob, SegmentationJobResult } from '../workers/segmentation.worker';
+
+export interface MeshArrays {
+  positions: Float32Array;
+  uvs: Float32Array;
+  indices: Uint32Array;
+}
+
+export interface MockupEntry {
+  spec: MockupSpec;
+  layer: number;
+  uvRepeat: [number, number];
+  /** CIELAB statistics of its diffuse map (the "keep pattern" target). */
+  diffuseStats: RegionLabStats;
+}
 
 export interface ObjectScene {
   id: string;
@@ -11,7 +56,17 @@ export interface ObjectScene {
   baseUrl: URL;
   root: Group;
   meshes: Mesh[];
+  /** One per textured mesh; `compareMaterials[i]` is its twin for the right side of the wipe. */
+  materials: FugitiveMaterial[];
+  compareMaterials: FugitiveMaterial[];
   atlas: Texture;
+  atlasSize: { width: number; height: number };
+  labels: { data: Uint8Array; texture: DataTexture; baked: boolean };
+  /** Statistics per label id (index 0 = not fugitive): of the atlas as captured, and white-balanced. */
+  capturedStats: RegionLabStats[];
+  balancedStats: RegionLabStats[];
+  mockups: MockupEntry[];
+  mesh: MeshArrays;
   dispose(): void;
 }
 
@@ -32,39 +87,208 @@ async function guarded<T>(asset: string, load: () => Promise<T>): Promise<T> {
   }
 }
 
-export async function openObjectScene(manifest: ObjectManifest, baseUrl: URL, renderer: WebGLRenderer): Promise<ObjectScene> {
+/** Positions, UVs and indices of every textured mesh, merged (for tiling, area and segmentation). */
+function meshArrays(meshes: Mesh[]): MeshArrays {
+  const parts = meshes.map((m) => m.geometry as BufferGeometry);
+  let vertices = 0;
+  let indexCount = 0;
+  for (const g of parts) {
+    vertices += g.getAttribute('position').count;
+    indexCount += g.index ? g.index.count : g.getAttribute('position').count;
+  }
+  const positions = new Float32Array(vertices * 3);
+  const uvs = new Float32Array(vertices * 2);
+  const indices = new Uint32Array(indexCount);
+  let v = 0;
+  let k = 0;
+  for (const g of parts) {
+    const p = g.getAttribute('position');
+    const t = g.getAttribute('uv');
+    for (let i = 0; i < p.count; i++) {
+      positions[(v + i) * 3] = p.getX(i);
+      positions[(v + i) * 3 + 1] = p.getY(i);
+      positions[(v + i) * 3 + 2] = p.getZ(i);
+      uvs[(v + i) * 2] = t.getX(i);
+      uvs[(v + i) * 2 + 1] = t.getY(i);
+    }
+    const n = g.index ? g.index.count : p.count;
+    for (let i = 0; i < n; i++) indices[k + i] = (g.index ? g.index.getX(i) : i) + v;
+    v += p.count;
+    k += n;
+  }
+  return { positions, uvs, indices };
+}
+
+function rulesOf(manifest: ObjectManifest): RegionRule[] {
+  return (manifest.regions ?? []).map((r) => ({ id: r.id, boxes: r.rule.boxes, priority: r.priority ?? 0 }));
+}
+
+function labelTexture(labels: Uint8Array, width: number, height: number): DataTexture {
+  const t = new DataTexture(labels, width, height, RedFormat, UnsignedByteType);
+  t.magFilter = NearestFilter;
+  t.minFilter = NearestFilter;
+  t.generateMipmaps = false;
+  t.wrapS = ClampToEdgeWrapping;
+  t.wrapT = ClampToEdgeWrapping;
+  t.colorSpace = NoColorSpace;
+  t.flipY = false;
+  t.unpackAlignment = 1;
+  t.needsUpdate = true;
+  return t;
+}
+
+/** Segments the atlas in a Worker (the page stays responsive) when no segmentation atlas is baked. */
+export function segmentInWorker(
+  rgba: Uint8Array,
+  width: number,
+  height: number,
+  rules: RegionRule[],
+  mesh: MeshArrays,
+  onProgress?: (fraction: number, stage?: string) => void,
+) {
+  const job: SegmentationJob = {
+    rgba,
+    width,
+    height,
+    rules,
+    uvs: mesh.uvs,
+    indices: mesh.indices,
+    openRadius: 2,
+    closeRadius: 2,
+    minComponentTexels: 64,
+    maxHoleTexels: 64,
+    gutterPx: 8,
+  };
+  return runJob<SegmentationJob, SegmentationJobResult>(
+    () => new Worker(new URL('../workers/segmentation.worker.ts', import.meta.url), { type: 'module' }),
+    job,
+    [],
+    onProgress,
+  );
+}
+
+async function loadMockups(manifest: ObjectManifest, baseUrl: URL): Promise<{ images: MockupMapImages[]; specs: MockupSpec[] }> {
+  const specs = manifest.mockups ?? [];
+  const images = await Promise.all(
+    specs.map(async (m, i) => {
+      const load = async (role: keyof MockupSpec['maps']) => {
+        const path = m.maps[role].path;
+        return guarded(`mockups[${i}].maps.${role} (${path})`, async () => decodePng(await fetchBytes(new URL(path, baseUrl).href)));
+      };
+      const [diffuse, normal, specular, roughness] = await Promise.all([load('diffuse'), load('normal'), load('specular'), load('roughness')]);
+      return { diffuse, normal, specular, roughness, specularColourSpace: m.maps.specular.colourSpace } satisfies MockupMapImages;
+    }),
+  );
+  return { images, specs };
+}
+
+export interface OpenOptions {
+  onProgress?: (fraction: number, stage?: string) => void;
+}
+
+export async function openObjectScene(
+  manifest: ObjectManifest,
+  baseUrl: URL,
+  renderer: WebGLRenderer,
+  options: OpenOptions = {},
+): Promise<ObjectScene> {
   const modelPath = manifest.model.gltf;
   const atlasPath = manifest.model.atlas.path;
-  const [gltf, atlas] = await Promise.all([
+  const segPath = manifest.segmentation?.path;
+  const [gltf, atlasBitmap, segBytes, mockupData] = await Promise.all([
     guarded(modelPath, () => loadGltf(new URL(modelPath, baseUrl).href, renderer)),
-    guarded(atlasPath, () => loadTexture(new URL(atlasPath, baseUrl).href, { role: 'baseColour' })),
+    guarded(atlasPath, async () => decodeBitmap(await fetchBytes(new URL(atlasPath, baseUrl).href))),
+    segPath ? guarded(segPath, () => fetchBytes(new URL(segPath, baseUrl).href)) : Promise.resolve(null),
+    loadMockups(manifest, baseUrl),
   ]);
-  const created: { dispose(): void }[] = [atlas];
+  const created: { dispose(): void }[] = [];
+  const keep = <T extends { dispose(): void }>(x: T): T => {
+    created.push(x);
+    return x;
+  };
   try {
-    const image = atlas.image as { width: number; height: number };
+    const width = atlasBitmap.width;
+    const height = atlasBitmap.height;
     const { widthPx, heightPx } = manifest.model.atlas;
-    if ((widthPx && image.width !== widthPx) || (heightPx && image.height !== heightPx)) {
-      throw new AssetError(atlasPath, `is ${image.width} x ${image.height} px but object.json says ${widthPx} x ${heightPx}`);
+    if ((widthPx && width !== widthPx) || (heightPx && height !== heightPx)) {
+      throw new AssetError(atlasPath, `is ${width} x ${height} px but object.json says ${widthPx} x ${heightPx}`);
     }
     const meshes: Mesh[] = [];
     gltf.scene.traverse((o) => {
       if ((o as Mesh).isMesh) meshes.push(o as Mesh);
     });
-    const textured = meshes.filter((m) => m.geometry.getAttribute('uv'));
     if (meshes.length === 0) throw new AssetError(modelPath, 'contains no mesh');
+    const textured = meshes.filter((m) => m.geometry.getAttribute('uv'));
     if (textured.length === 0) throw new AssetError(modelPath, 'has no texture coordinates (TEXCOORD_0), so the atlas cannot be applied');
-    const material = new MeshStandardMaterial({ map: atlas, roughness: 0.85, metalness: 0 });
-    created.push(material);
-    for (const mesh of meshes) {
-      created.push(mesh.geometry);
-      const old = Array.isArray(mesh.material) ? mesh.material : [mesh.material];
-      old.forEach((m: Material) => m.dispose());
-      if (mesh.geometry.getAttribute('uv')) mesh.material = material;
+    for (const m of meshes) keep(m.geometry);
+    const mesh = meshArrays(textured);
+
+    // The atlas pixels are read once, for the segmentation (if needed) and the colour statistics.
+    const rgba = bitmapRgba(atlasBitmap);
+    let labels: Uint8Array;
+    const baked = segBytes !== null;
+    if (segBytes) {
+      const decoded = guardedSync(segPath!, () => decodeSegmentationPng(segBytes));
+      if (decoded.width !== width || decoded.height !== height) {
+        throw new AssetError(segPath!, `is ${decoded.width} x ${decoded.height} px but the atlas ${atlasPath} is ${width} x ${height}: they must share one UV space`);
+      }
+      labels = decoded.labels;
+    } else {
+      const job = segmentInWorker(rgba.slice(), width, height, rulesOf(manifest), mesh, options.onProgress);
+      labels = (await job.promise).labels;
     }
+    const regionCount = manifest.regions?.length ?? 0;
+    const wb = whiteBalanceMatrix(manifest.model.captureIlluminant as CaptureIlluminant);
+    const capturedStats = regionLabStats(rgba, labels, regionCount);
+    const balancedStats = regionLabStats(applyMatrix3ToRgba8(rgba, wb.elements), labels, regionCount);
+
+    const atlas = keep(new Texture(atlasBitmap));
+    configureTexture(atlas, { role: 'baseColour' });
+    const labelTex = keep(labelTexture(labels, width, height));
+
+    let arrays: MockupTextureArrays | null = null;
+    const mockups: MockupEntry[] = [];
+    if (mockupData.images.length) {
+      arrays = packMockupTextures(mockupData.images);
+      for (const t of Object.values(arrays)) keep(t);
+      const metresPerUnit = manifest.model.metresPerUnit ?? 1;
+      mockupData.specs.forEach((spec, layer) => {
+        const img = mockupData.images[layer].diffuse;
+        const diffuseRgba = toRgba8(img);
+        const stats = regionLabStats(diffuseRgba, new Uint8Array(img.width * img.height).fill(1), 1)[1];
+        mockups.push({
+          spec,
+          layer,
+          uvRepeat: uvRepeatForPhysicalSize(mesh.positions, mesh.uvs, mesh.indices, metresPerUnit, spec.sizeMm),
+          diffuseStats: stats,
+        });
+      });
+    }
+
+    const materials: FugitiveMaterial[] = [];
+    const compareMaterials: FugitiveMaterial[] = [];
+    for (const m of meshes) {
+      const old = Array.isArray(m.material) ? m.material : [m.material];
+      old.forEach((x: Material) => x.dispose());
+      if (!m.geometry.getAttribute('uv')) continue;
+      const useTangent = !!m.geometry.getAttribute('tangent');
+      const make = () => {
+        const mat = keep(new FugitiveMaterial({ useTangent }));
+        mat.uniforms.atlasMap.value = atlas;
+        mat.uniforms.segmentationMap.value = labelTex;
+        mat.uniforms.atlasWhiteBalance.value.copy(wb);
+        if (arrays) bindMockupTextures(mat, arrays);
+        return mat;
+      };
+      const primary = make();
+      m.material = primary;
+      materials.push(primary);
+      compareMaterials.push(make());
+    }
+
     const root = new Group();
     root.name = `object:${manifest.id}`;
-    const scale = manifest.model.metresPerUnit ?? 1;
-    gltf.scene.scale.setScalar(scale);
+    gltf.scene.scale.setScalar(manifest.model.metresPerUnit ?? 1);
     root.add(gltf.scene);
     return {
       id: manifest.id,
@@ -72,12 +296,32 @@ export async function openObjectScene(manifest: ObjectManifest, baseUrl: URL, re
       manifest,
       baseUrl,
       root,
-      meshes,
+      meshes: textured,
+      materials,
+      compareMaterials,
       atlas,
-      dispose: () => created.forEach((c) => c.dispose()),
+      atlasSize: { width, height },
+      labels: { data: labels, texture: labelTex, baked },
+      capturedStats,
+      balancedStats,
+      mockups,
+      mesh,
+      dispose: () => {
+        created.forEach((c) => c.dispose());
+        atlasBitmap.close();
+      },
     };
   } catch (e) {
     created.forEach((c) => c.dispose());
+    atlasBitmap.close();
     throw e;
+  }
+}
+
+function guardedSync<T>(asset: string, fn: () => T): T {
+  try {
+    return fn();
+  } catch (e) {
+    throw new AssetError(asset, (e as Error).message);
   }
 }

@@ -24,6 +24,13 @@ export interface CameraPose {
   fovDeg?: number;
 }
 
+/** A before/after wipe: the left of `fraction` shows the scene as is, the right after `enter()`. */
+export interface SplitView {
+  fraction: number;
+  enter(): void;
+  leave(): void;
+}
+
 export class Viewer {
   readonly renderer: WebGLRenderer;
   readonly scene = new Scene();
@@ -37,6 +44,7 @@ export class Viewer {
   private frameRequested = false;
   private readonly frameListeners = new Set<() => void>();
   private disposed = false;
+  private split: SplitView | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement, options: ViewerOptions = {}) {
     this.maxPixelRatio = options.maxPixelRatio ?? 2;
@@ -81,10 +89,34 @@ export class Viewer {
   renderNow(): void {
     if (this.disposed) return;
     const t0 = performance.now();
-    this.renderer.render(this.scene, this.camera);
+    const split = this.split;
+    if (split) {
+      const w = this.canvas.clientWidth;
+      const h = this.canvas.clientHeight;
+      const x = Math.round(Math.min(1, Math.max(0, split.fraction)) * w);
+      this.renderer.setScissorTest(true);
+      this.renderer.setScissor(0, 0, x, h);
+      this.renderer.render(this.scene, this.camera);
+      split.enter();
+      this.renderer.setScissor(x, 0, w - x, h);
+      this.renderer.render(this.scene, this.camera);
+      split.leave();
+      this.renderer.setScissorTest(false);
+    } else {
+      this.renderer.render(this.scene, this.camera);
+    }
     this.lastFrameMs = performance.now() - t0;
     this.frameCount++;
     for (const fn of this.frameListeners) fn();
+  }
+
+  setSplit(split: SplitView | null): void {
+    this.split = split;
+    this.requestRender();
+  }
+
+  get splitView(): SplitView | null {
+    return this.split;
   }
 
   onFrame(fn: () => void): () => void {

@@ -1,0 +1,78 @@
+// The shareable link: the URL carries object, mode, photo, time, light, camera and the comparison,
+// so a curator can send exactly what they see. Parsing never trusts the URL: unknown or malformed
+// values are dropped (the defaults apply), never thrown.
+import type { ModeName } from './api';
+
+export interface UrlState {
+  object?: string;
+  mode?: ModeName;
+  photo?: string;
+  diffuse?: boolean;
+  t?: number;
+  kelvin?: number;
+  camera?: { position: [number, number, number]; target: [number, number, number] };
+  compare?: { mode: ModeName; t: number; photo?: string; split: number };
+}
+
+const MODES: ModeName[] = ['original', 'mockup', 'spectral', 'reference', 'future'];
+const isMode = (v: string | null): v is ModeName => v !== null && (MODES as string[]).includes(v);
+
+function num(v: string | null, min: number, max: number): number | undefined {
+  if (v === null || v.trim() === '') return undefined;
+  const n = Number(v);
+  return Number.isFinite(n) && n >= min && n <= max ? n : undefined;
+}
+
+function vec3(v: string | null): [number, number, number] | undefined {
+  if (!v) return undefined;
+  const parts = v.split(',').map(Number);
+  return parts.length === 3 && parts.every((p) => Number.isFinite(p) && Math.abs(p) < 1e4) ? (parts as [number, number, number]) : undefined;
+}
+
+export function parseUrlState(search: string): UrlState {
+  const q = new URLSearchParams(search);
+  const out: UrlState = {};
+  const object = q.get('object');
+  if (object) out.object = object;
+  const mode = q.get('mode');
+  if (isMode(mode)) out.mode = mode;
+  const photo = q.get('photo');
+  if (photo && /^[\w.-]{1,128}$/.test(photo)) out.photo = photo;
+  if (q.get('diffuse') === '1') out.diffuse = true;
+  const t = num(q.get('t'), -10000, 10000);
+  if (t !== undefined) out.t = t;
+  const kelvin = num(q.get('k'), 1500, 20000);
+  if (kelvin !== undefined) out.kelvin = kelvin;
+  const position = vec3(q.get('cam'));
+  const target = vec3(q.get('look'));
+  if (position && target) out.camera = { position, target };
+  const cmp = q.get('cmp');
+  if (cmp) {
+    const [m, tt, ph] = cmp.split(':');
+    const split = num(q.get('split'), 0, 1) ?? 0.5;
+    const ct = num(tt ?? null, -10000, 10000);
+    if (isMode(m) && ct !== undefined) out.compare = { mode: m, t: ct, split, ...(ph && /^[\w.-]{1,128}$/.test(ph) ? { photo: ph } : {}) };
+  }
+  return out;
+}
+
+const round = (n: number, d = 3): string => String(Math.round(n * 10 ** d) / 10 ** d);
+
+export function formatUrlState(s: UrlState): string {
+  const q = new URLSearchParams();
+  if (s.object) q.set('object', s.object);
+  if (s.mode) q.set('mode', s.mode);
+  if (s.photo) q.set('photo', s.photo);
+  if (s.diffuse) q.set('diffuse', '1');
+  if (s.t !== undefined) q.set('t', round(s.t, 2));
+  if (s.kelvin !== undefined) q.set('k', String(Math.round(s.kelvin)));
+  if (s.camera) {
+    q.set('cam', s.camera.position.map((v) => round(v)).join(','));
+    q.set('look', s.camera.target.map((v) => round(v)).join(','));
+  }
+  if (s.compare) {
+    q.set('cmp', [s.compare.mode, round(s.compare.t, 2), s.compare.photo ?? ''].join(':').replace(/:$/, ''));
+    q.set('split', round(s.compare.split, 3));
+  }
+  return q.toString();
+}

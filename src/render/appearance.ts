@@ -1,0 +1,156 @@
+// What the object looks like in one app state: which FugitiveMaterial mode, which region slot shows
+// which evidence (a mockup layer, a spectral target at time t, a reference photo's statistics),
+// and the lights. Applying a state writes uniforms (and flips defines only when the mode changes).
+import type { LightSpec, ObjectManifest } from '../dataset';
+import { setLights, setRegion, clearRegions, MAX_REGIONS, type FugitiveMaterial, type LightParams } from './material';
+import type { LabStats } from './colourTransfer';
+import type { MockupEntry, ObjectScene } from './objectScene';
+import type { LightSetting, ModeName } from '../app/api';
+
+export type MockupVariant = 'replace' | 'keepPattern';
+
+export interface AppearanceState {
+  mode: ModeName;
+  /** Reference mode: the photo shown (defaults to the first). */
+  photoId: string | null;
+  diffuseOnly: boolean;
+  overlay: boolean;
+  /** Years relative to today (negative = past). */
+  timeYears: number;
+  mockupVariant: MockupVariant;
+  /** Mockup mode: a fixed mockup instead of the one the timeline picks. */
+  mockupId: string | null;
+  light: LightSetting;
+  exposure: number;
+  toneMapping: 'none' | 'pbrNeutral';
+}
+
+/** Where the evidence-derived targets come from (the spectral model, the photos, the timeline). */
+export interface TargetProvider {
+  /** Target CIELAB statistics of region `regionIndex` at `tYears` under `light`, or null if the object has no spectral evidence for it. */
+  spectral(regionIndex: number, tYears: number, light: LightSetting): LabStats | null;
+  reference(photoId: string, regionIndex: number): LabStats | null;
+  /** The mockup a region takes at `tYears` (unaged for the past, aged steps for the future). */
+  mockupAt(regionIndex: number, tYears: number): MockupEntry | null;
+}
+
+/** Region slots: fugitive regions first, then the protected ones, up to MAX_REGIONS. */
+export function regionSlots(manifest: ObjectManifest): number[] {
+  const regions = manifest.regions ?? [];
+  const order = regions.map((r, i) => ({ i, fugitive: r.fugitive !== false })).sort((a, b) => Number(b.fugitive) - Number(a.fugitive));
+  return order.slice(0, MAX_REGIONS).map((o) => o.i);
+}
+
+const KEY_LIGHT_TYPES = new Set(['spot', 'point', 'directional']);
+
+/**
+ * The object's lights with the app's key light applied. Intensity convention of the app: a light's
+ * `intensity` is the irradiance it gives at its target in units of π/4 — so intensity 4/π ≈ 1.27
+ * would make a white Lambertian sheet facing it reflect radiance 1/π·π = 1; the default 3 shows a
+ * white diffuser at 0.75, leaving headroom for highlights. Point and spot lights fall off as 1/d².
+ */
+export function lightsFor(manifest: ObjectManifest, key: LightSetting): LightParams[] {
+  const specs: LightSpec[] = manifest.lights?.length
+    ? manifest.lights
+    : [
+        { type: 'spot', kelvin: 3500, intensity: 3, position: [1.5, 2.5, 2.2], target: [0, 1, 0], angleDeg: 35, penumbra: 0.35 },
+        { type: 'ambient', kelvin: 6500, intensity: 0.2 },
+      ];
+  let keyDone = false;
+  const out: LightParams[] = [];
+  for (const s of specs) {
+    const isKey = !keyDone && KEY_LIGHT_TYPES.has(s.type);
+    const kelvin = isKey ? key.kelvin : s.kelvin;
+    const type = isKey ? key.type : s.type;
+    const intensity = isKey ? key.intensity : s.intensity;
+    if (isKey) keyDone = true;
+    const position = s.position ?? [1.5, 2.5, 2.2];
+    const target = s.target ?? [0, 1, 0];
+    const d2 = (position[0] - target[0]) ** 2 + (position[1] - target[1]) ** 2 + (position[2] - target[2]) ** 2;
+    const atTarget = (intensity * Math.PI) / 4;
+    const locus = s.locus ?? 'planckian';
+    switch (type) {
+      case 'ambient':
+        out.push({ type: 'ambient', kelvin, locus, intensity });
+        break;
+      case 'hemisphere':
+        out.push({ type: 'hemisphere', kelvin, locus, intensity, groundKelvin: 3000, groundIntensity: intensity * 0.3 });
+        break;
+      case 'directional':
+        out.push({ type: 'directional', kelvin, locus, intensity: atTarget, position, target });
+        break;
+      case 'point':
+        out.push({ type: 'point', kelvin, locus, intensity: atTarget * d2, position, decay: 2 });
+        break;
+      case 'spot':
+        out.push({
+          type: 'spot',
+          kelvin,
+          locus,
+          intensity: atTarget * d2,
+          position,
+          target,
+          angleDeg: s.angleDeg ?? 35,
+          penumbra: s.penumbra ?? 0.3,
+          decay: 2,
+        });
+        break;
+    }
+  }
+  return out;
+}
+
+function fugitiveModeOf(state: AppearanceState): 'today' | 'mockup' | 'transfer' {
+  if (state.mode === 'original') return 'today';
+  if (state.mode === 'mockup' && state.mockupVariant === 'replace') return 'mockup';
+  return 'transfer';
+}
+
+/** Writes `state` into the materials (one per mesh). Cheap: uniforms, and defines only on a mode flip. */
+export function applyAppearance(
+  scene: ObjectScene,
+  materials: readonly FugitiveMaterial[],
+  state: AppearanceState,
+  targets: TargetProvider,
+): void {
+  const manifest = scene.manifest;
+  const regions = manifest.regions ?? [];
+  const lights = lightsFor(manifest, state.light);
+  const slots = regionSlots(manifest);
+  const fmode = fugitiveModeOf(state);
+  const photoId = state.photoId ?? manifest.photos?.[0]?.id ?? null;
+  const fixedMockup = state.mockupId ? scene.mockups.find((m) => m.spec.id === state.mockupId) ?? null : null;
+  for (const mat of materials) {
+    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping });
+    mat.setExposure(state.exposure);
+    setLights(mat, lights);
+    clearRegions(mat);
+    slots.forEach((ri, slot) => {
+      const label = ri + 1;
+      const fugitive = regions[ri].fugitive !== false;
+      const source = scene.capturedStats[label];
+      // Without evidence a slot keeps the scan's colour (white-balanced, as outside the regions).
+      let target: LabStats = scene.balancedStats[label];
+      let mockup: MockupEntry | null = null;
+      if (fugitive && source.count > 0) {
+        if (state.mode === 'mockup') {
+          mockup = fixedMockup ?? targets.mockupAt(ri, state.timeYears);
+          if (mockup && state.mockupVariant === 'keepPattern') target = mockup.diffuseStats;
+        } else if (state.mode === 'spectral' || state.mode === 'future') {
+          target = targets.spectral(ri, state.timeYears, state.light) ?? target;
+        } else if (state.mode === 'reference' && photoId) {
+          target = targets.reference(photoId, ri) ?? target;
+        }
+      }
+      const range = mockup?.spec.maps.roughness.rotationRange;
+      setRegion(mat, slot, {
+        label,
+        mockupLayer: mockup ? mockup.layer : -1,
+        uvRepeat: mockup?.uvRepeat ?? [1, 1],
+        rotationRangeDeg: range ? [range[0], range[1]] : [0, 180],
+        source,
+        target,
+      });
+    });
+  }
+}

@@ -1,0 +1,216 @@
+// The visitor controls: plain-language mode buttons, the timeline in years, light presets and a
+// kelvin slider, compare and reset. Pure DOM, text only through textContent, keyboard operable.
+import { STRINGS, type ModeKey } from './strings';
+
+export interface ModeChoice {
+  mode: ModeKey;
+  /** For reference mode: which photo. */
+  photoId?: string;
+  label: string;
+  help: string;
+}
+
+export interface TimelineConfig {
+  /** Years before today the object was made (the left end). */
+  pastYears: number;
+  futureYears: number;
+  madeLabel: string;
+  /** Years (relative to today) beyond which the curve is extrapolated; null if nothing is. */
+  extrapolatedFromYears: number | null;
+  /** Years at which the just-noticeable fade is crossed; null if never within range. */
+  noticeableAtYears: number | null;
+  displayLux: number;
+}
+
+export interface VisitorCallbacks {
+  onMode(choice: ModeChoice): void;
+  onTime(years: number): void;
+  onKelvin(kelvin: number): void;
+  onResetView(): void;
+  onCompare(active: boolean): void;
+  onDiffuseOnly(on: boolean): void;
+}
+
+export interface VisitorPanel {
+  setModes(choices: ModeChoice[], active: ModeChoice): void;
+  setActive(choice: ModeChoice): void;
+  configureTimeline(config: TimelineConfig): void;
+  setTime(years: number): void;
+  setKelvin(kelvin: number): void;
+  setCompare(active: boolean): void;
+  timeLabel(years: number): string;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> = {}, text?: string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  Object.assign(e, props);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+const KELVIN_PRESETS: { key: keyof typeof STRINGS.lightPresets; kelvin: number }[] = [
+  { key: 'led', kelvin: 3000 },
+  { key: 'halogen', kelvin: 3500 },
+  { key: 'daylight', kelvin: 6600 },
+];
+
+export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): VisitorPanel {
+  host.replaceChildren();
+
+  // Modes
+  const modeGroup = el('div', { className: 'group modes', role: 'group' } as Partial<HTMLDivElement>);
+  modeGroup.setAttribute('aria-label', STRINGS.modesLabel);
+  const modeButtons = el('div', { className: 'buttons' });
+  const modeHelp = el('p', { className: 'help', id: 'mode-help' });
+  modeHelp.setAttribute('aria-live', 'polite');
+  modeGroup.append(el('h2', {}, STRINGS.modesLabel), modeButtons, modeHelp);
+  let choices: ModeChoice[] = [];
+  const sameChoice = (a: ModeChoice, b: ModeChoice) => a.mode === b.mode && (a.photoId ?? '') === (b.photoId ?? '');
+
+  const diffuse = el('label', { className: 'check' });
+  const diffuseBox = el('input', { type: 'checkbox', id: 'diffuse-only' });
+  diffuse.append(diffuseBox, document.createTextNode(' ' + STRINGS.diffuseOnly));
+  diffuseBox.addEventListener('change', () => cb.onDiffuseOnly(diffuseBox.checked));
+  modeGroup.append(diffuse);
+
+  // Timeline
+  const timeGroup = el('div', { className: 'group timeline' });
+  const timeId = 'timeline';
+  const timeLabel = el('label', { htmlFor: timeId }, STRINGS.timelineLabel);
+  const timeTrack = el('div', { className: 'track' });
+  const time = el('input', { type: 'range', id: timeId, min: '-30', max: '30', step: '0.1', value: '0' });
+  const shade = el('div', { className: 'extrapolated', title: STRINGS.extrapolated });
+  const todayMark = el('div', { className: 'mark today' });
+  const jndMark = el('div', { className: 'mark jnd', title: STRINGS.justNoticeable });
+  timeTrack.append(shade, todayMark, jndMark, time);
+  const timeValue = el('output', { className: 'value' });
+  timeValue.htmlFor.add(timeId);
+  const ends = el('div', { className: 'ends' });
+  const madeEnd = el('span');
+  const todayEnd = el('span', {}, STRINGS.timeToday);
+  const futureEnd = el('span');
+  ends.append(madeEnd, todayEnd, futureEnd);
+  timeGroup.append(timeLabel, timeTrack, ends, timeValue);
+  let timeline: TimelineConfig = { pastYears: 30, futureYears: 30, madeLabel: '', extrapolatedFromYears: null, noticeableAtYears: null, displayLux: 50 };
+
+  const labelFor = (years: number): string => {
+    if (Math.abs(years) < 0.05) return STRINGS.timeToday;
+    if (years <= -timeline.pastYears + 0.05) return timeline.madeLabel;
+    return years < 0 ? STRINGS.timeYearsAgo(-years) : STRINGS.timeYearsAhead(years, timeline.displayLux);
+  };
+  const showTime = (): void => {
+    const y = Number(time.value);
+    timeValue.textContent = labelFor(y);
+    time.setAttribute('aria-valuetext', labelFor(y));
+  };
+  time.addEventListener('input', () => {
+    showTime();
+    cb.onTime(Number(time.value));
+  });
+
+  // Light
+  const lightGroup = el('div', { className: 'group light' });
+  const presetRow = el('div', { className: 'buttons' });
+  const presetButtons = KELVIN_PRESETS.map((p) => {
+    const b = el('button', { type: 'button' }, STRINGS.lightPresets[p.key]);
+    b.dataset.kelvin = String(p.kelvin);
+    b.addEventListener('click', () => {
+      setKelvin(p.kelvin);
+      cb.onKelvin(p.kelvin);
+    });
+    presetRow.append(b);
+    return b;
+  });
+  const kelvinId = 'kelvin';
+  const kelvin = el('input', { type: 'range', id: kelvinId, min: '1500', max: '10000', step: '50', value: '3500' });
+  const kelvinValue = el('output', { className: 'value' });
+  kelvinValue.htmlFor.add(kelvinId);
+  kelvin.addEventListener('input', () => {
+    setKelvin(Number(kelvin.value));
+    cb.onKelvin(Number(kelvin.value));
+  });
+  lightGroup.append(el('h2', {}, STRINGS.lightLabel), presetRow, el('label', { htmlFor: kelvinId }, STRINGS.kelvinLabel), kelvin, kelvinValue);
+
+  // View
+  const viewGroup = el('div', { className: 'group view' });
+  const compare = el('button', { type: 'button', id: 'compare' }, STRINGS.compareOff);
+  compare.setAttribute('aria-pressed', 'false');
+  compare.addEventListener('click', () => {
+    const on = compare.getAttribute('aria-pressed') !== 'true';
+    setCompare(on);
+    cb.onCompare(on);
+  });
+  const reset = el('button', { type: 'button', id: 'reset-view' }, STRINGS.resetView);
+  reset.addEventListener('click', () => cb.onResetView());
+  viewGroup.append(compare, reset);
+
+  host.append(modeGroup, timeGroup, lightGroup, viewGroup);
+
+  function setKelvin(k: number): void {
+    kelvin.value = String(k);
+    kelvinValue.textContent = STRINGS.kelvinValue(Math.round(k));
+    for (const b of presetButtons) b.setAttribute('aria-pressed', String(Number(b.dataset.kelvin) === Math.round(k)));
+  }
+  function setCompare(on: boolean): void {
+    compare.setAttribute('aria-pressed', String(on));
+    compare.textContent = on ? STRINGS.compareOn : STRINGS.compareOff;
+  }
+  function setActive(choice: ModeChoice): void {
+    for (const b of modeButtons.querySelectorAll('button')) {
+      const c = choices[Number(b.dataset.index)];
+      b.setAttribute('aria-pressed', String(sameChoice(c, choice)));
+    }
+    modeHelp.textContent = choice.help;
+  }
+  setKelvin(3500);
+  showTime();
+
+  return {
+    setModes(list, active) {
+      choices = list;
+      modeButtons.replaceChildren(
+        ...list.map((c, i) => {
+          const b = el('button', { type: 'button' }, c.label);
+          b.dataset.index = String(i);
+          b.dataset.mode = c.mode;
+          if (c.photoId) b.dataset.photo = c.photoId;
+          b.title = c.help;
+          b.addEventListener('click', () => {
+            setActive(c);
+            cb.onMode(c);
+          });
+          return b;
+        }),
+      );
+      setActive(active);
+    },
+    setActive,
+    configureTimeline(config) {
+      timeline = config;
+      time.min = String(-config.pastYears);
+      time.max = String(config.futureYears);
+      const span = config.pastYears + config.futureYears;
+      const at = (y: number) => `${(100 * (y + config.pastYears)) / span}%`;
+      todayMark.style.left = at(0);
+      if (config.extrapolatedFromYears !== null) {
+        shade.hidden = false;
+        shade.style.left = at(config.extrapolatedFromYears);
+        shade.style.right = '0';
+      } else shade.hidden = true;
+      if (config.noticeableAtYears !== null) {
+        jndMark.hidden = false;
+        jndMark.style.left = at(config.noticeableAtYears);
+      } else jndMark.hidden = true;
+      madeEnd.textContent = config.madeLabel;
+      futureEnd.textContent = STRINGS.timeYearsAhead(config.futureYears, config.displayLux);
+      showTime();
+    },
+    setTime(years) {
+      time.value = String(years);
+      showTime();
+    },
+    setKelvin,
+    setCompare,
+    timeLabel: labelFor,
+  };
+}
