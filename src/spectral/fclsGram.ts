@@ -49,48 +49,71 @@ export class FclsGramSolver {
       return;
     }
 
-    // Feasible start: the vertex e_j with the lowest objective G_jj - 2 b_j.
-    let start = 0;
-    let startValue = Infinity;
-    for (let j = 0; j < k; j++) {
-      const v = G[j * k + j] - 2 * b[j];
-      if (v < startValue) {
-        startValue = v;
-        start = j;
+    // Guess the free set as where that solution is positive (right whenever it only pushed
+    // abundances of absent endmembers below zero). If the guess's own solution is feasible it
+    // is a valid start, optimal on its free set, and the KKT check below decides.
+    let free = 0;
+    for (let i = 0; i < k; i++) if (z[i] > 0) free |= 1 << i;
+    let started = false;
+    if (free !== 0) {
+      this.solver.solveSumToOne(free, b, z);
+      started = true;
+      for (let i = 0; i < k; i++) {
+        if (free & (1 << i) && !(z[i] >= 0)) {
+          started = false;
+          break;
+        }
       }
-      a[j] = 0;
+      if (started) for (let i = 0; i < k; i++) a[i] = free & (1 << i) ? z[i] : 0;
     }
-    a[start] = 1;
-    let free = 1 << start;
+    if (!started) {
+      // Otherwise start from the vertex e_j with the lowest objective G_jj - 2 b_j.
+      let best = 0;
+      let bestValue = Infinity;
+      for (let j = 0; j < k; j++) {
+        const v = G[j * k + j] - 2 * b[j];
+        if (v < bestValue) {
+          bestValue = v;
+          best = j;
+        }
+        a[j] = 0;
+      }
+      a[best] = 1;
+      free = 1 << best;
+    }
     let entered = -1;
+    let optimalOnFree = started;
     const tolerance = RELATIVE_TOLERANCE * (this.gramMax + this.sqrtGramMax * Math.sqrt(xx));
 
     for (let iteration = 0; iteration < this.maxIterations; iteration++) {
-      this.solver.solveSumToOne(free, b, z);
-      let alpha = Infinity;
-      let blocking = -1;
-      for (let i = 0; i < k; i++) {
-        if (!(free & (1 << i)) || z[i] >= 0) continue;
-        const ratio = a[i] / (a[i] - z[i]);
-        if (ratio < alpha) {
-          alpha = ratio;
-          blocking = i;
-        }
-      }
-      if (blocking >= 0) {
-        if (blocking === entered && a[entered] === 0) return; // rounding: current a is optimal
+      if (!optimalOnFree) {
+        this.solver.solveSumToOne(free, b, z);
+        let alpha = Infinity;
+        let blocking = -1;
         for (let i = 0; i < k; i++) {
-          if (!(free & (1 << i))) continue;
-          a[i] += alpha * (z[i] - a[i]);
-          if (i === blocking || a[i] <= 0) {
-            a[i] = 0;
-            free &= ~(1 << i);
+          if (!(free & (1 << i)) || z[i] >= 0) continue;
+          const ratio = a[i] / (a[i] - z[i]);
+          if (ratio < alpha) {
+            alpha = ratio;
+            blocking = i;
           }
         }
-        entered = -1;
-        continue;
+        if (blocking >= 0) {
+          if (blocking === entered && a[entered] === 0) return; // rounding: current a is optimal
+          for (let i = 0; i < k; i++) {
+            if (!(free & (1 << i))) continue;
+            a[i] += alpha * (z[i] - a[i]);
+            if (i === blocking || a[i] <= 0) {
+              a[i] = 0;
+              free &= ~(1 << i);
+            }
+          }
+          entered = -1;
+          continue;
+        }
+        for (let i = 0; i < k; i++) a[i] = free & (1 << i) ? z[i] : 0;
       }
-      for (let i = 0; i < k; i++) a[i] = free & (1 << i) ? z[i] : 0;
+      optimalOnFree = false;
 
       // KKT: gradient g = G a - b; on the free set g_i = -mu; a fixed variable may leave its
       // bound when its multiplier lambda_j = g_j + mu is negative.

@@ -49,8 +49,20 @@ export class NnlsGramSolver {
     }
 
     const tolerance = RELATIVE_TOLERANCE * this.sqrtGramMax * Math.sqrt(xx);
-    for (let i = 0; i < k; i++) a[i] = 0;
+    // Warm start: the passive set where that solution is positive. If its own solution is
+    // strictly positive it is a valid Lawson-Hanson state; otherwise start from a = 0.
     let passive = 0;
+    for (let i = 0; i < k; i++) if (z[i] > 0) passive |= 1 << i;
+    if (passive !== 0) {
+      this.solver.solveUnconstrained(passive, b, z);
+      for (let i = 0; i < k; i++) {
+        if (passive & (1 << i) && !(z[i] > 0)) {
+          passive = 0;
+          break;
+        }
+      }
+    }
+    for (let i = 0; i < k; i++) a[i] = passive & (1 << i) ? z[i] : 0;
     for (let outer = 0; outer < this.maxIterations; outer++) {
       // w = b - G a: the negative gradient; a zero variable with w_j > 0 should enter.
       let enter = -1;
