@@ -95,10 +95,16 @@ function median(xs: number[]): number {
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 }
 
+let lastCpuMs = 0;
+/** Wall time of fn in ms; its CPU time (user + system, this process) is left in lastCpuMs. */
 function time(fn: () => void): number {
+  const c0 = process.cpuUsage();
   const t0 = performance.now();
   fn();
-  return performance.now() - t0;
+  const wall = performance.now() - t0;
+  const c = process.cpuUsage(c0);
+  lastCpuMs = (c.user + c.system) / 1000;
+  return wall;
 }
 
 export async function runSegmentationBench(): Promise<BenchResult[]> {
@@ -108,6 +114,7 @@ export async function runSegmentationBench(): Promise<BenchResult[]> {
   const priorities = RULES.map((r) => r.priority);
   const core = { rules: RULES, openRadius: 2, closeRadius: 2, element: 'disc' as const, coverage, gutterPx: 4 };
   const totals: number[] = [];
+  const totalsCpu: number[] = [];
   const stageTimes: Record<string, number[]> = {};
   const full: number[] = [];
   const separate: number[] = [];
@@ -116,6 +123,7 @@ export async function runSegmentationBench(): Promise<BenchResult[]> {
   for (let run = -1; run < RUNS; run++) {
     let res = segmentAtlasSync(rgba, w, h, core);
     const tCore = time(() => { res = segmentAtlasSync(rgba, w, h, core); });
+    const cpuCore = lastCpuMs;
     const tFull = time(() => { segmentAtlasSync(rgba, w, h, { ...core, minComponentTexels: 64, maxHoleTexels: 64 }); });
     // The same work through the byte-image public functions, one after the other.
     const tSeparate = time(() => {
@@ -126,6 +134,7 @@ export async function runSegmentationBench(): Promise<BenchResult[]> {
     const tRaster = time(() => { rasteriseUvCoverage(uvs, indices, w, h); });
     if (run < 0) continue;
     totals.push(tCore);
+    totalsCpu.push(cpuCore);
     for (const [k, v] of Object.entries(res.timingsMs)) (stageTimes[k] ??= []).push(v);
     full.push(tFull);
     separate.push(tSeparate);
@@ -143,7 +152,8 @@ export async function runSegmentationBench(): Promise<BenchResult[]> {
   return [
     {
       name: `segmentAtlasSync ${px}: eq.1 + open/close r=2 (disc) + gutter 4 px`, median: median(totals), unit: 'ms', runs: RUNS,
-      note: `goal <= 400 ms, one thread; 3 rules / 4 boxes, ${(covered * 100).toFixed(0)} % covered, 16 charts`,
+      note: `goal <= 400 ms, one thread; CPU time median ${median(totalsCpu).toFixed(0)} ms (wall exceeds it when the machine is shared); `
+        + `3 rules / 4 boxes, ${(covered * 100).toFixed(0)} % covered, 16 charts`,
     },
     ...Object.entries(stageTimes).map(([k, v]) => ({ name: `  stage ${k}`, median: median(v), unit: 'ms', runs: RUNS })),
     { name: `same via segmentRegions + openCloseLabels + dilateIntoGutter`, median: median(separate), unit: 'ms', runs: RUNS },

@@ -7,7 +7,7 @@
 // closing = erode(dilate(m)) with the same element. At the image border the element is clipped to
 // the image (erosion treats outside as set, dilation as unset); that keeps erosion and dilation an
 // adjunction on the image domain, so opening and closing are idempotent as in the textbook.
-import { packLabels, packMask, paintLabel, setTailBits, unpackMask } from './bitMask';
+import { packLabels, packMask, paintLabel, setTailBits, tailBits, unpackMask } from './bitMask';
 import type { BitMask } from './bitMask';
 
 export type StructuringElement = 'disc' | 'square';
@@ -133,6 +133,41 @@ function erodeColumns(src: Int32Array, dst: Int32Array, wpr: number, height: num
   for (let i = 0; i < dst.length; i++) dst[i] &= up[i];
 }
 
+/**
+ * Horizontal erosions by every half-width the disc needs, in one pass: the word-by-word AND over
+ * shifts 1..k holds the erosion by k after step k, so each needed k is stored on the way.
+ */
+function erodeRowsAllWidths(
+  src: Int32Array, wpr: number, height: number, r: number,
+  into: Map<number, Int32Array>, halfWidthAt: (d: number) => number,
+): void {
+  const store: (Int32Array | null)[] = new Array(r + 1).fill(null);
+  let maxW = 0;
+  for (let d = 0; d <= r; d++) {
+    const hw = halfWidthAt(d);
+    if (hw === 0 || store[hw]) continue;
+    store[hw] = new Int32Array(src.length);
+    into.set(hw, store[hw]!);
+    if (hw > maxW) maxW = hw;
+  }
+  if (maxW === 0) return;
+  for (let off = 0, end = wpr * height; off < end; off += wpr) {
+    let prev = -1;
+    let cur = src[off];
+    for (let j = 0; j < wpr; j++) {
+      const next = j + 1 < wpr ? src[off + j + 1] : -1;
+      let e = cur;
+      for (let k = 1; k <= maxW; k++) {
+        e &= ((cur >>> k) | (next << (32 - k))) & ((cur << k) | (prev >>> (32 - k)));
+        const t = store[k];
+        if (t !== null) t[off + j] = e;
+      }
+      prev = cur;
+      cur = next;
+    }
+  }
+}
+
 /** Half-width of the disc's row at vertical offset d. */
 function discHalfWidth(r: number, d: number): number {
   return Math.floor(Math.sqrt(r * r - d * d) + 1e-9);
@@ -151,13 +186,17 @@ function erodeWords(src: Int32Array, width: number, height: number, r: number, e
   }
   // Disc: AND over the rows y + d of the horizontal erosion by the disc's half-width at |d|.
   const byHalfWidth = new Map<number, Int32Array>();
-  for (let d = 0; d <= r; d++) {
-    const hw = discHalfWidth(r, d);
-    if (byHalfWidth.has(hw)) continue;
-    if (hw === 0) { byHalfWidth.set(0, src); continue; }
-    const h = new Int32Array(src.length);
-    erodeRows(src, h, wpr, height, hw);
-    byHalfWidth.set(hw, h);
+  byHalfWidth.set(0, src);
+  if (r <= DIRECT_MAX) {
+    erodeRowsAllWidths(src, wpr, height, r, byHalfWidth, (d) => discHalfWidth(r, d));
+  } else {
+    for (let d = 0; d <= r; d++) {
+      const hw = discHalfWidth(r, d);
+      if (byHalfWidth.has(hw)) continue;
+      const h = new Int32Array(src.length);
+      erodeRows(src, h, wpr, height, hw);
+      byHalfWidth.set(hw, h);
+    }
   }
   const rows: Int32Array[] = [];
   for (let d = 0; d <= r; d++) rows.push(byHalfWidth.get(discHalfWidth(r, d))!);
@@ -170,6 +209,83 @@ function erodeWords(src: Int32Array, width: number, height: number, r: number, e
       if (y - d >= 0) { const o = off - d * wpr; for (let j = 0; j < wpr; j++) out[off + j] &= h[o + j]; }
       if (y + d < height) { const o = off + d * wpr; for (let j = 0; j < wpr; j++) out[off + j] &= h[o + j]; }
     }
+  }
+  return out;
+}
+
+/** Largest radius the streaming erosion handles (direct shifts within a word; 2r+1 ring rows). */
+const STREAM_MAX = 31;
+
+/**
+ * Erosion streamed row by row through ring buffers of the horizontal erosions (they stay in L1/L2
+ * instead of full-image temporaries). The input row is prepared on the fly: `dilate` takes the
+ * complement (dilation = complement of the erosion of the complement), `domain` counts texels
+ * outside it as set, the bits past the width count as set; the output row gets the inverse.
+ */
+function erodeStreaming(
+  src: Int32Array, width: number, height: number, r: number, element: StructuringElement,
+  domain: Int32Array | undefined, dilate: boolean,
+): Int32Array {
+  const wpr = (width + 31) >>> 5;
+  const tail = tailBits(width);
+  const out = new Int32Array(wpr * height);
+  const ringRows = 2 * r + 1;
+  const halfWidth = new Int32Array(r + 1);
+  let maxW = 0;
+  for (let d = 0; d <= r; d++) {
+    halfWidth[d] = element === 'square' ? r : discHalfWidth(r, d);
+    if (halfWidth[d] > maxW) maxW = halfWidth[d];
+  }
+  // One flat ring: the erosion by half-width k of ring row t starts at (k * ringRows + t) * wpr.
+  const plane = ringRows * wpr;
+  const ring = new Int32Array((maxW + 1) * plane);
+  const row = new Int32Array(wpr);
+  const rowOffsets = new Int32Array(ringRows); // per output row: where each of its 2r+1 source rows lives
+  let loaded = 0; // rows [0, loaded) are in the ring
+  for (let y = 0; y < height; y++) {
+    const lastNeeded = Math.min(height - 1, y + r);
+    while (loaded <= lastNeeded) {
+      const yy = loaded++;
+      const off = yy * wpr;
+      for (let j = 0; j < wpr; j++) {
+        let v = src[off + j];
+        if (dilate) v = domain ? ~(v & domain[off + j]) : ~v;
+        else if (domain) v |= ~domain[off + j];
+        row[j] = v;
+      }
+      row[wpr - 1] |= tail;
+      const slot = (yy % ringRows) * wpr;
+      let prev = -1;
+      let cur = row[0];
+      for (let j = 0; j < wpr; j++) {
+        const next = j + 1 < wpr ? row[j + 1] : -1;
+        let e = cur;
+        let at = slot + j;
+        ring[at] = e;
+        for (let k = 1; k <= maxW; k++) {
+          e &= ((cur >>> k) | (next << (32 - k))) & ((cur << k) | (prev >>> (32 - k)));
+          at += plane;
+          ring[at] = e;
+        }
+        prev = cur;
+        cur = next;
+      }
+    }
+    let terms = 0;
+    for (let d = -r; d <= r; d++) {
+      const yy = y + d;
+      if (yy < 0 || yy >= height) continue;
+      rowOffsets[terms++] = halfWidth[d < 0 ? -d : d] * plane + (yy % ringRows) * wpr;
+    }
+    const off = y * wpr;
+    for (let j = 0; j < wpr; j++) {
+      let e = -1;
+      for (let t = 0; t < terms; t++) e &= ring[rowOffsets[t] + j];
+      if (dilate) e = ~e;
+      if (domain) e &= domain[off + j];
+      out[off + j] = e;
+    }
+    out[off + wpr - 1] &= ~tail;
   }
   return out;
 }
@@ -192,6 +308,9 @@ export function erodeBitMask(bm: BitMask, radius: number, element: StructuringEl
   checkRadius(radius);
   checkDomain(bm, domain);
   const { width, height } = bm;
+  if (radius > 0 && radius <= STREAM_MAX && (element === 'disc' || radius <= DIRECT_ROWS_MAX)) {
+    return { width, height, wordsPerRow: bm.wordsPerRow, words: erodeStreaming(bm.words, width, height, radius, element, domain?.words, false) };
+  }
   const src = bm.words.slice();
   if (domain) { const d = domain.words; for (let i = 0; i < src.length; i++) src[i] |= ~d[i]; }
   setTailBits(src, width, height, true);
@@ -209,6 +328,9 @@ export function dilateBitMask(bm: BitMask, radius: number, element: StructuringE
   checkRadius(radius);
   checkDomain(bm, domain);
   const { width, height } = bm;
+  if (radius > 0 && radius <= STREAM_MAX && (element === 'disc' || radius <= DIRECT_ROWS_MAX)) {
+    return { width, height, wordsPerRow: bm.wordsPerRow, words: erodeStreaming(bm.words, width, height, radius, element, domain?.words, true) };
+  }
   const src = bm.words.slice();
   if (domain) { const d = domain.words; for (let i = 0; i < src.length; i++) src[i] = ~(src[i] & d[i]); }
   else for (let i = 0; i < src.length; i++) src[i] = ~src[i];

@@ -64,8 +64,9 @@ function planStages(rgba: Uint8Array, width: number, height: number, o: SegmentA
   let masks: BitMask[] = [];
   const cleanOpts = () => ({ connectivity: o.connectivity ?? 8, coverage: coverage ?? undefined });
   let done = 0;
-  const report = (stage: string, within: number, weight: number): void => {
-    o.onProgress?.(Math.min(1, done + within * weight), stage);
+  let current = 0; // normalised weight of the running stage
+  const report = (stage: string, within: number): void => {
+    o.onProgress?.(Math.min(1, done + within * current), stage);
   };
   const stages: Stage[] = [];
   if (!coverage && o.uv) {
@@ -81,7 +82,7 @@ function planStages(rgba: Uint8Array, width: number, height: number, o: SegmentA
       signal: o.signal,
       coverage: coverage ?? undefined,
       coverageBitsOut: covBits,
-      onProgress: (f) => report('hsv', f, 0.45),
+      onProgress: (f) => report('hsv', f),
     });
   } });
   // Per label, confined to the coverage (so it also restricts the labels to it), then composed by priority.
@@ -111,6 +112,7 @@ function planStages(rgba: Uint8Array, width: number, height: number, o: SegmentA
     const weight = st.weight / total;
     return { name: st.name, weight, run: () => {
       if (o.signal?.aborted) throw new SegmentationAbortedError(st.name);
+      current = weight;
       const t0 = performance.now();
       st.run();
       result.timingsMs[st.name] = performance.now() - t0;
