@@ -113,11 +113,11 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
   }
 
   stage('spectra + mockups');
-  // HSI detail cube (uint16, reflectance x 10000, BIP).
+  // HSI detail cube: int16 (noise can dip below 0), reflectance x 10000, BIP.
   const hsi = renderHsiPatch(garment, layout, fading, scale.hsiPixelMm, seed);
   const envi = writeEnvi(hsi.cube, {
     interleave: 'bip',
-    dataType: 12,
+    dataType: 2,
     byteOrder: 0,
     reflectanceScaleFactor: 10000,
     description: `fadeatlas demo ${garment.id}: ${garment.hsiPatch.widthMm} x ${garment.hsiPatch.heightMm} mm detail, ${hsi.pixelMm} mm/px`,
