@@ -1,18 +1,24 @@
-// Moves one pixel's abundances from today to another dose, allocation-free: a(t) = T a(today) with
-// the state-transition matrix of this call, and, when restoring (some dye's ratio above 1), the
-// clean-up the inverse needs on noisy data: negative states to 0, each dye capped at its unfaded
-// amount (the excess returns to the fibre state without that dye), the substrate takes the rest.
+// Moves pixels' abundances from today to another time, allocation-free. Every pixel shifts by the
+// same dose as the object (dose(t) - D_today), starting from its own dose today and never going
+// below its own 0 ("as made"); a(t) = T a(today) with one state-transition matrix per dose group.
+// When restoring (a ratio above 1), the inverse on noisy data needs a clean-up: negative states to
+// 0, each dye capped at its unfaded amount (the excess returns to the state without that dye), and
+// the substrate takes the rest so the abundances still sum to 1.
+import { survivalAt } from './dyeFadingCurve';
 import { transitionMatrix } from './stateTransition';
 import type { SpectralModel } from './spectralModel';
-import { survivalRatios } from './timelineDose';
 
 export class AbundanceStepper {
   readonly k: number;
-  /** T[target * k + source] for the prepared dose. */
-  readonly matrix: Float64Array;
-  readonly ratios: Float64Array;
-  restoring = false;
+  readonly groups: number;
+  /** matrices[g * k * k + target * k + source] for the prepared dose. */
+  readonly matrices: Float64Array;
+  /** 1 where group g restores (some dye's ratio above 1) and needs the clean-up. */
+  readonly restoringGroup: Uint8Array;
+  /** No pixel moves (the prepared time is today). */
   identity = true;
+  anyRestoring = false;
+  private readonly ratios: Float64Array;
   private readonly masks: Int32Array;
   private readonly withoutDye: Int32Array;
   private readonly unfaded: Float64Array;
@@ -21,8 +27,10 @@ export class AbundanceStepper {
 
   constructor(private readonly model: SpectralModel) {
     this.k = model.k;
+    this.groups = model.pixelDoses.groupDoseLuxHours.length;
     this.dyeCount = model.dyeIds.length;
-    this.matrix = new Float64Array(this.k * this.k);
+    this.matrices = new Float64Array(this.groups * this.k * this.k);
+    this.restoringGroup = new Uint8Array(this.groups);
     this.ratios = new Float64Array(this.dyeCount);
     this.masks = Int32Array.from(model.endmembers, (e) => e.dyeMask);
     this.withoutDye = model.transitions.withoutDye;
@@ -30,30 +38,44 @@ export class AbundanceStepper {
     this.substrate = model.substrateIndex;
   }
 
-  /** Sets up the matrix for this dose (lx h). */
+  /** Sets up every group's matrix for the object at this dose (lx h). */
   prepare(doseLuxHours: number): this {
-    survivalRatios(this.model, doseLuxHours, this.ratios);
-    transitionMatrix(this.model.transitions, this.ratios, this.matrix);
-    this.restoring = false;
-    this.identity = true;
-    for (let d = 0; d < this.dyeCount; d++) {
-      if (this.ratios[d] > 1) this.restoring = true;
-      if (this.ratios[d] !== 1) this.identity = false;
+    const { dyes, todayDoseLuxHours, transitions } = this.model;
+    const shift = doseLuxHours - todayDoseLuxHours;
+    const groupDose = this.model.pixelDoses.groupDoseLuxHours;
+    const kk = this.k * this.k;
+    this.identity = shift === 0;
+    this.anyRestoring = false;
+    for (let g = 0; g < this.groups; g++) {
+      const from = groupDose[g];
+      const to = Math.max(0, from + shift);
+      let restoring = 0;
+      for (let d = 0; d < this.dyeCount; d++) {
+        const now = survivalAt(dyes[d], from);
+        // A dye gone today cannot be scaled back; it stays gone (q = 1) rather than dividing by 0.
+        const q = now > 1e-9 ? survivalAt(dyes[d], to) / now : 1;
+        this.ratios[d] = q;
+        if (q > 1) restoring = 1;
+      }
+      transitionMatrix(transitions, this.ratios, this.matrices.subarray(g * kk, (g + 1) * kk));
+      this.restoringGroup[g] = restoring;
+      if (restoring) this.anyRestoring = true;
     }
     return this;
   }
 
-  /** out[0..k) = abundances at the prepared dose of the pixel at src[offset..offset+k). */
-  apply(src: ArrayLike<number>, offset: number, out: Float64Array): void {
+  /** out[0..k) = abundances at the prepared dose of a pixel of dose group g at src[offset..offset+k). */
+  apply(src: ArrayLike<number>, offset: number, g: number, out: Float64Array): void {
     const k = this.k;
-    const T = this.matrix;
+    const T = this.matrices;
+    const base = g * k * k;
     for (let i = 0; i < k; i++) {
       let s = 0;
-      const row = i * k;
+      const row = base + i * k;
       for (let j = 0; j < k; j++) s += T[row + j] * src[offset + j];
       out[i] = s;
     }
-    if (this.restoring) this.fixRestored(out);
+    if (this.restoringGroup[g]) this.fixRestored(out);
   }
 
   private fixRestored(a: Float64Array): void {

@@ -21,8 +21,9 @@ export function abundancesAt(
   }
   const a = new Float64Array(k);
   const pixels = model.width * model.height;
+  const group = model.pixelDoses.group;
   for (let p = 0; p < pixels; p++) {
-    stepper.apply(abundancesToday, p * k, a);
+    stepper.apply(abundancesToday, p * k, group[p], a);
     for (let j = 0; j < k; j++) out[p * k + j] = a[j];
   }
   return out;

@@ -53,7 +53,8 @@ const scratchByModel = new WeakMap<SpectralModel, Scratch>();
 function scratchFor(model: SpectralModel): Scratch {
   let s = scratchByModel.get(model);
   if (!s) {
-    s = { stepper: new AbundanceStepper(model), a: new Float64Array(model.k), combined: new Float64Array(model.k * 3), sums: new Float64Array(7) };
+    const stepper = new AbundanceStepper(model);
+    s = { stepper, a: new Float64Array(model.k), combined: new Float64Array(stepper.groups * model.k * 3), sums: new Float64Array(7) };
     scratchByModel.set(model, s);
   }
   return s;
@@ -67,51 +68,57 @@ function labF(t: number): number {
 function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: Scratch): Float64Array {
   const { k, regionAbundances } = model;
   const n = model.regionPixels.length;
+  const regionGroup = model.pixelDoses.regionGroup;
   const { stepper, a, combined, sums } = scratch;
   const xyz = table.xyz;
   const wx = 1 / table.whiteXyz[0];
   const wy = 1 / table.whiteXyz[1];
   const wz = 1 / table.whiteXyz[2];
-  const restoring = stepper.restoring;
-  if (!restoring) {
-    // No clean-up needed: XYZ = (XYZ_E T) a, one 3 x k matrix for every pixel.
-    const T = stepper.matrix;
+  const restoringGroup = stepper.restoringGroup;
+  // Groups that need no clean-up: XYZ = (XYZ_E T_g) a, one 3 x k matrix per dose group.
+  const T = stepper.matrices;
+  const kk = k * k;
+  for (let g = 0; g < stepper.groups; g++) {
+    if (restoringGroup[g]) continue;
+    const base = g * kk;
+    const out = g * k * 3;
     for (let j = 0; j < k; j++) {
       let x = 0;
       let y = 0;
       let z = 0;
       for (let i = 0; i < k; i++) {
-        const t = T[i * k + j];
+        const t = T[base + i * k + j];
         x += xyz[i * 3] * t;
         y += xyz[i * 3 + 1] * t;
         z += xyz[i * 3 + 2] * t;
       }
-      combined[j * 3] = x;
-      combined[j * 3 + 1] = y;
-      combined[j * 3 + 2] = z;
+      combined[out + j * 3] = x;
+      combined[out + j * 3 + 1] = y;
+      combined[out + j * 3 + 2] = z;
     }
   }
-  const m = restoring ? xyz : combined;
   let sL = 0, sA = 0, sB = 0, qL = 0, qA = 0, qB = 0, sC = 0;
   for (let p = 0; p < n; p++) {
     const o = p * k;
+    const g = regionGroup[p];
     let X = 0;
     let Y = 0;
     let Z = 0;
-    if (restoring) {
-      stepper.apply(regionAbundances, o, a);
+    if (restoringGroup[g]) {
+      stepper.apply(regionAbundances, o, g, a);
       for (let j = 0; j < k; j++) {
         const v = a[j];
-        X += v * m[j * 3];
-        Y += v * m[j * 3 + 1];
-        Z += v * m[j * 3 + 2];
+        X += v * xyz[j * 3];
+        Y += v * xyz[j * 3 + 1];
+        Z += v * xyz[j * 3 + 2];
       }
     } else {
+      const m = g * k * 3;
       for (let j = 0; j < k; j++) {
         const v = regionAbundances[o + j];
-        X += v * m[j * 3];
-        Y += v * m[j * 3 + 1];
-        Z += v * m[j * 3 + 2];
+        X += v * combined[m + j * 3];
+        Y += v * combined[m + j * 3 + 1];
+        Z += v * combined[m + j * 3 + 2];
       }
     }
     const fx = labF(X * wx);

@@ -28,8 +28,9 @@ export function detailImageSrgb(
   const stepper = new AbundanceStepper(model).prepare(doseAtYears(model, tYears, display));
   const M = XYZ_TO_SRGB_MATRIX;
   const a = new Float64Array(k);
+  const group = model.pixelDoses.group;
   for (let p = 0; p < pixels; p++) {
-    stepper.apply(abundancesToday, p * k, a);
+    stepper.apply(abundancesToday, p * k, group[p], a);
     let X = 0;
     let Y = 0;
     let Z = 0;

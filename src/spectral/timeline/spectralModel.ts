@@ -9,6 +9,7 @@ import { unmix, type UnmixMethod } from '../unmix';
 import { buildDyeFadingCurve, type DyeFadingCurve } from './dyeFadingCurve';
 import { findExtraEndmembers, prepareEndmembers, type Endmember, type EndmemberInput } from './endmemberSet';
 import { estimateTodayDose, type TodayDoseEstimate, type TodayDoseOptions } from './estimateTodayDose';
+import { computePixelDoses, type PixelDoses } from './pixelDoses';
 import { buildStateTransitions, type StateTransitions } from './stateTransition';
 
 /** The curator's default display conditions when the object names none. */
@@ -87,6 +88,8 @@ export interface SpectralModel {
   unfadedAmounts: Float64Array;
   today: TodayDoseEstimate;
   todayDoseLuxHours: number;
+  /** Each pixel's own dose today (<= the object's) and its dose group. */
+  pixelDoses: PixelDoses;
   /** The last dose the mockup series measured (the smallest over the dyes): beyond it, extrapolated. */
   maxMeasuredDoseLuxHours: number;
   display: DisplayConditions;
@@ -221,6 +224,7 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
     unfadedAmounts: new Float64Array(dyeCount),
     today: undefined as unknown as TodayDoseEstimate,
     todayDoseLuxHours: 0,
+    pixelDoses: undefined as unknown as PixelDoses,
     maxMeasuredDoseLuxHours: Math.min(...dyes.map((c) => c.maxMeasuredDoseLuxHours)),
     display: { ...(input.display ?? DEFAULT_DISPLAY) },
     transitions: buildStateTransitions(endmembers, dyeIds, substrateIndex),
@@ -231,17 +235,20 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
   model.today = today;
   model.todayDoseLuxHours = today.doseLuxHours;
   model.unfadedAmounts = Float64Array.from(today.perDye, (d) => d.unfadedAmount);
+  model.pixelDoses = computePixelDoses(model);
   return model;
 }
 
 /** The same model with today placed at another dose (e.g. a curator's own estimate); caches are fresh. */
 export function withTodayDose(model: SpectralModel, doseLuxHours: number): SpectralModel {
   if (!(Number.isFinite(doseLuxHours) && doseLuxHours >= 0)) throw new RangeError(`today's dose must be finite and >= 0, got ${doseLuxHours}`);
-  return {
+  const moved: SpectralModel = {
     ...model,
     today: { ...model.today, doseLuxHours, source: 'given' },
     todayDoseLuxHours: doseLuxHours,
     lightCache: new Map(),
     lightCacheBySpd: new WeakMap(),
   };
+  moved.pixelDoses = computePixelDoses(moved);
+  return moved;
 }

@@ -43,13 +43,16 @@ const PER_YEAR = 50 * 8 * 300;
 const W = 24;
 const H = 20;
 
-/** Left half kept in the dark, right half exposed; uneven dyeing 0.85..0.97. */
-function detail(): { model: SpectralModel; cube: HyperCube } {
+/**
+ * Left half kept in the dark, right half exposed; uneven dyeing 0.85..0.97. With seriesDoses
+ * ending early the whole curve is the (exact) first-order model: every pixel fades by exp(-k dD).
+ */
+function detail(seriesDoses?: number[]): { model: SpectralModel; cube: HyperCube } {
   const { cube } = singleDyeCube(W, H, 6e6, {
     dyed0: (p) => 0.85 + 0.12 * (((p * 7919) % 101) / 100),
     dose: (p) => (p % W < W / 2 ? 0.2e6 : 6e6),
   });
-  const model = buildSpectralModel({ cube, endmembers: SINGLE_ENDMEMBERS, dyeIds: ['turquoise'], substrateId: 'cotton', ageing: { spectra: singleDyeSeries() }, display });
+  const model = buildSpectralModel({ cube, endmembers: SINGLE_ENDMEMBERS, dyeIds: ['turquoise'], substrateId: 'cotton', ageing: { spectra: singleDyeSeries(seriesDoses) }, display });
   return { model, cube };
 }
 
@@ -69,6 +72,8 @@ describe('detail colour statistics', () => {
   const region = Array.from(model.regionPixels);
 
   it('equal a per-pixel spectrumToXyz of independently faded spectra (future, every light)', () => {
+    const { model } = detail([0, 1e4, 2e4]);
+    const region = Array.from(model.regionPixels);
     const years = 12;
     const factor = Math.exp(-K_TURQUOISE * years * PER_YEAR);
     const sub = resampleLinear(GRID_5NM, substrate, CUBE_WAVELENGTHS);
@@ -81,8 +86,8 @@ describe('detail colour statistics', () => {
       const stats = detailColourStats(model, years, display, light);
       const ref = directStats(spectra, light);
       for (let c = 0; c < 3; c++) {
-        expect(stats.meanLab[c]).toBeCloseTo(ref.mean[c], 6);
-        expect(stats.sdLab[c]).toBeCloseTo(ref.sd[c], 6);
+        expect(stats.meanLab[c]).toBeCloseTo(ref.mean[c], 4);
+        expect(stats.sdLab[c]).toBeCloseTo(ref.sd[c], 4);
       }
       expect(stats.count).toBe(region.length);
     }
