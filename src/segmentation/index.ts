@@ -22,3 +22,4 @@ export { regionAreaStats } from './regionAreaStats';
 export type { AreaMesh, RegionArea } from './regionAreaStats';
 export { segmentAtlas, segmentAtlasSync } from './segmentAtlas';
 export type { SegmentAtlasOptions, SegmentAtlasResult } from './segmentAtlas';
+export { softRegionWeights } from './softRegionWeights';
