@@ -18,6 +18,7 @@ import { parseUrlState, formatUrlState, type UrlState } from './urlState';
 import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState, RenderStats } from './api';
 import type { TargetProvider } from '../render/appearance';
 import { collectStats } from '../render/stats';
+import type { CuratorHost } from './curatorHost';
 
 interface OpenObject {
   scene: ObjectScene;
@@ -120,6 +121,8 @@ export async function boot(): Promise<void> {
   let viewer: Viewer | null = null;
   let kiosk: KioskController | null = null;
   let loadGeneration = 0;
+  const curatorMode = params.get('curator') === '1';
+  const objectListeners = new Set<(scene: ObjectScene) => void>();
 
   const showAlert = (lines: string[]): void => {
     errors = lines;
@@ -296,7 +299,7 @@ export async function boot(): Promise<void> {
       const entry = resolveObjectRequest(id, index);
       summary.textContent = STRINGS.summaryLoading(entry.title);
       const { manifest, baseUrl } = await fetchManifest(entry);
-      const scene = await openObjectScene(manifest, baseUrl, v.renderer);
+      const scene = await openObjectScene(manifest, baseUrl, v.renderer, { keepAtlasPixels: curatorMode });
       let photoStats;
       let spectral: SpectralEvidence | null;
       try {
@@ -336,6 +339,7 @@ export async function boot(): Promise<void> {
       showAlert([]);
       refresh();
       updateSplit();
+      for (const fn of objectListeners) fn(scene);
       await v.nextFrame();
       setState('ready');
     } catch (e) {
@@ -499,6 +503,7 @@ export async function boot(): Promise<void> {
     await loadObject(first);
     applyUrlState(url);
     if (params.get('kiosk') === '1') startKioskMode();
+    if (curatorMode) await startCurator();
     resolveReady();
   } catch (e) {
     if (!errors.length) showAlert([String((e as Error)?.message ?? e)]);
@@ -517,6 +522,47 @@ export async function boot(): Promise<void> {
       viewer.controls.update();
     }
     if (s.compare) api.setCompare({ mode: s.compare.mode, timeYears: s.compare.t, photoId: s.compare.photo, split: s.compare.split });
+  }
+
+  async function startCurator(): Promise<void> {
+    if (!viewer) return;
+    const v = viewer;
+    const container = document.createElement('aside');
+    container.className = 'curator';
+    container.setAttribute('aria-label', 'Curator workbench');
+    viewport.append(container);
+    const host: CuratorHost = {
+      viewer: v,
+      api,
+      container,
+      current: () => current?.scene ?? null,
+      spectral: () => current?.spectral ?? null,
+      appearance: () => appearance,
+      setAppearance: (patch) => {
+        appearance = { ...appearance, ...patch };
+        refresh();
+        updateSplit();
+      },
+      onObjectChange: (fn) => {
+        objectListeners.add(fn);
+        if (current) fn(current.scene);
+        return () => objectListeners.delete(fn);
+      },
+      setLabels: (labels) => {
+        if (!current) return;
+        current.scene.setLabels(labels);
+        refresh();
+      },
+      setManifest: (manifest) => {
+        if (!current) return;
+        current.scene.manifest = manifest;
+        refresh();
+      },
+      requestRender: () => v.requestRender(),
+      alert: (lines) => showAlert(lines),
+    };
+    const { mountCurator } = await import('../ui/curator');
+    mountCurator(host);
   }
 
   function startKioskMode(): void {

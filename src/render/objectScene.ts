@@ -67,6 +67,12 @@ export interface ObjectScene {
   balancedStats: RegionLabStats[];
   mockups: MockupEntry[];
   mesh: MeshArrays;
+  /** The atlas's RGBA bytes, only when opened with keepAtlasPixels (curator mode). */
+  atlasRgba: Uint8Array | null;
+  /** The capture white balance (linear sRGB, three.js Matrix3 elements). */
+  whiteBalance: ArrayLike<number>;
+  /** Replaces the segmentation labels (same size) and re-measures the region statistics. */
+  setLabels(labels: Uint8Array): void;
   dispose(): void;
 }
 
@@ -184,6 +190,8 @@ async function loadMockups(manifest: ObjectManifest, baseUrl: URL): Promise<{ im
 
 export interface OpenOptions {
   onProgress?: (fraction: number, stage?: string) => void;
+  /** Keep the atlas's RGBA bytes (the curator re-segments and re-measures); otherwise dropped. */
+  keepAtlasPixels?: boolean;
 }
 
 export async function openObjectScene(
@@ -288,9 +296,10 @@ export async function openObjectScene(
 
     const root = new Group();
     root.name = `object:${manifest.id}`;
+    let scene: ObjectScene;
     gltf.scene.scale.setScalar(manifest.model.metresPerUnit ?? 1);
     root.add(gltf.scene);
-    return {
+    scene = {
       id: manifest.id,
       title: manifest.title,
       manifest,
@@ -306,11 +315,22 @@ export async function openObjectScene(
       balancedStats,
       mockups,
       mesh,
+      atlasRgba: options.keepAtlasPixels ? rgba : null,
+      whiteBalance: wb.elements,
+      setLabels: (next: Uint8Array) => {
+        if (next.length !== width * height) throw new RangeError(`labels: ${next.length} texels for a ${width} x ${height} atlas`);
+        if (!scene.atlasRgba) throw new Error('setLabels needs the atlas pixels (open with keepAtlasPixels)');
+        scene.labels.data.set(next);
+        scene.labels.texture.needsUpdate = true;
+        scene.capturedStats = regionLabStats(scene.atlasRgba, next, regionCount);
+        scene.balancedStats = regionLabStats(applyMatrix3ToRgba8(scene.atlasRgba, wb.elements), next, regionCount);
+      },
       dispose: () => {
         created.forEach((c) => c.dispose());
         atlasBitmap.close();
       },
     };
+    return scene;
   } catch (e) {
     created.forEach((c) => c.dispose());
     atlasBitmap.close();
