@@ -6,7 +6,7 @@ import { rgbToHsvInto } from '../colour';
 import { createBitMask } from './bitMask';
 import type { BitMask } from './bitMask';
 import { SegmentationAbortedError } from './types';
-import type { AbortFlag, HsvBox, ProgressCallback, RegionRule } from './types';
+import type { AbortFlag, HsvBox, ProgressCallback, RegionRule, RgbaBytes } from './types';
 
 /** Floats per flattened box: hMin, hMax, sMin, sMax, vMin, vMax. */
 const BOX_STRIDE = 6;
@@ -28,7 +28,7 @@ export interface SegmentRegionsOptions {
   out?: Uint8Array;
 }
 
-function checkImage(rgba: Uint8Array, width: number, height: number): void {
+function checkImage(rgba: RgbaBytes, width: number, height: number): void {
   if (!Number.isInteger(width) || !Number.isInteger(height) || width < 0 || height < 0) {
     throw new RangeError(`image size must be non-negative integers, got ${width} x ${height}`);
   }
@@ -74,7 +74,7 @@ const MEMO_MIN_TEXELS = 1 << 18;
  * the same comparisons, so memoised and direct results are identical.
  */
 function classifyTexels(
-  rgba: Uint8Array, width: number, height: number,
+  rgba: RgbaBytes, width: number, height: number,
   boxes: Float64Array, boxLabels: Uint8Array, boxCount: number,
   out: Uint8Array, options: SegmentRegionsOptions | undefined,
 ): void {
@@ -118,7 +118,7 @@ function classifyTexels(
  * `rgbToHsv([R/255, G/255, B/255])`) lies inside any box, bounds inclusive, else 0. Alpha is
  * ignored; no clean-up is applied.
  */
-export function segmentHsv(rgba: Uint8Array, width: number, height: number, boxes: readonly HsvBox[]): Uint8Array {
+export function segmentHsv(rgba: RgbaBytes, width: number, height: number, boxes: readonly HsvBox[]): Uint8Array {
   checkImage(rgba, width, height);
   const flat = new Float64Array(boxes.length * BOX_STRIDE);
   flattenBoxes(boxes, flat, 0);
@@ -168,7 +168,7 @@ function compileRules(rules: readonly RegionRule[]): CompiledRules {
  * At most 255 rules (labels are bytes, matching the 8-bit segmentation PNG).
  */
 export function segmentRegions(
-  rgba: Uint8Array, width: number, height: number,
+  rgba: RgbaBytes, width: number, height: number,
   rules: readonly RegionRule[], options?: SegmentRegionsOptions,
 ): Uint8Array {
   checkImage(rgba, width, height);
@@ -193,7 +193,7 @@ export interface SegmentRegionsBitsOptions {
  * the form the morphology works on; saves writing and re-reading a byte per texel.
  */
 export function segmentRegionsToBitMasks(
-  rgba: Uint8Array, width: number, height: number,
+  rgba: RgbaBytes, width: number, height: number,
   rules: readonly RegionRule[], options?: SegmentRegionsBitsOptions,
 ): BitMask[] {
   checkImage(rgba, width, height);

@@ -1,6 +1,6 @@
 // Public surface of the segmentation module (pure: no DOM, no three.js): HSV rules (paper eq. 1),
 // morphology and component clean-up, UV coverage and gutter dilation, the label-id PNG, area stats.
-export type { AbortFlag, HsvBox, ProgressCallback, RegionRule } from './types';
+export type { AbortFlag, HsvBox, ProgressCallback, RegionRule, RgbaBytes } from './types';
 export { SegmentationAbortedError } from './types';
 export { ruleOrder, segmentHsv, segmentRegions, segmentRegionsToBitMasks } from './hsvRules';
 export type { SegmentRegionsBitsOptions, SegmentRegionsOptions } from './hsvRules';

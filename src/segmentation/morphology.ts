@@ -1,6 +1,8 @@
 // Binary morphology (erosion, dilation, opening, closing) on bit-packed masks, used to clean the
-// speckle that HSV thresholding leaves. Runs of the structuring element are built by doubling
-// (AND of a mask with itself shifted by 1, 2, 4, ... texels), so a row costs O(log r) word passes.
+// speckle that HSV thresholding leaves. Radii up to 31 (square: 8) stream row by row: a word's
+// horizontal erosions come from shifts of itself and its two neighbours, kept in a ring of 2r+1
+// rows that the vertical AND reads. Larger radii build runs by doubling (AND with the mask
+// shifted by 1, 2, 4, ... texels), O(log r) word passes per row.
 //
 // Structuring elements: `square` = (2r+1) x (2r+1); `disc` = texels with dx^2 + dy^2 <= r^2
 // (r = 1 gives the 4-neighbour cross). Both are symmetric, so opening = dilate(erode(m)) and
@@ -107,65 +109,17 @@ function runAndRows(buf: Int32Array, wpr: number, height: number, len: number, d
   if (c < len && len - c < height) andShiftedRows(buf, wpr, height, len - c, down);
 }
 
-/** Half-heights up to this AND the rows directly; taller ones use doubling. */
+/** Half-heights up to this are streamed (see erodeStreaming); taller ones use doubling. */
 const DIRECT_ROWS_MAX = 8;
 
-/** dst = vertical erosion of src by half-height r. */
+/** dst = vertical erosion of src by half-height r, by doubling runs of rows. */
 function erodeColumns(src: Int32Array, dst: Int32Array, wpr: number, height: number, r: number): void {
   if (r === 0) { dst.set(src); return; }
-  if (r <= DIRECT_ROWS_MAX) {
-    for (let y = 0; y < height; y++) {
-      const off = y * wpr;
-      const lo = Math.max(0, y - r) * wpr;
-      const hi = Math.min(height - 1, y + r) * wpr;
-      for (let j = 0; j < wpr; j++) {
-        let e = -1;
-        for (let o = lo + j; o <= hi + j; o += wpr) e &= src[o];
-        dst[off + j] = e;
-      }
-    }
-    return;
-  }
   const up = src.slice();
   dst.set(src);
   runAndRows(dst, wpr, height, r + 1, true);
   runAndRows(up, wpr, height, r + 1, false);
   for (let i = 0; i < dst.length; i++) dst[i] &= up[i];
-}
-
-/**
- * Horizontal erosions by every half-width the disc needs, in one pass: the word-by-word AND over
- * shifts 1..k holds the erosion by k after step k, so each needed k is stored on the way.
- */
-function erodeRowsAllWidths(
-  src: Int32Array, wpr: number, height: number, r: number,
-  into: Map<number, Int32Array>, halfWidthAt: (d: number) => number,
-): void {
-  const store: (Int32Array | null)[] = new Array(r + 1).fill(null);
-  let maxW = 0;
-  for (let d = 0; d <= r; d++) {
-    const hw = halfWidthAt(d);
-    if (hw === 0 || store[hw]) continue;
-    store[hw] = new Int32Array(src.length);
-    into.set(hw, store[hw]!);
-    if (hw > maxW) maxW = hw;
-  }
-  if (maxW === 0) return;
-  for (let off = 0, end = wpr * height; off < end; off += wpr) {
-    let prev = -1;
-    let cur = src[off];
-    for (let j = 0; j < wpr; j++) {
-      const next = j + 1 < wpr ? src[off + j + 1] : -1;
-      let e = cur;
-      for (let k = 1; k <= maxW; k++) {
-        e &= ((cur >>> k) | (next << (32 - k))) & ((cur << k) | (prev >>> (32 - k)));
-        const t = store[k];
-        if (t !== null) t[off + j] = e;
-      }
-      prev = cur;
-      cur = next;
-    }
-  }
 }
 
 /** Half-width of the disc's row at vertical offset d. */
@@ -187,16 +141,12 @@ function erodeWords(src: Int32Array, width: number, height: number, r: number, e
   // Disc: AND over the rows y + d of the horizontal erosion by the disc's half-width at |d|.
   const byHalfWidth = new Map<number, Int32Array>();
   byHalfWidth.set(0, src);
-  if (r <= DIRECT_MAX) {
-    erodeRowsAllWidths(src, wpr, height, r, byHalfWidth, (d) => discHalfWidth(r, d));
-  } else {
-    for (let d = 0; d <= r; d++) {
-      const hw = discHalfWidth(r, d);
-      if (byHalfWidth.has(hw)) continue;
-      const h = new Int32Array(src.length);
-      erodeRows(src, h, wpr, height, hw);
-      byHalfWidth.set(hw, h);
-    }
+  for (let d = 0; d <= r; d++) {
+    const hw = discHalfWidth(r, d);
+    if (byHalfWidth.has(hw)) continue;
+    const h = new Int32Array(src.length);
+    erodeRows(src, h, wpr, height, hw);
+    byHalfWidth.set(hw, h);
   }
   const rows: Int32Array[] = [];
   for (let d = 0; d <= r; d++) rows.push(byHalfWidth.get(discHalfWidth(r, d))!);

@@ -10,7 +10,7 @@ import { segmentRegionsToBitMasks } from './hsvRules';
 import { openCloseBitMasks } from './morphology';
 import type { StructuringElement } from './morphology';
 import { SegmentationAbortedError } from './types';
-import type { AbortFlag, ProgressCallback, RegionRule } from './types';
+import type { AbortFlag, ProgressCallback, RegionRule, RgbaBytes } from './types';
 import { rasteriseUvCoverage } from './uvRaster';
 import type { TriangleIndices } from './uvRaster';
 
@@ -55,7 +55,7 @@ interface Stage {
   run: () => void;
 }
 
-function planStages(rgba: Uint8Array, width: number, height: number, o: SegmentAtlasOptions, result: SegmentAtlasResult): Stage[] {
+function planStages(rgba: RgbaBytes, width: number, height: number, o: SegmentAtlasOptions, result: SegmentAtlasResult): Stage[] {
   const openRadius = o.openRadius ?? 1;
   const closeRadius = o.closeRadius ?? 1;
   const priorities = o.rules.map((r) => r.priority);
@@ -122,13 +122,13 @@ function planStages(rgba: Uint8Array, width: number, height: number, o: SegmentA
   });
 }
 
-function checkInput(rgba: Uint8Array, width: number, height: number, o: SegmentAtlasOptions): void {
+function checkInput(rgba: RgbaBytes, width: number, height: number, o: SegmentAtlasOptions): void {
   if (rgba.length < width * height * 4) throw new RangeError(`rgba holds ${rgba.length} bytes, ${width} x ${height} RGBA needs ${width * height * 4}`);
   if (o.coverage && o.coverage.length < width * height) throw new RangeError(`coverage holds ${o.coverage.length} texels, needs ${width * height}`);
 }
 
 /** Synchronous pipeline (CLI, tests). Throws SegmentationAbortedError when `signal.aborted` is seen. */
-export function segmentAtlasSync(rgba: Uint8Array, width: number, height: number, options: SegmentAtlasOptions): SegmentAtlasResult {
+export function segmentAtlasSync(rgba: RgbaBytes, width: number, height: number, options: SegmentAtlasOptions): SegmentAtlasResult {
   checkInput(rgba, width, height, options);
   const result: SegmentAtlasResult = { labels: new Uint8Array(0), width, height, coverage: options.coverage ?? null, timingsMs: {} };
   for (const stage of planStages(rgba, width, height, options, result)) stage.run();
@@ -139,7 +139,7 @@ export function segmentAtlasSync(rgba: Uint8Array, width: number, height: number
  * The same pipeline, yielding to the event loop between stages so a Worker can receive an abort
  * message (and set `signal.aborted`) while it runs.
  */
-export async function segmentAtlas(rgba: Uint8Array, width: number, height: number, options: SegmentAtlasOptions): Promise<SegmentAtlasResult> {
+export async function segmentAtlas(rgba: RgbaBytes, width: number, height: number, options: SegmentAtlasOptions): Promise<SegmentAtlasResult> {
   checkInput(rgba, width, height, options);
   const result: SegmentAtlasResult = { labels: new Uint8Array(0), width, height, coverage: options.coverage ?? null, timingsMs: {} };
   for (const stage of planStages(rgba, width, height, options, result)) {

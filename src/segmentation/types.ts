@@ -18,6 +18,9 @@ export interface RegionRule {
   priority: number;
 }
 
+/** 8-bit RGBA texels, 4 bytes each (a canvas ImageData's Uint8ClampedArray works as well). */
+export type RgbaBytes = Uint8Array | Uint8ClampedArray;
+
 /** Plain-object abort flag (a Worker can set it from a message handler between stages). */
 export interface AbortFlag {
   aborted: boolean;

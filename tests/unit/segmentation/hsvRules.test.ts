@@ -127,6 +127,14 @@ describe('segmentHsv (paper eq. 1)', () => {
     expect(mismatches(m, ref)).toBe(0);
   });
 
+  it('takes a canvas Uint8ClampedArray as well, and an empty image', () => {
+    const rand = rng(2);
+    const rgba = randomImage(rand, 40 * 3);
+    const boxes = [randomBox(rand), randomBox(rand)];
+    expect(segmentHsv(new Uint8ClampedArray(rgba), 40, 3, boxes)).toEqual(referenceMask(rgba, 120, boxes));
+    expect(segmentHsv(new Uint8Array(0), 0, 0, boxes)).toHaveLength(0);
+  });
+
   it('refuses a short buffer and non-finite bounds', () => {
     expect(() => segmentHsv(new Uint8Array(10), 2, 2, [])).toThrow(/needs 16/);
     expect(() => segmentHsv(new Uint8Array(16), 2, 2, [{ h: [0, NaN], s: [0, 1], v: [0, 1] }])).toThrow(/non-finite/);

@@ -98,6 +98,13 @@ describe('erosion and dilation', () => {
     }
   });
 
+  it('handles empty and one-texel-wide images', () => {
+    expect(openMask(new Uint8Array(0), 0, 0, 2)).toHaveLength(0);
+    const col = new Uint8Array([1, 1, 1, 0, 1, 1, 1, 1, 1]);
+    expect(erodeMask(col, 1, 9, 1, 'square')).toEqual(naive(col, 1, 9, 1, 'square', true));
+    expect(closeMask(col, 1, 9, 1, 'disc')).toEqual(new Uint8Array(9).fill(1));
+  });
+
   it('radius 1 disc is the 4-neighbour cross', () => {
     const w = 5, h = 5;
     const m = new Uint8Array(w * h);
