@@ -78,6 +78,10 @@ export interface FadeatlasApi {
   shareUrl(): string;
   /** Kiosk status, or null outside kiosk mode. */
   kiosk(): { attracting: boolean; resets: number } | null;
+  /** GPU memory estimate per live texture and geometry, largest first. */
+  memory(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
+  /** For benchmarks and tests, not a stable contract: the three.js objects behind the view. */
+  debug(): { renderer: unknown; scene: unknown; camera: unknown; controls: unknown; objectRoot: unknown; contextLosses: number };
 }
 
 declare global {

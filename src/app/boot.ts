@@ -17,7 +17,7 @@ import { loadSpectralEvidence } from './spectralEvidence';
 import { parseUrlState, formatUrlState, type UrlState } from './urlState';
 import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState, RenderStats } from './api';
 import type { TargetProvider } from '../render/appearance';
-import { collectStats } from '../render/stats';
+import { collectStats, gpuBreakdown } from '../render/stats';
 import type { CuratorHost } from './curatorHost';
 
 interface OpenObject {
@@ -476,6 +476,15 @@ export async function boot(): Promise<void> {
       return `${location.origin}${location.pathname}?${q}`;
     },
     kiosk: () => (kiosk ? { attracting: kiosk.attracting, resets: kiosk.resets } : null),
+    memory: () => (viewer ? gpuBreakdown(viewer) : []),
+    debug: () => ({
+      renderer: viewer?.renderer,
+      scene: viewer?.scene,
+      camera: viewer?.camera,
+      controls: viewer?.controls,
+      objectRoot: current?.scene.root,
+      contextLosses: viewer?.contextLosses ?? 0,
+    }),
   };
   window.fadeatlas = api;
 

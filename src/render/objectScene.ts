@@ -228,7 +228,10 @@ export async function openObjectScene(
     if (meshes.length === 0) throw new AssetError(modelPath, 'contains no mesh');
     const textured = meshes.filter((m) => m.geometry.getAttribute('uv'));
     if (textured.length === 0) throw new AssetError(modelPath, 'has no texture coordinates (TEXCOORD_0), so the atlas cannot be applied');
-    for (const m of meshes) keep(m.geometry);
+    for (const m of meshes) {
+      m.geometry.name ||= `${modelPath} ${m.name || 'mesh'}`;
+      keep(m.geometry);
+    }
     const mesh = meshArrays(textured);
 
     // The atlas pixels are read once, for the segmentation (if needed) and the colour statistics.
@@ -251,14 +254,19 @@ export async function openObjectScene(
     const balancedStats = regionLabStats(applyMatrix3ToRgba8(rgba, wb.elements), labels, regionCount);
 
     const atlas = keep(new Texture(atlasBitmap));
+    atlas.name = `atlas ${atlasPath}`;
     configureTexture(atlas, { role: 'baseColour' });
     const labelTex = keep(labelTexture(labels, width, height));
+    labelTex.name = `segmentation ${segPath ?? '(segmented on load)'}`;
 
     let arrays: MockupTextureArrays | null = null;
     const mockups: MockupEntry[] = [];
     if (mockupData.images.length) {
       arrays = packMockupTextures(mockupData.images);
-      for (const t of Object.values(arrays)) keep(t);
+      for (const [role, t] of Object.entries(arrays)) {
+        t.name = `mockups ${role} (${mockupData.specs.length} layers)`;
+        keep(t);
+      }
       const metresPerUnit = manifest.model.metresPerUnit ?? 1;
       mockupData.specs.forEach((spec, layer) => {
         const img = mockupData.images[layer].diffuse;

@@ -25,8 +25,16 @@ export function geometryBytes(geometry: BufferGeometry): number {
   return bytes;
 }
 
-export function collectStats(viewer: Viewer): RenderStats {
-  const info = viewer.renderer.info;
+/** Every live texture and geometry under the scene, with its estimated GPU bytes, largest first. */
+export function gpuBreakdown(viewer: Viewer): { name: string; kind: 'texture' | 'geometry'; bytes: number }[] {
+  const { textures, geometries } = liveResources(viewer);
+  const rows: { name: string; kind: 'texture' | 'geometry'; bytes: number }[] = [];
+  for (const t of textures) rows.push({ name: t.name || `texture ${t.id}`, kind: 'texture', bytes: textureBytes(t) });
+  for (const g of geometries) rows.push({ name: g.name || `geometry ${g.id}`, kind: 'geometry', bytes: geometryBytes(g) });
+  return rows.sort((a, b) => b.bytes - a.bytes);
+}
+
+function liveResources(viewer: Viewer): { textures: Set<Texture>; geometries: Set<BufferGeometry> } {
   const textures = new Set<Texture>();
   const geometries = new Set<BufferGeometry>();
   viewer.scene.traverse((o) => {
@@ -44,6 +52,12 @@ export function collectStats(viewer: Viewer): RenderStats {
       }
     }
   });
+  return { textures, geometries };
+}
+
+export function collectStats(viewer: Viewer): RenderStats {
+  const info = viewer.renderer.info;
+  const { textures, geometries } = liveResources(viewer);
   let gpuBytes = 0;
   for (const t of textures) gpuBytes += textureBytes(t);
   for (const g of geometries) gpuBytes += geometryBytes(g);

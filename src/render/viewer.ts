@@ -39,6 +39,9 @@ export class Viewer {
   /** Milliseconds the last frame's render() call took on the CPU side (SwiftShader: CPU time). */
   lastFrameMs = 0;
   frameCount = 0;
+  /** WebGL context losses survived (the renderer, textures and programs are restored by three.js). */
+  contextLosses = 0;
+  contextLost = false;
   private readonly maxPixelRatio: number;
   private readonly resizeObserver: ResizeObserver;
   private frameRequested = false;
@@ -53,6 +56,10 @@ export class Viewer {
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.requestRender());
+    // A lost context (GPU reset, driver update, too many tabs) comes back: three.js re-creates its
+    // programs and re-uploads every texture whose image it still holds, so we only draw again.
+    canvas.addEventListener('webglcontextlost', this.onContextLost, false);
+    canvas.addEventListener('webglcontextrestored', this.onContextRestored, false);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(canvas);
     window.addEventListener('resize', this.onWindowResize);
@@ -60,6 +67,16 @@ export class Viewer {
   }
 
   private readonly onWindowResize = (): void => this.resize();
+  private readonly onContextLost = (e: Event): void => {
+    e.preventDefault(); // without this the browser never restores the context
+    this.contextLost = true;
+    this.contextLosses++;
+  };
+  private readonly onContextRestored = (): void => {
+    this.contextLost = false;
+    this.resize();
+    this.requestRender();
+  };
 
   resize(): void {
     const width = Math.max(1, this.canvas.clientWidth);
@@ -88,6 +105,10 @@ export class Viewer {
   /** Renders immediately (tests and pixel read-back call this in the same task as readPixels). */
   renderNow(): void {
     if (this.disposed) return;
+    if (this.contextLost) {
+      for (const fn of this.frameListeners) fn(); // nothing can draw; waiters must not hang
+      return;
+    }
     const t0 = performance.now();
     const split = this.split;
     if (split) {
@@ -162,6 +183,8 @@ export class Viewer {
     this.disposed = true;
     this.resizeObserver.disconnect();
     window.removeEventListener('resize', this.onWindowResize);
+    this.canvas.removeEventListener('webglcontextlost', this.onContextLost);
+    this.canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
     this.controls.dispose();
     this.renderer.dispose();
   }
