@@ -41,12 +41,19 @@ export function regionAreaStats(
     const { positions, uvs, indices } = mesh;
     const tri = triangleCount(uvs, indices);
     const corners = new Float64Array(6);
+    // Texels per label within the current triangle; only the labels it touched are reset.
     const hist = new Float64Array(256);
+    const touched = new Uint8Array(256);
+    let nTouched = 0;
     let owned = 0;
     const count: SpanCallback = (y, x0, x1) => {
       owned += x1 - x0 + 1;
       const row = y * width;
-      for (let x = x0; x <= x1; x++) hist[labels[row + x]]++;
+      for (let x = x0; x <= x1; x++) {
+        const l = labels[row + x];
+        if (hist[l] === 0) touched[nTouched++] = l;
+        hist[l]++;
+      }
     };
     for (let t = 0; t < tri; t++) {
       const ia = indices ? indices[3 * t] : 3 * t;
@@ -65,7 +72,6 @@ export function regionAreaStats(
       totalArea += a;
       if (a === 0) continue;
       trianglePixels(uvs, indices, t, width, height, corners);
-      hist.fill(0);
       owned = 0;
       rasteriseTriangle(corners[0], corners[1], corners[2], corners[3], corners[4], corners[5], width, height, 'centre', count);
       if (owned === 0) {
@@ -73,7 +79,12 @@ export function regionAreaStats(
       }
       if (owned === 0) continue; // entirely outside the image
       const perTexel = a / owned;
-      for (let l = 0; l < 256; l++) if (hist[l] !== 0) area[l] += hist[l] * perTexel;
+      for (let k = 0; k < nTouched; k++) {
+        const l = touched[k];
+        area[l] += hist[l] * perTexel;
+        hist[l] = 0;
+      }
+      nTouched = 0;
     }
   }
   const out: RegionArea[] = [];
