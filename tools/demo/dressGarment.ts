@@ -235,7 +235,8 @@ class DressSurface implements SurfaceModel {
         if (d < emblemDist) {
           emblemDist = d;
           emblemKind = k < 0.45 ? 2 : 3;
-          ringDist = ringDistanceMm(xMm - mx, yMm - my, 0.62 * radius, 2.4);
+          // A reserved white ring 8 mm wide: wider than the clean-up closing bridges.
+          ringDist = ringDistanceMm(xMm - mx, yMm - my, 0.6 * radius, 4);
         }
       }
     }
@@ -249,6 +250,7 @@ class DressSurface implements SurfaceModel {
     a[2] = emblemKind === 2 ? 0.93 * dyedEmblem : 0;
     a[3] = emblemKind === 3 ? 0.93 * dyedEmblem : 0;
     a[0] = 1 - a[1] - a[2] - a[3];
+    // The reserved white ring inside an emblem is undyed cotton: no region.
     out.label = emblemDist > 0 ? 1 : ringDist > 0 ? emblemKind : 0;
 
     p.light(s, t, this.light);
