@@ -42,7 +42,7 @@ describe('reference photos', () => {
     }
   });
 
-  it('after grey-card balancing, the 2006 front is greener than the 2019 front', () => {
+  it('after grey-card balancing, 2006 front is greener than 2019 front, the 2024 reverse in between', () => {
     const hue = (p: (typeof photos)[number]): number => {
       const g = meanLinearInRect(p.img, p.greyPatch, 2);
       const r = meanLinearInRect(p.img, p.region, 1).map((v, c) => v / g[c]);
@@ -50,7 +50,11 @@ describe('reference photos', () => {
     };
     const h2006 = hue(photos.find((p) => p.id === '2006-front')!);
     const h2019 = hue(photos.find((p) => p.id === '2019-front')!);
+    const hReverse = hue(photos.find((p) => p.id === '2024-reverse')!);
     expect(h2006).toBeGreaterThan(h2019 + 5);
+    // As the paper found: the light-protected reverse lies between the 2006 and 2019 fronts.
+    expect(hReverse).toBeLessThan(h2006);
+    expect(hReverse).toBeGreaterThan(h2019);
   });
 });
 
