@@ -6,7 +6,7 @@ import { existsSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { DEMO_SCALES, isDemoScaleName, type DemoScaleName } from './demoScale';
-import { DEFAULT_SEED, generateDemo } from './generateDemo';
+import { DEFAULT_SEED, generateDemo, writeDatasetIndex } from './generateDemo';
 import { writeFileMkdir } from './pngFile';
 
 const ENTRY = 'tools/demo/generateDemo.ts';
@@ -89,6 +89,8 @@ export function ensureDemo(root: string, scale: DemoScaleName, seed: number, for
   const hash = demoInputHash(root, scale, seed);
   const reason = force ? 'forced' : staleReason(root, outDir, truthDir, stampPath, hash);
   if (!reason) {
+    // Objects dropped into public/datasets by hand are listed even when the demos are current.
+    writeDatasetIndex(outDir);
     console.log(`demo: datasets up to date (${scale}, seed ${seed}, inputs ${hash.slice(0, 12)}), checked in ${((performance.now() - t0) / 1000).toFixed(2)} s`);
     return;
   }
