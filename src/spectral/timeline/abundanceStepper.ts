@@ -15,10 +15,13 @@ export class AbundanceStepper {
   readonly matrices: Float64Array;
   /** 1 where group g restores (some dye's ratio above 1) and needs the clean-up. */
   readonly restoringGroup: Uint8Array;
+  /** 1 where group g is taken all the way back to its own dose 0 (as made). */
+  readonly madeGroup: Uint8Array;
   /** No pixel moves (the prepared time is today). */
   identity = true;
   anyRestoring = false;
   private readonly ratios: Float64Array;
+  private readonly amounts: Float64Array;
   private readonly masks: Int32Array;
   private readonly withoutDye: Int32Array;
   private readonly unfaded: Float64Array;
@@ -31,7 +34,9 @@ export class AbundanceStepper {
     this.dyeCount = model.dyeIds.length;
     this.matrices = new Float64Array(this.groups * this.k * this.k);
     this.restoringGroup = new Uint8Array(this.groups);
+    this.madeGroup = new Uint8Array(this.groups);
     this.ratios = new Float64Array(this.dyeCount);
+    this.amounts = new Float64Array(this.dyeCount);
     this.masks = Int32Array.from(model.endmembers, (e) => e.dyeMask);
     this.withoutDye = model.transitions.withoutDye;
     this.unfaded = model.unfadedAmounts;
@@ -59,6 +64,7 @@ export class AbundanceStepper {
       }
       transitionMatrix(transitions, this.ratios, this.matrices.subarray(g * kk, (g + 1) * kk));
       this.restoringGroup[g] = restoring;
+      this.madeGroup[g] = restoring && to === 0 ? 1 : 0;
       if (restoring) this.anyRestoring = true;
     }
     return this;
@@ -81,29 +87,44 @@ export class AbundanceStepper {
   private fixRestored(a: Float64Array): void {
     const k = this.k;
     const masks = this.masks;
-    for (let j = 0; j < k; j++) if (a[j] < 0) a[j] = 0;
-    for (let d = 0; d < this.dyeCount; d++) {
-      const bit = 1 << d;
-      let amount = 0;
-      for (let j = 0; j < k; j++) if (masks[j] & bit) amount += a[j];
-      const cap = this.unfaded[d];
+    const dyeCount = this.dyeCount;
+    const amounts = this.amounts;
+    const unfaded = this.unfaded;
+    const substrate = this.substrate;
+    // One pass: clamp, sum the dyes and the non-substrate share.
+    for (let d = 0; d < dyeCount; d++) amounts[d] = 0;
+    let others = 0;
+    for (let j = 0; j < k; j++) {
+      let v = a[j];
+      if (v < 0) {
+        v = 0;
+        a[j] = 0;
+      }
+      const m = masks[j];
+      if (m !== 0) for (let d = 0; d < dyeCount; d++) if (m & (1 << d)) amounts[d] += v;
+      if (j !== substrate) others += v;
+    }
+    for (let d = 0; d < dyeCount; d++) {
+      const amount = amounts[d];
+      const cap = unfaded[d];
       if (!(amount > cap)) continue;
+      const bit = 1 << d;
       const keep = cap / amount;
       for (let j = 0; j < k; j++) {
         if (!(masks[j] & bit)) continue;
         const moved = a[j] * (1 - keep);
         a[j] -= moved;
-        a[this.withoutDye[j * this.dyeCount + d]] += moved;
+        a[this.withoutDye[j * dyeCount + d]] += moved;
       }
+      others = 0;
+      for (let j = 0; j < k; j++) if (j !== substrate) others += a[j];
     }
-    let others = 0;
-    for (let j = 0; j < k; j++) if (j !== this.substrate) others += a[j];
     if (others > 1) {
       const f = 1 / others;
       for (let j = 0; j < k; j++) a[j] *= f;
-      a[this.substrate] = 0;
+      a[substrate] = 0;
     } else {
-      a[this.substrate] = 1 - others;
+      a[substrate] = 1 - others;
     }
   }
 }

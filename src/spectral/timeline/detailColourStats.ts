@@ -47,6 +47,8 @@ interface Scratch {
   a: Float64Array;
   combined: Float64Array;
   sums: Float64Array;
+  /** Each region pixel's abundances as made (restored to its own dose 0), the same for every t before it. */
+  made: Float32Array;
 }
 const scratchByModel = new WeakMap<SpectralModel, Scratch>();
 
@@ -54,14 +56,28 @@ function scratchFor(model: SpectralModel): Scratch {
   let s = scratchByModel.get(model);
   if (!s) {
     const stepper = new AbundanceStepper(model);
-    s = { stepper, a: new Float64Array(model.k), combined: new Float64Array(stepper.groups * model.k * 3), sums: new Float64Array(7) };
+    const { k, regionAbundances } = model;
+    const regionGroup = model.pixelDoses.regionGroup;
+    const made = new Float32Array(regionAbundances.length);
+    const a = new Float64Array(k);
+    stepper.prepare(0);
+    for (let p = 0; p < regionGroup.length; p++) {
+      stepper.apply(regionAbundances, p * k, regionGroup[p], a);
+      for (let j = 0; j < k; j++) made[p * k + j] = a[j];
+    }
+    s = { stepper, a, combined: new Float64Array(stepper.groups * k * 3), sums: new Float64Array(7), made };
     scratchByModel.set(model, s);
   }
   return s;
 }
 
+// Imported bindings copied to module constants: under tsx (CommonJS interop) an imported binding
+// can be a getter, which the per-pixel loop would call three times a pixel (measured 8x slower).
+const EPSILON = LAB_EPSILON;
+const KAPPA = LAB_KAPPA;
+
 function labF(t: number): number {
-  return t > LAB_EPSILON ? Math.cbrt(t) : (LAB_KAPPA * t + 16) / 116;
+  return t > EPSILON ? Math.cbrt(t) : (KAPPA * t + 16) / 116;
 }
 
 /** sums = [ΣL, Σa, Σb, ΣL², Σa², Σb², ΣC] over the region at the stepper's prepared dose. */
@@ -69,7 +85,8 @@ function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: S
   const { k, regionAbundances } = model;
   const n = model.regionPixels.length;
   const regionGroup = model.pixelDoses.regionGroup;
-  const { stepper, a, combined, sums } = scratch;
+  const { stepper, a, combined, sums, made } = scratch;
+  const madeGroup = stepper.madeGroup;
   const xyz = table.xyz;
   const wx = 1 / table.whiteXyz[0];
   const wy = 1 / table.whiteXyz[1];
@@ -104,7 +121,14 @@ function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: S
     let X = 0;
     let Y = 0;
     let Z = 0;
-    if (restoringGroup[g]) {
+    if (madeGroup[g]) {
+      for (let j = 0; j < k; j++) {
+        const v = made[o + j];
+        X += v * xyz[j * 3];
+        Y += v * xyz[j * 3 + 1];
+        Z += v * xyz[j * 3 + 2];
+      }
+    } else if (restoringGroup[g]) {
       stepper.apply(regionAbundances, o, g, a);
       for (let j = 0; j < k; j++) {
         const v = a[j];

@@ -7,8 +7,11 @@ import { lightTristimulus, type LightOptions } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
 import { doseAtYears } from './timelineDose';
 
+// A module constant, not the imported binding: under tsx an import can be a getter per call.
+const toSrgb = linearToSrgb;
+
 function encode8(linear: number): number {
-  const v = linear <= 0 ? 0 : linear >= 1 ? 1 : linearToSrgb(linear);
+  const v = linear <= 0 ? 0 : linear >= 1 ? 1 : toSrgb(linear);
   return Math.round(v * 255);
 }
 
