@@ -63,6 +63,19 @@ function firstBoxHit(boxes: Float64Array, boxLabels: Uint8Array, count: number, 
   return 0;
 }
 
+const LITTLE_ENDIAN = new Uint8Array(new Uint32Array([1]).buffer)[0] === 1;
+
+/**
+ * One 32-bit word per texel whose low 24 bits are r | g << 8 | b << 16: a view of the RGBA bytes
+ * on little-endian machines when aligned (one load per texel instead of three), else a copy.
+ */
+function texelWords(rgba: RgbaBytes, n: number): Uint32Array {
+  if (LITTLE_ENDIAN && rgba.byteOffset % 4 === 0) return new Uint32Array(rgba.buffer, rgba.byteOffset, n);
+  const words = new Uint32Array(n);
+  for (let i = 0, p = 0; i < n; i++, p += 4) words[i] = rgba[p] | (rgba[p + 1] << 8) | (rgba[p + 2] << 16);
+  return words;
+}
+
 /** Below this many texels a per-colour memo costs more (16 MiB to allocate) than it saves. */
 const MEMO_MIN_TEXELS = 1 << 18;
 
@@ -85,24 +98,22 @@ function classifyTexels(
   let maxLabel = 0;
   for (let k = 0; k < boxCount; k++) if (boxLabels[k] > maxLabel) maxLabel = boxLabels[k];
   const memo = width * height < MEMO_MIN_TEXELS ? null : maxLabel < 255 ? new Uint8Array(1 << 24) : new Uint16Array(1 << 24);
+  const texels = texelWords(rgba, width * height);
   let prevKey = -1;
   let prevLabel = 0;
   for (let y0 = 0; y0 < height; y0 += ROWS_PER_CHECK) {
     if (signal?.aborted) throw new SegmentationAbortedError('hsv');
     const y1 = Math.min(height, y0 + ROWS_PER_CHECK);
     const end = y1 * width;
-    for (let i = y0 * width, p = i * 4; i < end; i++, p += 4) {
-      const r = rgba[p];
-      const g = rgba[p + 1];
-      const b = rgba[p + 2];
-      const key = (r << 16) | (g << 8) | b;
+    for (let i = y0 * width; i < end; i++) {
+      const key = texels[i] & 0xffffff;
       if (key !== prevKey) {
         prevKey = key;
         const m = memo === null ? 0 : memo[key];
         if (m !== 0) {
           prevLabel = m - 1;
         } else {
-          rgbToHsvInto(UNIT_FROM_BYTE[r], UNIT_FROM_BYTE[g], UNIT_FROM_BYTE[b], hsv, 0);
+          rgbToHsvInto(UNIT_FROM_BYTE[key & 255], UNIT_FROM_BYTE[(key >>> 8) & 255], UNIT_FROM_BYTE[key >>> 16], hsv, 0);
           prevLabel = firstBoxHit(boxes, boxLabels, boxCount, hsv[0], hsv[1], hsv[2]);
           if (memo !== null) memo[key] = prevLabel + 1;
         }
@@ -217,6 +228,7 @@ export function segmentRegionsToBitMasks(
   let prevKey = -1;
   let prevLabel = 0;
   const covWords = options?.coverageBitsOut?.words;
+  const texels = texelWords(rgba, width * height);
   for (let y = 0; y < height; y++) {
     if ((y & (ROWS_PER_CHECK - 1)) === 0) {
       if (signal?.aborted) throw new SegmentationAbortedError('hsv');
@@ -236,18 +248,14 @@ export function segmentRegionsToBitMasks(
           if (coverage[i] === 0) continue;
           covBits |= 1 << bit;
         }
-        const p = i << 2;
-        const r = rgba[p];
-        const g = rgba[p + 1];
-        const b = rgba[p + 2];
-        const key = (r << 16) | (g << 8) | b;
+        const key = texels[i] & 0xffffff;
         if (key !== prevKey) {
           prevKey = key;
           const m = memo === null ? 0 : memo[key];
           if (m !== 0) {
             prevLabel = m - 1;
           } else {
-            rgbToHsvInto(UNIT_FROM_BYTE[r], UNIT_FROM_BYTE[g], UNIT_FROM_BYTE[b], hsv, 0);
+            rgbToHsvInto(UNIT_FROM_BYTE[key & 255], UNIT_FROM_BYTE[(key >>> 8) & 255], UNIT_FROM_BYTE[key >>> 16], hsv, 0);
             prevLabel = firstBoxHit(boxes, boxLabels, boxCount, hsv[0], hsv[1], hsv[2]);
             if (memo !== null) memo[key] = prevLabel + 1;
           }

@@ -197,12 +197,11 @@ function erodeStreaming(
     while (loaded <= lastNeeded) {
       const yy = loaded++;
       const off = yy * wpr;
-      for (let j = 0; j < wpr; j++) {
-        let v = src[off + j];
-        if (dilate) v = domain ? ~(v & domain[off + j]) : ~v;
-        else if (domain) v |= ~domain[off + j];
-        row[j] = v;
-      }
+      // Loop-invariant cases split so each loop stays branch-free.
+      if (dilate && domain) for (let j = 0; j < wpr; j++) row[j] = ~(src[off + j] & domain[off + j]);
+      else if (dilate) for (let j = 0; j < wpr; j++) row[j] = ~src[off + j];
+      else if (domain) for (let j = 0; j < wpr; j++) row[j] = src[off + j] | ~domain[off + j];
+      else for (let j = 0; j < wpr; j++) row[j] = src[off + j];
       row[wpr - 1] |= tail;
       const slot = (yy % ringRows) * wpr;
       let prev = -1;
@@ -228,13 +227,16 @@ function erodeStreaming(
       rowOffsets[terms++] = halfWidth[d < 0 ? -d : d] * plane + (yy % ringRows) * wpr;
     }
     const off = y * wpr;
-    for (let j = 0; j < wpr; j++) {
-      let e = -1;
-      for (let t = 0; t < terms; t++) e &= ring[rowOffsets[t] + j];
-      if (dilate) e = ~e;
-      if (domain) e &= domain[off + j];
-      out[off + j] = e;
+    // Row-wise AND of the 2r+1 source rows (sequential runs, cheaper than gathering per word).
+    const first = rowOffsets[0];
+    for (let j = 0; j < wpr; j++) out[off + j] = ring[first + j];
+    for (let t = 1; t < terms; t++) {
+      const base = rowOffsets[t];
+      for (let j = 0; j < wpr; j++) out[off + j] &= ring[base + j];
     }
+    if (dilate && domain) for (let j = 0; j < wpr; j++) out[off + j] = ~out[off + j] & domain[off + j];
+    else if (dilate) for (let j = 0; j < wpr; j++) out[off + j] = ~out[off + j];
+    else if (domain) for (let j = 0; j < wpr; j++) out[off + j] &= domain[off + j];
     out[off + wpr - 1] &= ~tail;
   }
   return out;

@@ -133,6 +133,11 @@ describe('segmentHsv (paper eq. 1)', () => {
     const boxes = [randomBox(rand), randomBox(rand)];
     expect(segmentHsv(new Uint8ClampedArray(rgba), 40, 3, boxes)).toEqual(referenceMask(rgba, 120, boxes));
     expect(segmentHsv(new Uint8Array(0), 0, 0, boxes)).toHaveLength(0);
+    // RGBA at an odd byte offset inside a larger buffer (not 4-byte aligned).
+    const shifted = new Uint8Array(new ArrayBuffer(rgba.length + 5), 1, rgba.length);
+    shifted.set(rgba);
+    expect(segmentHsv(shifted, 40, 3, boxes)).toEqual(referenceMask(rgba, 120, boxes));
+    expect(segmentRegionsToBitMasks(shifted, 40, 3, [{ id: 'a', priority: 0, boxes }]).length).toBe(1);
   });
 
   it('refuses a short buffer and non-finite bounds', () => {
