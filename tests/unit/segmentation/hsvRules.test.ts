@@ -137,7 +137,7 @@ describe('segmentHsv (paper eq. 1)', () => {
     const shifted = new Uint8Array(new ArrayBuffer(rgba.length + 5), 1, rgba.length);
     shifted.set(rgba);
     expect(segmentHsv(shifted, 40, 3, boxes)).toEqual(referenceMask(rgba, 120, boxes));
-    expect(segmentRegionsToBitMasks(shifted, 40, 3, [{ id: 'a', priority: 0, boxes }]).length).toBe(1);
+    expect(unpackMask(segmentRegionsToBitMasks(shifted, 40, 3, [{ id: 'a', priority: 0, boxes }])[0])).toEqual(referenceMask(rgba, 120, boxes));
   });
 
   it('refuses a short buffer and non-finite bounds', () => {
