@@ -69,17 +69,22 @@ export async function runUnmixBench(): Promise<Row[]> {
     const warm = unmix(cube, endmembers, { method, pixelEnd: 20000 }); // warm up the JIT
     for (let i = 0; i < warm.abundances.length; i++) if (warm.abundances[i] === 0) outside++;
     const rates: number[] = [];
+    const cpuRates: number[] = [];
     for (let run = 0; run < RUNS; run++) {
+      const cpu0 = process.cpuUsage();
       const t0 = performance.now();
       unmix(cube, endmembers, { method });
       rates.push(pixels / ((performance.now() - t0) / 1000));
+      const cpu = process.cpuUsage(cpu0);
+      cpuRates.push(pixels / ((cpu.user + cpu.system) / 1e6));
     }
     rows.push({
       name: `unmix ${method.toUpperCase()} ${K} endmembers x ${BANDS} bands`,
       median: median(rates),
       unit: 'px/s',
       runs: RUNS,
-      note: `${Math.round((100 * outside) / (20000 * K))}% of abundances at 0; ${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`,
+      // CPU-time rate: less sensitive to other processes sharing the cores than wall time.
+      note: `cpu-time median ${Math.round(median(cpuRates)).toLocaleString('en-US')} px/s; ${Math.round((100 * outside) / (20000 * K))}% of abundances at 0; ${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`,
     });
   }
   return rows;
