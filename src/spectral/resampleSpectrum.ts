@@ -3,8 +3,8 @@
 // range is unknown, and a silently flat tail would bias the unmixing.
 import { assertWavelengthsIncreasing } from './wavelengthChecks';
 
-/** Wavelengths within this distance (nm) of the source ends count as inside. */
-const ENDPOINT_TOLERANCE_NM = 1e-9;
+/** Targets within this distance (nm) of the source ends count as inside (decimal round-off). */
+const ENDPOINT_TOLERANCE_NM = 1e-6;
 
 export function resampleSpectrum(
   wavelengthsNm: ArrayLike<number>,
