@@ -1,6 +1,493 @@
-// The curator workbench (?curator=1): loaded on demand so the visitor view's bundle stays small.
+// The curator workbench (?curator=1): a lil-gui panel beside the viewport for the segmentation
+// rules (live GPU preview, pick a colour, apply in a Worker, import/export), the appearance state,
+// hyperspectral unmixing, readouts, the colourfulness-over-time chart and view export.
+import GUI, { type Controller } from 'lil-gui';
+import { Raycaster, Vector2, type Mesh } from 'three';
 import type { CuratorHost } from '../../app/curatorHost';
+import type { ObjectScene } from '../../render/objectScene';
+import { SegmentationPreview, MAX_PREVIEW_REGIONS } from '../../render/segmentationPreview';
+import { JobCancelledError, type RunningJob } from '../../workers/client';
+import type { SegmentationJobResult } from '../../workers/segmentation.worker';
+import { segmentInWorker } from '../../render/objectScene';
+import { editableRegions, manifestWithRules, regionRules, type EditableRegion } from './rulesModel';
+import { boxAroundHsv, DEFAULT_TOLERANCE, texelHsv, uvToTexel, type HsvTolerance } from './pickBox';
+import { createProgressRow } from './progressRow';
+import { downloadBlob, fileSafe } from './download';
+import { mountSegmentationIo } from './segmentationIo';
+import { mountAppearanceFolders } from './appearanceFolders';
+import { mountUnmixPanel, type UnmixSummary } from './unmixPanel';
+import { mountReadouts } from './readouts';
+import { mountChart } from './colourfulnessChart';
+import { injectLilGuiStyles } from './lilGuiStyles';
+import { regionAreaStats, type HsvBox } from '../../segmentation';
+
+/** Tint per region (sRGB 0..1), chosen to stand out against the demo dyes. */
+const REGION_TINTS: [number, number, number][] = [
+  [1, 0.15, 0.65],
+  [1, 0.85, 0.1],
+  [0.2, 0.9, 1],
+  [0.5, 1, 0.2],
+  [1, 0.5, 0.1],
+  [0.6, 0.4, 1],
+  [1, 1, 1],
+  [0.1, 0.4, 1],
+];
+
+type PreviewView = 'off' | 'rules (live)' | 'applied mask';
+type RegionVisibility = 'show' | 'isolate' | 'hide';
+
+/** What tests read through window.fadeatlasCurator (small, read-mostly). */
+export interface CuratorDebug {
+  regions(): EditableRegion[];
+  /** Screen position (CSS px, relative to the canvas) → atlas texel and its current label, or null off the model. */
+  texelAt(x: number, y: number): { u: number; v: number; x: number; y: number; label: number } | null;
+  /** FNV-1a of the labels the page holds now, and their size. */
+  labelsDigest(): { hash: number; width: number; height: number; counts: number[] };
+  /** Changes the picked box's hue tolerance by `deltaDeg` and counts frames until pixel (x, y) changes. */
+  measurePreviewLatency(x: number, y: number, tolerance: Partial<HsvTolerance>): Promise<{ frames: number; before: number[]; after: number[] }>;
+  setTolerance(t: Partial<HsvTolerance>): void;
+  unmix(): UnmixSummary | null;
+  applying(): Promise<void> | null;
+}
+
+declare global {
+  interface Window {
+    fadeatlasCurator?: CuratorDebug;
+  }
+}
+
+function fnv1a(bytes: Uint8Array): number {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < bytes.length; i++) {
+    h ^= bytes[i];
+    h = Math.imul(h, 0x01000193);
+  }
+  return h >>> 0;
+}
+
+/** lil-gui rows for one box: getters and setters straight onto the HsvBox arrays. */
+function boxProxy(box: HsvBox): Record<'hMin' | 'hMax' | 'sMin' | 'sMax' | 'vMin' | 'vMax', number> {
+  const p = {} as Record<'hMin' | 'hMax' | 'sMin' | 'sMax' | 'vMin' | 'vMax', number>;
+  const bind = (name: keyof typeof p, arr: [number, number], i: 0 | 1): void => {
+    Object.defineProperty(p, name, { get: () => arr[i], set: (x: number) => (arr[i] = x), enumerable: true });
+  };
+  bind('hMin', box.h, 0);
+  bind('hMax', box.h, 1);
+  bind('sMin', box.s, 0);
+  bind('sMax', box.s, 1);
+  bind('vMin', box.v, 0);
+  bind('vMax', box.v, 1);
+  return p;
+}
 
 export function mountCurator(host: CuratorHost): void {
-  host.container.hidden = true;
+  const container = host.container;
+  container.hidden = false;
+  container.classList.add('curator');
+  injectLilGuiStyles();
+  const gui = new GUI({ container, title: 'Curator workbench', injectStyles: false });
+  const preview = new SegmentationPreview();
+  const canvas = host.viewer.renderer.domElement;
+
+  let scene: ObjectScene | null = null;
+  let regions: EditableRegion[] = [];
+  let selected = 0;
+  let tolerance: HsvTolerance = { ...DEFAULT_TOLERANCE };
+  /** The last picked colour and the box it made, so tolerance edits re-centre that box. */
+  let lastPick: { region: number; box: number; hsv: [number, number, number] } | null = null;
+  let view: PreviewView = 'rules (live)';
+  let visibility: RegionVisibility[] = [];
+  let applyJob: RunningJob<SegmentationJobResult> | null = null;
+  let applyPromise: Promise<void> | null = null;
+
+  // ---- preview ---------------------------------------------------------------------------------
+  const updateTints = (): void => {
+    const isolating = visibility.includes('isolate');
+    for (let i = 0; i < MAX_PREVIEW_REGIONS; i++) {
+      const vis = visibility[i] ?? 'hide';
+      const shown = i < regions.length && (isolating ? vis === 'isolate' : vis !== 'hide');
+      const [r, g, b] = REGION_TINTS[i % REGION_TINTS.length];
+      preview.setTint(i, r, g, b, shown ? 0.6 : 0);
+    }
+    preview.setOthersBrightness(isolating ? 0.3 : 1);
+  };
+  const syncPreview = (): void => {
+    if (!scene) return;
+    preview.setRules(regionRules(regions));
+    preview.setSource(view === 'applied mask' ? 'applied' : 'rules', scene.labels.texture);
+    updateTints();
+    if (view === 'off') preview.detach();
+    else preview.attach(scene.meshes);
+    host.requestRender();
+  };
+
+  // ---- rules folder ----------------------------------------------------------------------------
+  const rulesFolder = gui.addFolder('Segmentation rules');
+  const rulesState = {
+    region: '',
+    view: view as PreviewView,
+    picking: false,
+    pick: () => armPick(),
+    hTol: tolerance.hDeg,
+    sTol: tolerance.s,
+    vTol: tolerance.v,
+  };
+  let regionCtrl: Controller | null = null;
+  rulesFolder
+    .add(rulesState, 'view', ['off', 'rules (live)', 'applied mask'] satisfies PreviewView[])
+    .name('overlay')
+    .onChange((v: PreviewView) => {
+      view = v;
+      syncPreview();
+    });
+  const pickCtrl = rulesFolder.add(rulesState, 'pick').name('pick a colour (click model or atlas)');
+  const onTolerance = (): void => {
+    tolerance = { hDeg: rulesState.hTol, s: rulesState.sTol, v: rulesState.vTol };
+    if (lastPick) {
+      const box = regions[lastPick.region]?.boxes[lastPick.box];
+      if (box) {
+        const b = boxAroundHsv(lastPick.hsv[0], lastPick.hsv[1], lastPick.hsv[2], tolerance);
+        box.h = b.h;
+        box.s = b.s;
+        box.v = b.v;
+        // The box rows are proxies onto box.h/s/v: re-point them, cheaper than rebuilding.
+        rebuildRegionFolders();
+      }
+    }
+    syncPreview();
+  };
+  const tolFolder = rulesFolder.addFolder('pick tolerance');
+  const hTolCtrl = tolFolder.add(rulesState, 'hTol', 0, 180, 1).name('± hue (°)').onChange(onTolerance);
+  const sTolCtrl = tolFolder.add(rulesState, 'sTol', 0, 1, 0.01).name('± saturation').onChange(onTolerance);
+  const vTolCtrl = tolFolder.add(rulesState, 'vTol', 0, 1, 0.01).name('± value').onChange(onTolerance);
+  const pickInfo = document.createElement('p');
+  pickInfo.className = 'curator-note';
+  pickInfo.textContent = 'Pick a colour: press the button, then click the model or the atlas below. The box goes to the selected region.';
+  tolFolder.$children.append(pickInfo);
+
+  // A 2D view of the atlas: clicking it picks the texel under the pointer.
+  const atlasView = document.createElement('canvas');
+  atlasView.className = 'curator-atlas';
+  atlasView.width = 256;
+  atlasView.height = 256;
+  atlasView.tabIndex = 0;
+  atlasView.setAttribute('role', 'img');
+  atlasView.setAttribute('aria-label', 'The object\u2019s texture atlas; click to pick a colour');
+  rulesFolder.$children.append(atlasView);
+  const drawAtlasView = (): void => {
+    const ctx = atlasView.getContext('2d');
+    if (!ctx || !scene?.atlasRgba) return;
+    const { width, height } = scene.atlasSize;
+    const img = ctx.createImageData(atlasView.width, atlasView.height);
+    for (let y = 0; y < atlasView.height; y++) {
+      const sy = Math.min(height - 1, Math.floor(((y + 0.5) * height) / atlasView.height));
+      for (let x = 0; x < atlasView.width; x++) {
+        const sx = Math.min(width - 1, Math.floor(((x + 0.5) * width) / atlasView.width));
+        const s = (sy * width + sx) * 4;
+        const d = (y * atlasView.width + x) * 4;
+        img.data[d] = scene.atlasRgba[s];
+        img.data[d + 1] = scene.atlasRgba[s + 1];
+        img.data[d + 2] = scene.atlasRgba[s + 2];
+        img.data[d + 3] = 255;
+      }
+    }
+    ctx.putImageData(img, 0, 0);
+  };
+  atlasView.addEventListener('click', (e) => {
+    if (!scene?.atlasRgba) return;
+    const r = atlasView.getBoundingClientRect();
+    pickUv((e.clientX - r.left) / r.width, (e.clientY - r.top) / r.height);
+  });
+
+  const regionFolders: GUI[] = [];
+  const rebuildRegionFolders = (): void => {
+    const open = regionFolders.map((f) => !f._closed);
+    regionFolders.splice(0).forEach((f) => f.destroy());
+    regions.forEach((region, ri) => {
+      const f = rulesFolder.addFolder(`${ri + 1}. ${region.label}`);
+      regionFolders.push(f);
+      f.add(region, 'priority', -10, 10, 1).onChange(syncPreview);
+      region.boxes.forEach((box, bi) => {
+        const bf = f.addFolder(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);
+        const p = boxProxy(box);
+        const change = (): void => {
+          bf.title(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);
+          syncPreview();
+        };
+        bf.add(p, 'hMin', 0, 360, 1).name('h min (°)').onChange(change);
+        bf.add(p, 'hMax', 0, 360, 1).name('h max (°)').onChange(change);
+        bf.add(p, 'sMin', 0, 1, 0.01).name('s min').onChange(change);
+        bf.add(p, 'sMax', 0, 1, 0.01).name('s max').onChange(change);
+        bf.add(p, 'vMin', 0, 1, 0.01).name('v min').onChange(change);
+        bf.add(p, 'vMax', 0, 1, 0.01).name('v max').onChange(change);
+        bf.add({ remove: () => {
+          region.boxes.splice(bi, 1);
+          if (lastPick && lastPick.region === ri && lastPick.box >= bi) lastPick = null;
+          rebuildRegionFolders();
+          syncPreview();
+        } }, 'remove').name('remove box');
+        if (!(lastPick?.region === ri && lastPick.box === bi)) bf.close();
+      });
+      f.add({ add: () => {
+        region.boxes.push({ h: [0, 360], s: [0, 1], v: [0, 1] });
+        rebuildRegionFolders();
+        syncPreview();
+      } }, 'add').name('add box');
+      if (!(open[ri] ?? ri === selected)) f.close();
+    });
+  };
+
+  // ---- picking ---------------------------------------------------------------------------------
+  const raycaster = new Raycaster();
+  const ndc = new Vector2();
+  const uvAt = (clientX: number, clientY: number): { u: number; v: number } | null => {
+    if (!scene) return null;
+    const r = canvas.getBoundingClientRect();
+    ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    raycaster.setFromCamera(ndc, host.viewer.camera);
+    const hit = raycaster.intersectObjects(scene.meshes as Mesh[], false).find((h) => h.uv);
+    return hit?.uv ? { u: hit.uv.x, v: hit.uv.y } : null;
+  };
+  const pickUv = (u: number, v: number): void => {
+    if (!scene?.atlasRgba || !rulesState.picking) return;
+    rulesState.picking = false;
+    pickCtrl.name('pick a colour (click model or atlas)');
+    canvas.classList.remove('curator-picking');
+    const { width, height } = scene.atlasSize;
+    const t = uvToTexel(u, v, width, height);
+    const hsv = texelHsv(scene.atlasRgba, width, t.x, t.y);
+    const region = regions[selected];
+    if (!region) return;
+    region.boxes.push(boxAroundHsv(hsv[0], hsv[1], hsv[2], tolerance));
+    lastPick = { region: selected, box: region.boxes.length - 1, hsv };
+    pickInfo.textContent = `Picked texel (${t.x}, ${t.y}): H ${hsv[0].toFixed(1)}°, S ${hsv[1].toFixed(3)}, V ${hsv[2].toFixed(3)} → new box ${region.boxes.length} of “${region.label}”. The tolerance sliders now reshape it.`;
+    rebuildRegionFolders();
+    if (view === 'off') {
+      view = 'rules (live)';
+      rulesState.view = view;
+    }
+    syncPreview();
+    gui.controllersRecursive().forEach((c) => c.updateDisplay());
+  };
+  const armPick = (): void => {
+    rulesState.picking = !rulesState.picking;
+    pickCtrl.name(rulesState.picking ? 'picking… click the model (press again to stop)' : 'pick a colour (click model or atlas)');
+    canvas.classList.toggle('curator-picking', rulesState.picking);
+  };
+  let downAt: { x: number; y: number } | null = null;
+  canvas.addEventListener('pointerdown', (e) => (downAt = { x: e.clientX, y: e.clientY }));
+  canvas.addEventListener('pointerup', (e) => {
+    if (!rulesState.picking || !downAt) return;
+    const moved = Math.hypot(e.clientX - downAt.x, e.clientY - downAt.y);
+    downAt = null;
+    if (moved > 4) return; // an orbit drag, not a pick
+    const hit = uvAt(e.clientX, e.clientY);
+    if (hit) pickUv(hit.u, hit.v);
+  });
+
+  // ---- apply, regions --------------------------------------------------------------------------
+  const applyFolder = gui.addFolder('Apply and regions');
+  const progress = createProgressRow();
+  const regionStats = document.createElement('div');
+  regionStats.className = 'curator-readout';
+  const visibilityFolder = applyFolder.addFolder('show / isolate / hide');
+  const refreshRegionStats = (): void => {
+    if (!scene) return;
+    const { width, height } = scene.atlasSize;
+    const stats = regionAreaStats(scene.labels.data, width, height, regions.length, scene.mesh);
+    regionStats.replaceChildren();
+    stats.forEach((s, i) => {
+      const row = document.createElement('div');
+      const swatch = document.createElement('span');
+      swatch.className = 'curator-swatch';
+      const [r, g, b] = REGION_TINTS[i % REGION_TINTS.length];
+      swatch.style.background = `rgb(${r * 255}, ${g * 255}, ${b * 255})`;
+      const text = document.createElement('span');
+      text.textContent = `${regions[i]?.label ?? i + 1}: ${s.texels.toLocaleString('en')} texels, ${(100 * s.surfaceFraction).toFixed(1)}% of the surface`;
+      row.append(swatch, text);
+      regionStats.append(row);
+    });
+  };
+  const apply = (): void => {
+    const s = scene;
+    const rgba = s?.atlasRgba;
+    if (!s || !rgba || applyJob) return;
+    const { width, height } = s.atlasSize;
+    const job = segmentInWorker(rgba.slice(), width, height, regionRules(regions), s.mesh, (f, stage) => progress.update(f, stage));
+    applyJob = job;
+    progress.start('Segmenting (eq. 1, clean-up, gutter)', () => job.cancel());
+    applyPromise = job.promise.then(
+      (result) => {
+        applyJob = null;
+        if (scene !== s) return;
+        host.setLabels(result.labels);
+        host.setManifest(manifestWithRules(s.manifest, regions));
+        refreshRegionStats();
+        progress.finish('Applied: the rendered view shows the mask (segmentation overlay on).');
+        view = 'off';
+        rulesState.view = view;
+        syncPreview();
+        host.setAppearance({ overlay: true });
+        gui.controllersRecursive().forEach((c) => c.updateDisplay());
+      },
+      (e) => {
+        applyJob = null;
+        progress.finish(e instanceof JobCancelledError ? 'Cancelled; the labels are unchanged.' : `Failed: ${(e as Error).message}`);
+      },
+    );
+  };
+  applyFolder.add({ apply }, 'apply').name('apply rules (segment in a Worker)');
+  applyFolder.$children.append(progress.element, regionStats);
+
+  // ---- object changes --------------------------------------------------------------------------
+  const visCtrls: Controller[] = [];
+  const onObject = (next: ObjectScene): void => {
+    applyJob?.cancel();
+    preview.detach();
+    scene = next;
+    regions = editableRegions(next.manifest);
+    selected = Math.max(0, regions.findIndex((r) => next.manifest.regions?.find((m) => m.id === r.id)?.fugitive !== false));
+    visibility = regions.map(() => 'show');
+    lastPick = null;
+    if (next.atlasRgba) preview.setAtlas(next.atlasRgba, next.atlasSize.width, next.atlasSize.height);
+    const labels = regions.map((r, i) => `${i + 1}. ${r.label}`);
+    rulesState.region = labels[selected] ?? '';
+    regionCtrl?.destroy();
+    regionCtrl = rulesFolder
+      .add(rulesState, 'region', labels)
+      .name('picked colours go to')
+      .onChange((l: string) => {
+        selected = Math.max(0, labels.indexOf(l));
+      });
+    visCtrls.splice(0).forEach((c) => c.destroy());
+    regions.forEach((r, i) => {
+      const holder = { v: 'show' as RegionVisibility };
+      visCtrls.push(
+        visibilityFolder.add(holder, 'v', ['show', 'isolate', 'hide'] satisfies RegionVisibility[]).name(`${i + 1}. ${r.label}`).onChange((v: RegionVisibility) => {
+          visibility[i] = v;
+          if (view === 'off') {
+            view = 'applied mask';
+            rulesState.view = view;
+            rulesState.view = view;
+            gui.controllersRecursive().forEach((c) => c.updateDisplay());
+          }
+          syncPreview();
+        }),
+      );
+    });
+    rebuildRegionFolders();
+    drawAtlasView();
+    refreshRegionStats();
+    syncPreview();
+  };
+
+  // ---- the rest of the panel -------------------------------------------------------------------
+  mountSegmentationIo(gui, host, {
+    scene: () => scene,
+    regions: () => regions,
+    setRegions: (next) => {
+      regions = next;
+      lastPick = null;
+      rebuildRegionFolders();
+      syncPreview();
+    },
+    labelsChanged: () => {
+      refreshRegionStats();
+      syncPreview();
+    },
+  });
+  mountAppearanceFolders(gui, host);
+  const unmixPanel = mountUnmixPanel(gui, host);
+  mountReadouts(gui, host, () => scene);
+  mountChart(gui, host, {
+    beforeRun: () => preview.detach(),
+    afterRun: () => syncPreview(),
+  });
+
+  const viewFolder = gui.addFolder('Export the view');
+  const linkOut = document.createElement('input');
+  linkOut.type = 'text';
+  linkOut.readOnly = true;
+  linkOut.className = 'curator-link';
+  linkOut.setAttribute('aria-label', 'Shareable link');
+  viewFolder.add({
+    screenshot: () => {
+      const s = host.api.getState();
+      const name = `${fileSafe(s.objectId ?? 'object')}-${s.mode}-${s.timeYears.toFixed(1)}y-${Math.round(s.light.kelvin)}K.png`;
+      // Render and copy in one task: the drawing buffer is not kept after it is shown.
+      host.viewer.renderNow();
+      canvas.toBlob((blob) => {
+        if (blob) downloadBlob(name, blob);
+      }, 'image/png');
+    },
+  }, 'screenshot').name('save screenshot (PNG)');
+  viewFolder.add({
+    link: async () => {
+      const url = host.api.shareUrl();
+      linkOut.value = url;
+      try {
+        await navigator.clipboard.writeText(url);
+        linkOut.title = 'Copied to the clipboard';
+      } catch {
+        linkOut.title = 'Copy it from here (the clipboard was not available)';
+        linkOut.select();
+      }
+    },
+  }, 'link').name('copy shareable link');
+  viewFolder.$children.append(linkOut);
+
+  [tolFolder, applyFolder, visibilityFolder].forEach((f) => f.open());
+  host.onObjectChange(onObject);
+
+  window.fadeatlasCurator = {
+    regions: () => regions,
+    texelAt: (x, y) => {
+      if (!scene) return null;
+      const r = canvas.getBoundingClientRect();
+      const hit = uvAt(r.left + x, r.top + y);
+      if (!hit) return null;
+      const t = uvToTexel(hit.u, hit.v, scene.atlasSize.width, scene.atlasSize.height);
+      return { ...hit, ...t, label: scene.labels.data[t.y * scene.atlasSize.width + t.x] };
+    },
+    labelsDigest: () => {
+      const l = scene?.labels.data ?? new Uint8Array(0);
+      const counts = new Array<number>(regions.length + 1).fill(0);
+      for (let i = 0; i < l.length; i++) if (l[i] < counts.length) counts[l[i]]++;
+      return { hash: fnv1a(l), width: scene?.atlasSize.width ?? 0, height: scene?.atlasSize.height ?? 0, counts };
+    },
+    measurePreviewLatency: (x, y, t) => {
+      const gl = host.viewer.renderer.getContext();
+      const px = new Uint8Array(4);
+      const ratio = host.viewer.pixelRatio;
+      const read = (): number[] => {
+        gl.readPixels(Math.floor(x * ratio), gl.drawingBufferHeight - 1 - Math.floor(y * ratio), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return Array.from(px);
+      };
+      return new Promise((resolve) => {
+        host.viewer.renderNow();
+        const before = read();
+        let frames = 0;
+        const off = host.viewer.onFrame(() => {
+          frames++;
+          const now = read();
+          if (now.some((c, i) => Math.abs(c - before[i]) > 8) || frames >= 10) {
+            off();
+            resolve({ frames, before, after: now });
+          } else host.requestRender();
+        });
+        // The same path as moving a tolerance slider.
+        if (t.hDeg !== undefined) hTolCtrl.setValue(t.hDeg);
+        if (t.s !== undefined) sTolCtrl.setValue(t.s);
+        if (t.v !== undefined) vTolCtrl.setValue(t.v);
+        host.requestRender();
+      });
+    },
+    setTolerance: (t) => {
+      if (t.hDeg !== undefined) hTolCtrl.setValue(t.hDeg);
+      if (t.s !== undefined) sTolCtrl.setValue(t.s);
+      if (t.v !== undefined) vTolCtrl.setValue(t.v);
+    },
+    unmix: () => unmixPanel.summary(),
+    applying: () => applyPromise,
+  };
 }

@@ -1,0 +1,116 @@
+// The appearance state as curator folders: mode and time, materials and tiling (mockup variant and
+// choice, each mockup's UV repeat), display conditions, light, tone mapping and the overlay. Every
+// change goes through the host (api.setMode / setTime / setLight or setAppearance), never around it.
+import type GUI from 'lil-gui';
+import type { Controller } from 'lil-gui';
+import type { CuratorHost } from '../../app/curatorHost';
+import type { ModeName } from '../../app/api';
+import type { ObjectScene } from '../../render/objectScene';
+
+const MODES: ModeName[] = ['original', 'mockup', 'spectral', 'reference', 'future'];
+
+export function mountAppearanceFolders(gui: GUI, host: CuratorHost): void {
+  const a = host.appearance();
+  const state = {
+    mode: a.mode as ModeName,
+    timeYears: a.timeYears,
+    mockupVariant: a.mockupVariant,
+    mockupId: a.mockupId ?? '(by timeline)',
+    exposure: a.exposure,
+    toneMapping: a.toneMapping,
+    kelvin: a.light.kelvin,
+    intensity: a.light.intensity,
+    lightType: a.light.type,
+    diffuseOnly: a.diffuseOnly,
+    overlay: a.overlay,
+  };
+  const pull = (): void => {
+    const s = host.appearance();
+    state.mode = s.mode;
+    state.timeYears = s.timeYears;
+    state.mockupVariant = s.mockupVariant;
+    state.mockupId = s.mockupId ?? '(by timeline)';
+    state.exposure = s.exposure;
+    state.toneMapping = s.toneMapping;
+    state.kelvin = s.light.kelvin;
+    state.intensity = s.light.intensity;
+    state.lightType = s.light.type;
+    state.diffuseOnly = s.diffuseOnly;
+    state.overlay = s.overlay;
+    all.forEach((c) => c.updateDisplay());
+  };
+  const all: Controller[] = [];
+  const modeFolder = gui.addFolder('Mode and time');
+  all.push(
+    modeFolder.add(state, 'mode', MODES).onChange((m: ModeName) => {
+      try {
+        host.api.setMode(m);
+      } catch (e) {
+        host.alert([(e as Error).message]);
+      }
+      pull();
+    }),
+    modeFolder.add(state, 'timeYears', -250, 100, 0.5).name('time (years, − past)').onChange((t: number) => host.api.setTime(t)),
+  );
+
+  const materials = gui.addFolder('Materials and tiling');
+  all.push(
+    materials.add(state, 'mockupVariant', ['replace', 'keepPattern']).name('mockup variant').onChange((v: 'replace' | 'keepPattern') => host.setAppearance({ mockupVariant: v })),
+  );
+  let mockupCtrl: Controller | null = null;
+  const tiling = document.createElement('div');
+  tiling.className = 'curator-readout';
+  materials.$children.append(tiling);
+
+  const display = gui.addFolder('Display conditions');
+  const displayText = document.createElement('div');
+  displayText.className = 'curator-readout';
+  display.$children.append(displayText);
+
+  const light = gui.addFolder('Light and tone mapping');
+  const setLight = (): void => {
+    try {
+      host.api.setLight({ kelvin: state.kelvin, intensity: state.intensity, type: state.lightType });
+    } catch (e) {
+      host.alert([(e as Error).message]);
+    }
+  };
+  all.push(
+    light.add(state, 'kelvin', 1800, 10000, 50).name('key light (K)').onChange(setLight),
+    light.add(state, 'intensity', 0, 10, 0.1).name('intensity').onChange(setLight),
+    light.add(state, 'lightType', ['spot', 'directional', 'point']).name('type').onChange(setLight),
+    light.add(state, 'exposure', 0.1, 4, 0.05).onChange((x: number) => host.setAppearance({ exposure: x })),
+    light.add(state, 'toneMapping', ['none', 'pbrNeutral']).name('tone mapping').onChange((t: 'none' | 'pbrNeutral') => host.setAppearance({ toneMapping: t })),
+    light.add(state, 'diffuseOnly').name('diffuse only').onChange((on: boolean) => host.setAppearance({ diffuseOnly: on })),
+    light.add(state, 'overlay').name('segmentation overlay').onChange((on: boolean) => host.setAppearance({ overlay: on })),
+  );
+
+  const onObject = (scene: ObjectScene): void => {
+    mockupCtrl?.destroy();
+    const ids = ['(by timeline)', ...scene.mockups.map((m) => m.spec.id)];
+    state.mockupId = host.appearance().mockupId ?? '(by timeline)';
+    mockupCtrl = materials.add(state, 'mockupId', ids).name('mockup').onChange((id: string) => host.setAppearance({ mockupId: id === '(by timeline)' ? null : id }));
+    tiling.replaceChildren(
+      ...(scene.mockups.length ? scene.mockups : []).map((m) => {
+        const row = document.createElement('div');
+        row.textContent = `${m.spec.id}: ${m.spec.sizeMm[0]} x ${m.spec.sizeMm[1]} mm swatch, tiles ${m.uvRepeat[0].toFixed(1)} x ${m.uvRepeat[1].toFixed(1)} per UV unit`;
+        return row;
+      }),
+    );
+    if (!scene.mockups.length) tiling.textContent = 'This object has no mockups.';
+    const d = scene.manifest.ageing?.display;
+    displayText.textContent = d
+      ? `${d.illuminanceLux} lux, ${d.hoursPerDay} h/day, ${d.daysPerYear} days/year (object.json ageing.display)`
+      : 'Not stated in object.json: the app assumes 50 lux, 8 h/day, 300 days/year.';
+    const sp = host.spectral();
+    if (sp) displayText.textContent += ` · dose today ${(sp.todayDoseLuxHours / 1e6).toFixed(2)} Mlx·h`;
+    pull();
+  };
+  host.onObjectChange(onObject);
+  host.viewer.onFrame(() => {
+    // Follow changes made elsewhere (visitor controls, the chart) without a feedback loop.
+    const s = host.appearance();
+    if (s.mode !== state.mode || s.timeYears !== state.timeYears || s.light.kelvin !== state.kelvin || s.overlay !== state.overlay || s.diffuseOnly !== state.diffuseOnly) pull();
+  });
+  [modeFolder, materials, display, light].forEach((f) => f.close());
+}

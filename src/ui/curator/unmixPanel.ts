@@ -1,0 +1,137 @@
+// Spectral endmembers and unmixing (paper Figure 5): loads an object's hyperspectral detail, unmixes
+// it (FCLS) against the endmember spectra its region names, in up to 4 Web Workers, and shows each
+// endmember's abundance map and the RMSE map with a colour scale.
+import type GUI from 'lil-gui';
+import type { CuratorHost } from '../../app/curatorHost';
+import { loadHyperspectral, type ObjectManifest } from '../../dataset';
+import { readSpectraCsv, resampleSpectrum, type HyperCube } from '../../spectral';
+import { JobCancelledError } from '../../workers/client';
+import { createProgressRow } from './progressRow';
+import { mapCanvas } from './colourScale';
+import { unmixInWorkers, type UnmixMaps } from './unmixRunner';
+
+export interface UnmixSummary {
+  detail: string;
+  width: number;
+  height: number;
+  endmembers: string[];
+  workers: number;
+  seconds: number;
+  sumMin: number;
+  sumMax: number;
+  meanRmse: number;
+}
+
+/** The detail's endmembers: the dye spectra of the region that names the detail (as the bake does). */
+function endmemberSpecs(manifest: ObjectManifest, detailId: string): { id: string; path: string }[] {
+  const region = (manifest.regions ?? []).find((r) => r.hyperspectral === detailId);
+  const spectra = manifest.spectra?.find((s) => s.id === region?.spectra);
+  return spectra?.dyes ?? [];
+}
+
+function summarise(detail: string, ids: string[], maps: UnmixMaps): UnmixSummary {
+  let sumMin = Infinity;
+  let sumMax = -Infinity;
+  let rmse = 0;
+  const pixels = maps.width * maps.height;
+  for (let p = 0; p < pixels; p++) {
+    let s = 0;
+    for (let j = 0; j < maps.k; j++) s += maps.abundances[p * maps.k + j];
+    if (s < sumMin) sumMin = s;
+    if (s > sumMax) sumMax = s;
+    rmse += maps.rmse[p];
+  }
+  return { detail, width: maps.width, height: maps.height, endmembers: ids, workers: maps.workers, seconds: maps.seconds, sumMin, sumMax, meanRmse: rmse / pixels };
+}
+
+export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): UnmixSummary | null } {
+  const folder = gui.addFolder('Spectral endmembers and unmixing');
+  const note = document.createElement('p');
+  note.className = 'curator-note';
+  const progress = createProgressRow();
+  const maps = document.createElement('div');
+  maps.className = 'curator-maps';
+  let summary: UnmixSummary | null = null;
+  let running: { cancel(): void } | null = null;
+  const state = { detail: '' };
+  let detailIds: string[] = [];
+
+  const fetchBytes = async (url: string): Promise<Uint8Array> => {
+    const r = await fetch(url);
+    if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
+    return new Uint8Array(await r.arrayBuffer());
+  };
+
+  const run = async (): Promise<void> => {
+    const scene = host.current();
+    if (!scene || running) return;
+    const detail = state.detail || detailIds[0];
+    if (!detail) return;
+    const specs = endmemberSpecs(scene.manifest, detail);
+    if (!specs.length) {
+      note.textContent = `No region names endmember spectra for “${detail}” (regions[].spectra → spectra[].dyes).`;
+      return;
+    }
+    progress.start(`Loading ${detail}`, null);
+    let cube: HyperCube;
+    let endmembers: Float64Array[];
+    try {
+      cube = await loadHyperspectral(fetchBytes, scene.baseUrl.href, scene.manifest, detail);
+      endmembers = await Promise.all(
+        specs.map(async (d) => {
+          const table = readSpectraCsv(new TextDecoder().decode(await fetchBytes(new URL(d.path, scene.baseUrl).href)));
+          if (!table.series.length) throw new Error(`${d.path} has no spectrum column`);
+          return resampleSpectrum(table.wavelengthsNm, table.series[0].values, cube.wavelengths);
+        }),
+      );
+    } catch (e) {
+      progress.finish(`Could not load: ${(e as Error).message}`);
+      host.alert([`Hyperspectral detail “${detail}”: ${(e as Error).message}`]);
+      return;
+    }
+    const workers = Math.max(1, Math.min(4, navigator.hardwareConcurrency || 2));
+    const job = unmixInWorkers(cube, endmembers, 'fcls', workers, (f) => progress.update(f, `${workers} workers`));
+    running = job;
+    progress.start(`Unmixing ${cube.width} x ${cube.height} x ${cube.bands} (FCLS)`, () => job.cancel());
+    try {
+      const result = await job.promise;
+      const ids = specs.map((s) => s.id);
+      summary = summarise(detail, ids, result);
+      let rmseMax = 0;
+      for (let p = 0; p < result.rmse.length; p++) if (result.rmse[p] > rmseMax) rmseMax = result.rmse[p];
+      maps.replaceChildren(
+        ...ids.map((id, j) => mapCanvas(result.abundances, result.k, j, result.width, result.height, 0, 1, `abundance: ${id}`, (x) => x.toFixed(1))),
+        mapCanvas(result.rmse, 1, 0, result.width, result.height, 0, rmseMax, 'RMSE', (x) => x.toExponential(1)),
+      );
+      progress.finish(
+        `${result.workers} workers, ${result.seconds.toFixed(2)} s; abundance sums ${summary.sumMin.toFixed(3)}–${summary.sumMax.toFixed(3)}, mean RMSE ${summary.meanRmse.toExponential(2)}`,
+      );
+    } catch (e) {
+      progress.finish(e instanceof JobCancelledError ? 'Cancelled.' : `Failed: ${(e as Error).message}`);
+    } finally {
+      running = null;
+    }
+  };
+
+  let detailCtrl: ReturnType<GUI['add']> | null = null;
+  const runCtrl = folder.add({ run: () => void run() }, 'run').name('load and unmix');
+  host.onObjectChange((scene) => {
+    running?.cancel();
+    maps.replaceChildren();
+    summary = null;
+    detailIds = (scene.manifest.hyperspectral ?? []).map((h) => h.id);
+    state.detail = detailIds[0] ?? '';
+    detailCtrl?.destroy();
+    detailCtrl = null;
+    if (detailIds.length) {
+      detailCtrl = folder.add(state, 'detail', detailIds).name('detail');
+      note.textContent = `Endmembers: the spectra of the region that names the detail (${endmemberSpecs(scene.manifest, state.detail).map((d) => d.id).join(', ') || 'none'}).`;
+    } else {
+      note.textContent = 'This object has no hyperspectral detail.';
+    }
+    runCtrl.enable(detailIds.length > 0);
+  });
+  folder.$children.append(note, progress.element, maps);
+  folder.close();
+  return { summary: () => summary };
+}
