@@ -4,6 +4,7 @@
 import { readFile, writeFile, mkdir } from 'node:fs/promises';
 import { existsSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { decode } from 'fast-png';
 import { loadObject, formatProblems, serializeObject, ManifestError, type ObjectManifest } from '../src/dataset';
 import {
@@ -36,7 +37,7 @@ commands:
       --no-unmix       skip the hyperspectral unmixing
   help                                     this text`;
 
-interface BakeOptions {
+export interface BakeOptions {
   open: number;
   close: number;
   minComponent: number;
@@ -156,8 +157,10 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<vo
   log(`wrote ${segPath} and updated object.json in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 
+export const DEFAULT_BAKE_OPTIONS: Readonly<BakeOptions> = Object.freeze({ open: 2, close: 2, minComponent: 64, maxHole: 64, gutter: 8, unmix: true });
+
 function parseBakeOptions(args: string[]): { target?: string; options: BakeOptions } {
-  const options: BakeOptions = { open: 2, close: 2, minComponent: 64, maxHole: 64, gutter: 8, unmix: true };
+  const options: BakeOptions = { ...DEFAULT_BAKE_OPTIONS };
   let target: string | undefined;
   const numeric: Record<string, keyof BakeOptions> = {
     '--open': 'open',
@@ -214,6 +217,6 @@ export async function main(argv: string[]): Promise<number> {
   }
 }
 
-if (import.meta.url === `file://${process.argv[1]}` || process.argv[1]?.endsWith('tools/cli.ts')) {
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   process.exitCode = await main(process.argv.slice(2));
 }

@@ -13,7 +13,7 @@ import { createVisitorPanel, type ModeChoice, type TimelineConfig } from '../ui/
 import { startKiosk, kioskOptionsFromUrl, type KioskController } from '../ui/kiosk';
 import { fetchIndex, fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
 import { createTargets, displayOf, loadPhotoStats, type SpectralEvidence } from './targets';
-import { loadSpectralEvidence } from './spectralEvidence';
+import { loadSpectralEvidence, type LoadedSpectralEvidence } from './spectralEvidence';
 import { parseUrlState, formatUrlState, type UrlState } from './urlState';
 import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState, RenderStats } from './api';
 import type { TargetProvider } from '../render/appearance';
@@ -68,6 +68,17 @@ function timelineFor(scene: ObjectScene, spectral: SpectralEvidence | null): Tim
   const madeYear = Number.parseInt(m.date ?? '', 10);
   const madeLabel = Number.isFinite(madeYear) ? STRINGS.timeMade(String(madeYear)) : STRINGS.timeMade('?');
   let pastYears = Number.isFinite(madeYear) ? Math.max(1, CURRENT_YEAR - madeYear) : 30;
+  const tl = spectral && 'timeline' in spectral ? (spectral as LoadedSpectralEvidence).timeline : null;
+  if (tl) {
+    return {
+      pastYears: Math.round(tl.pastYears * 10) / 10,
+      futureYears: Math.round(tl.futureYears * 10) / 10,
+      madeLabel,
+      extrapolatedFromYears: tl.extrapolatedFromYears < tl.futureYears ? Math.max(-tl.pastYears, tl.extrapolatedFromYears) : null,
+      noticeableAtYears: tl.noticeableAtYears,
+      displayLux: display.illuminanceLux,
+    };
+  }
   if (spectral) pastYears = Math.max(0.5, yearsFromDose(display, spectral.todayDoseLuxHours));
   return {
     pastYears: Math.round(pastYears * 10) / 10,

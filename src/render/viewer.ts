@@ -48,11 +48,13 @@ export class Viewer {
   private readonly frameListeners = new Set<() => void>();
   private disposed = false;
   private split: SplitView | null = null;
+  private readonly background: Color;
 
   constructor(readonly canvas: HTMLCanvasElement, options: ViewerOptions = {}) {
     this.maxPixelRatio = options.maxPixelRatio ?? 2;
     this.renderer = new WebGLRenderer({ canvas, antialias: true, alpha: false, powerPreference: 'high-performance' });
-    this.renderer.setClearColor(new Color(options.background ?? '#202329'), 1);
+    this.background = new Color(options.background ?? '#202329');
+    this.renderer.setClearColor(this.background, 1);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.requestRender());
@@ -74,6 +76,8 @@ export class Viewer {
   };
   private readonly onContextRestored = (): void => {
     this.contextLost = false;
+    // three.js rebuilds its GL state on restore, but its clear colour starts again from black.
+    this.renderer.setClearColor(this.background, 1);
     this.resize();
     this.requestRender();
   };

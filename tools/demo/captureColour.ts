@@ -1,7 +1,9 @@
 // Colour of a linear spectral mix as the capture records it: each endmember's reflectance is
-// integrated ONCE under the capture light with the CIE 1931 2° observer, Bradford-adapted from that
-// light's white to D65 (a camera white-balanced to D65) and taken to linear sRGB; a texel's colour
-// is then linear in its abundances, exactly as the unmixing and remixing assume.
+// integrated ONCE under the capture light with the CIE 1931 2° observer and taken to linear sRGB,
+// either Bradford-adapted from that light's white to D65 (a camera white-balanced to D65: the
+// reference photos) or as recorded, with the light's cast (the photogrammetry atlas, whose capture
+// illuminant object.json states so the app can balance it out); a texel's colour is then linear in
+// its abundances, exactly as the unmixing and remixing assume.
 import { adaptBradford, illuminantWhiteXyz, linearToSrgb, spectrumToXyz, xyzToLinearSrgb } from '../../src/colour';
 import type { IlluminantOption } from '../../src/colour';
 
@@ -15,12 +17,15 @@ export class CaptureColour {
     readonly illuminant: IlluminantOption,
     /** Camera white-balance error, linear gains applied after adaptation (1, 1, 1 = balanced). */
     readonly gain: readonly [number, number, number] = [1, 1, 1],
+    /** false: no white balance, the capture light's cast stays in the pixels. */
+    readonly balanceToD65 = true,
   ) {
     const white = illuminantWhiteXyz({ illuminant });
     const d65 = illuminantWhiteXyz({ illuminant: 'D65' });
     this.endmemberLinear = new Float64Array(spectra.length * 3);
     spectra.forEach((r, j) => {
-      const rgb = xyzToLinearSrgb(adaptBradford(spectrumToXyz(wavelengthsNm, r, { illuminant }), white, d65));
+      const xyz = spectrumToXyz(wavelengthsNm, r, { illuminant });
+      const rgb = xyzToLinearSrgb(balanceToD65 ? adaptBradford(xyz, white, d65) : xyz);
       for (let c = 0; c < 3; c++) this.endmemberLinear[j * 3 + c] = rgb[c] * gain[c];
     });
   }

@@ -280,7 +280,7 @@ export const DRESS_DYES: readonly DyeKinetics[] = [
 ];
 
 export const DRESS_REGIONS: readonly RegionTruth[] = [
-  { id: 'ground', label: 'Turquoise ground', fugitive: true, priority: 1, boxes: [{ h: [140, 220], s: [0.1, 1], v: [0.15, 1] }] },
+  { id: 'ground', label: 'Turquoise ground', fugitive: true, priority: 1, boxes: [{ h: [70, 200], s: [0.1, 1], v: [0.15, 1] }] },
   { id: 'emblem-red', label: 'Red emblems', fugitive: false, priority: 2, boxes: [{ h: [325, 20], s: [0.15, 1], v: [0.15, 1] }] },
   { id: 'emblem-brown', label: 'Brown emblems', fugitive: false, priority: 2, boxes: [{ h: [20, 60], s: [0.1, 1], v: [0.1, 0.85] }] },
 ];

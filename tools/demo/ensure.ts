@@ -8,6 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { DEMO_SCALES, isDemoScaleName, type DemoScaleName } from './demoScale';
 import { DEFAULT_SEED, generateDemo, writeDatasetIndex } from './generateDemo';
 import { writeFileMkdir } from './pngFile';
+import { bake, DEFAULT_BAKE_OPTIONS } from '../cli';
 
 const ENTRY = 'tools/demo/generateDemo.ts';
 
@@ -80,7 +81,7 @@ export function staleReason(root: string, outDir: string, truthDir: string, stam
   return null;
 }
 
-export function ensureDemo(root: string, scale: DemoScaleName, seed: number, force: boolean): void {
+export async function ensureDemo(root: string, scale: DemoScaleName, seed: number, force: boolean): Promise<void> {
   const outDir = join(root, 'public/datasets');
   const truthDir = join(root, 'generated/truth');
   // The stamp lives in the git-ignored generated/ folder, beside the truth.
@@ -97,6 +98,9 @@ export function ensureDemo(root: string, scale: DemoScaleName, seed: number, for
   console.log(`demo: generating ${scale} datasets (seed ${seed}): ${reason}`);
   const results = generateDemo({ scale: DEMO_SCALES[scale], seed, outDir, truthDir });
   for (const r of results) console.log(`demo:   ${r.id}: ${r.triangles} triangles, ${r.files} files, ${(r.ms / 1000).toFixed(1)} s`);
+  // The demo objects ship baked, as a museum's would: the segmentation atlas and abundance maps
+  // come from the same `fadeatlas bake` a curator runs on their own object.
+  for (const r of results) await bake(join(outDir, r.id, 'object.json'), DEFAULT_BAKE_OPTIONS);
   const stamp: Stamp = { hash, scale, seed, objects: results.map((r) => r.id) };
   writeFileMkdir(stampPath, JSON.stringify(stamp, null, 2) + '\n');
   console.log(`demo: done in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
@@ -109,5 +113,5 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
   const seedArg = args[args.indexOf('--seed') + 1];
   const scale: DemoScaleName = args.includes('--scale') && scaleArg && isDemoScaleName(scaleArg) ? scaleArg : 'demo';
   const seed = args.includes('--seed') && seedArg && /^\d+$/.test(seedArg) ? Number(seedArg) : DEFAULT_SEED;
-  ensureDemo(root, scale, seed, args.includes('--force'));
+  await ensureDemo(root, scale, seed, args.includes('--force'));
 }

@@ -68,7 +68,9 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
   const mesh = buildGarmentMesh(garment.panels, layout, scale.targetTriangles);
   put('model.glb', writeGlb({ ...mesh, name: garment.id, materialName: `${garment.id}-atlas` }));
   stage('mesh + glb');
-  const camera = new CaptureColour(FIBRE_WAVELENGTHS_NM, garment.endmemberSpectra, CAPTURE_ILLUMINANT);
+  // The atlas keeps the capture light's cast: the app white-balances it out (Bradford, from
+  // model.captureIlluminant), as it must for a real photogrammetry capture.
+  const camera = new CaptureColour(FIBRE_WAVELENGTHS_NM, garment.endmemberSpectra, CAPTURE_ILLUMINANT, [1, 1, 1], false);
   const atlas = renderAtlas(garment, layout, camera, fading, seed, scale.probes);
   stage('atlas render');
   png('atlas.png', layout.sizePx, layout.sizePx, 3, atlas.rgb);
@@ -259,7 +261,7 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
     charts: garment.panels.map((p, i) => ({ panel: p.id, side: p.side, ...layout.charts[i] })),
     atlasBackgroundSrgb8: 28,
     captureIlluminant: CAPTURE_ILLUMINANT,
-    whiteBalance: 'Bradford from the capture white to D65, then IEC 61966-2-1 sRGB',
+    whiteBalance: 'atlas: none (XYZ under the capture light straight to IEC 61966-2-1 sRGB; the app balances it); photos: Bradford to D65 times a gain error',
     doseTodayMlxh: garment.doseTodayMlxh,
     doseTodayLuxHours: garment.doseTodayMlxh * LUX_HOURS_PER_MLXH,
     doseRule: 'texel dose = exposure(texel) x doseToday; a photo of year Y uses doseFraction(Y) x doseToday',

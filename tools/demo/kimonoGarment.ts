@@ -210,7 +210,7 @@ export const KIMONO_REGIONS: readonly RegionTruth[] = [
     label: 'Green ground (yellow over-dyed with indigo)',
     fugitive: true,
     priority: 1,
-    boxes: [{ h: [25, 170], s: [0.1, 1], v: [0.12, 1] }],
+    boxes: [{ h: [28, 80], s: [0.25, 1], v: [0.12, 1] }],
   },
 ];
 

@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { adaptBradford, illuminantWhiteXyz, linearToSrgb, rgbToHsvInto, spectrumToXyz, xyzToLinearSrgb } from '../../../src/colour';
+import { adaptBradford, illuminantWhiteXyz, linearSrgbToXyz, linearToSrgb, rgbToHsvInto, spectrumToXyz, srgbToLinear, xyzToLinearSrgb } from '../../../src/colour';
 import { readEnvi } from '../../../src/spectral/readEnvi';
 import { readCsv, readFloat32, readJson, readPng, testScaleFixture } from './generatedFixture';
 
@@ -50,7 +50,8 @@ const load = (id: string) => {
 
 function srgb8OfMix(wavelengthsNm: number[], endmembers: number[][], a: number[], shading: number, illuminant: { kelvin: number; locus: 'daylight' | 'planckian' }): number[] {
   const r = wavelengthsNm.map((_, i) => endmembers.reduce((s, e, j) => s + a[j] * e[i], 0));
-  const xyz = adaptBradford(spectrumToXyz(wavelengthsNm, r, { illuminant }), illuminantWhiteXyz({ illuminant }), illuminantWhiteXyz({ illuminant: 'D65' }));
+  // The atlas is not white-balanced: the capture light's cast stays (the app removes it).
+  const xyz = spectrumToXyz(wavelengthsNm, r, { illuminant });
   return xyzToLinearSrgb(xyz).map((v) => Math.round(255 * Math.min(1, Math.max(0, linearToSrgb(v * shading)))));
 }
 
@@ -58,10 +59,18 @@ function hsvAt(rgb: Uint8Array, k: number, out: number[]): number[] {
   return rgbToHsvInto(rgb[k * 3] / 255, rgb[k * 3 + 1] / 255, rgb[k * 3 + 2] / 255, out);
 }
 
+/** HSV of an atlas texel as a visitor sees it: the capture light's cast balanced out (Bradford to D65), as the app does. */
+function balancedHsvAt(rgb: Uint8Array, k: number, illuminant: { kelvin: number; locus: 'daylight' | 'planckian' }, out: number[]): number[] {
+  const lin = [0, 1, 2].map((c) => srgbToLinear(rgb[k * 3 + c] / 255));
+  const xyz = adaptBradford(linearSrgbToXyz(lin as [number, number, number]), illuminantWhiteXyz({ illuminant }), illuminantWhiteXyz({ illuminant: 'D65' }));
+  const [r, g, b] = xyzToLinearSrgb(xyz).map((v) => linearToSrgb(Math.min(1, Math.max(0, v))));
+  return rgbToHsvInto(r, g, b, out);
+}
+
 describe.each(['kimono', 'dress'])('%s physics', (id) => {
   const d = load(id);
 
-  it('atlas texels equal spectrum -> XYZ (capture light) -> Bradford D65 -> sRGB of their mix, within 1/255', () => {
+  it('atlas texels equal spectrum -> XYZ (capture light, unbalanced) -> sRGB of their mix, within 1/255', () => {
     expect(d.probes.length).toBeGreaterThan(30);
     for (const p of d.probes) {
       const expected = srgb8OfMix(d.wavelengthsNm, d.endmembers, p.abundanceToday, p.shading, d.truth.captureIlluminant);
@@ -155,7 +164,7 @@ describe('fading behaviour', () => {
     const hue = { high: [] as number[], low: [] as number[] };
     for (let i = 0; i < d.exposure.length; i++) {
       if (d.mask.data[i] !== 255) continue;
-      hsvAt(d.atlas.data, i, hsv);
+      balancedHsvAt(d.atlas.data, i, d.truth.captureIlluminant, hsv);
       if (d.exposure[i] > 0.8) hue.high.push(hsv[0]);
       else if (d.exposure[i] < 0.06) hue.low.push(hsv[0]);
     }

@@ -1,0 +1,319 @@
+// The visitor experience in real Chromium: every mode on both demo objects changes the fugitive
+// region's pixels and nothing outside it; diffuse-only differs from lit; the dress fades
+// monotonically along the timeline; the compare wipe, URL state, keyboard walk, kiosk timers and
+// WebGL context loss. Screenshots of every mode go to test-results/ for a person to look at.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { decode } from 'fast-png';
+import type { Browser, Page } from 'playwright-core';
+import { launchChromium, waitForReady } from './chromium';
+
+const baseUrl = inject('baseUrl');
+const VIEW = { width: 640, height: 480 };
+let browser: Browser;
+const outDir = new URL('../../test-results/', import.meta.url);
+
+beforeAll(async () => {
+  browser = await launchChromium();
+  mkdirSync(outDir, { recursive: true });
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+interface Shot {
+  data: Uint8Array;
+  width: number;
+  height: number;
+  png: Uint8Array;
+}
+
+async function open(query: string): Promise<Page> {
+  const context = await browser.newContext({ viewport: VIEW, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${baseUrl}?${query}`);
+  await waitForReady(page);
+  (page as unknown as { errors: string[] }).errors = errors;
+  return page;
+}
+
+async function shot(page: Page, name?: string): Promise<Shot> {
+  await page.evaluate(() => window.fadeatlas.frame());
+  const png = new Uint8Array(await page.locator('#canvas').screenshot());
+  if (name) writeFileSync(new URL(`${name}.png`, outDir), png);
+  const img = decode(png);
+  const rgba = new Uint8Array(img.width * img.height * 4);
+  for (let i = 0; i < img.width * img.height; i++) {
+    for (let c = 0; c < 3; c++) rgba[i * 4 + c] = (img.data as Uint8Array)[i * img.channels + c];
+    rgba[i * 4 + 3] = 255;
+  }
+  return { data: rgba, width: img.width, height: img.height, png };
+}
+
+function changed(a: Shot, b: Shot, threshold = 6): Uint8Array {
+  const m = new Uint8Array(a.width * a.height);
+  for (let i = 0; i < m.length; i++) {
+    const d = Math.abs(a.data[i * 4] - b.data[i * 4]) + Math.abs(a.data[i * 4 + 1] - b.data[i * 4 + 1]) + Math.abs(a.data[i * 4 + 2] - b.data[i * 4 + 2]);
+    m[i] = d > threshold ? 1 : 0;
+  }
+  return m;
+}
+
+function dilate(mask: Uint8Array, w: number, h: number, r: number): Uint8Array {
+  const out = new Uint8Array(mask.length);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      if (!mask[y * w + x]) continue;
+      for (let dy = -r; dy <= r; dy++) {
+        for (let dx = -r; dx <= r; dx++) {
+          const xx = x + dx, yy = y + dy;
+          if (xx >= 0 && yy >= 0 && xx < w && yy < h) out[yy * w + xx] = 1;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+const count = (m: Uint8Array): number => m.reduce((n, v) => n + v, 0);
+
+/**
+ * The fugitive region's screen mask: two overlay renders that differ only in slot 0's tint (the
+ * fugitive ground takes slot 0); the pixels that change are exactly that region's.
+ */
+async function fugitiveMask(page: Page): Promise<Uint8Array> {
+  const setTint = (rgb: number[]) =>
+    page.evaluate((c) => {
+      const root = window.fadeatlas.debug().objectRoot as { traverse(fn: (o: unknown) => void): void };
+      root.traverse((o) => {
+        const mat = (o as { material?: { uniforms?: Record<string, { value: Float32Array }> } }).material;
+        const u = mat?.uniforms?.regionOverlayColour;
+        if (u) u.value.set(c, 0);
+      });
+    }, rgb);
+  await page.evaluate(() => window.fadeatlas.setMode('original', { overlay: true, diffuseOnly: true }));
+  await setTint([1, 0, 0]);
+  const red = await shot(page);
+  await setTint([0, 0, 1]);
+  const blue = await shot(page);
+  await setTint([1, 0.2, 0.6]);
+  await page.evaluate(() => window.fadeatlas.setMode('original', { overlay: false, diffuseOnly: false }));
+  return changed(red, blue, 30);
+}
+
+describe.each(['kimono', 'dress'])('visitor modes on %s', (id) => {
+  it('each mode changes the fugitive region and only it; diffuse-only differs from lit', async () => {
+    const page = await open(`object=${id}`);
+    const mask = await fugitiveMask(page);
+    const { width, height } = VIEW;
+    const region = count(mask);
+    expect(region, 'fugitive region pixels on screen').toBeGreaterThan(0.03 * width * height);
+    const allowed = dilate(mask, width, height, 2);
+
+    const base = await shot(page, `${id}-original`);
+    const modes: { mode: string; t: number; photo?: string }[] = [
+      { mode: 'mockup', t: -100 },
+      { mode: 'spectral', t: -100 },
+      { mode: 'future', t: 30 },
+    ];
+    const photos = await page.evaluate(() =>
+      (window.fadeatlas.debug().objectRoot ? [...document.querySelectorAll<HTMLButtonElement>('button[data-mode="reference"]')].map((b) => b.dataset.photo ?? '') : []),
+    );
+    for (const p of photos) modes.push({ mode: 'reference', t: 0, photo: p });
+    for (const m of modes) {
+      await page.evaluate(({ mode, t, photo }) => {
+        window.fadeatlas.setMode(mode as 'mockup', { photoId: photo });
+        window.fadeatlas.setTime(t);
+      }, m);
+      const s = await shot(page, `${id}-${m.mode}${m.photo ? '-' + m.photo : ''}`);
+      const diff = changed(base, s);
+      let inside = 0;
+      let outside = 0;
+      for (let i = 0; i < diff.length; i++) {
+        if (!diff[i]) continue;
+        if (allowed[i]) inside++;
+        else outside++;
+      }
+      expect(inside / region, `${m.mode} ${m.photo ?? ''}: share of the region that changed`).toBeGreaterThan(0.2);
+      expect(outside, `${m.mode} ${m.photo ?? ''}: pixels changed outside the fugitive region`).toBeLessThan(0.001 * width * height);
+    }
+
+    await page.evaluate(() => {
+      window.fadeatlas.setMode('original', { diffuseOnly: false });
+      window.fadeatlas.setTime(0);
+    });
+    const lit = await shot(page);
+    await page.evaluate(() => window.fadeatlas.setMode('original', { diffuseOnly: true }));
+    const flat = await shot(page, `${id}-diffuse-only`);
+    expect(count(changed(lit, flat)), 'diffuse-only differs from lit over most of the region').toBeGreaterThan(0.5 * region);
+    expect((page as unknown as { errors: string[] }).errors).toEqual([]);
+    await page.context().close();
+  });
+});
+
+describe('timeline', () => {
+  it('on the dress, colourfulness falls monotonically from the restored past to the future', async () => {
+    const page = await open('object=dress');
+    const span = await page.evaluate(() => {
+      const input = document.getElementById('timeline') as HTMLInputElement;
+      return { min: Number(input.min), max: Number(input.max) };
+    });
+    expect(span.min).toBeLessThan(0);
+    expect(span.max).toBeGreaterThan(0);
+    const values: number[] = [];
+    const steps = 6;
+    for (let i = 0; i <= steps; i++) {
+      const t = span.min + ((span.max - span.min) * i) / steps;
+      values.push(
+        await page.evaluate(async (tt) => {
+          window.fadeatlas.setMode('spectral');
+          window.fadeatlas.setTime(tt);
+          return (await window.fadeatlas.colourfulness()).object;
+        }, t),
+      );
+    }
+    for (let i = 1; i < values.length; i++) expect(values[i], `step ${i} of ${JSON.stringify(values)}`).toBeLessThanOrEqual(values[i - 1] + 1e-6);
+    expect(values[0] - values[values.length - 1], 'the past is clearly more colourful than the future').toBeGreaterThan(1);
+    await page.context().close();
+  });
+});
+
+describe('compare, URL and keyboard', () => {
+  it('the split wipe shows two different states either side, each equal to its own full render', async () => {
+    const page = await open('object=dress');
+    const { width } = VIEW;
+    await page.evaluate(() => {
+      window.fadeatlas.setMode('mockup');
+      window.fadeatlas.setTime(-100);
+    });
+    const left = await shot(page);
+    await page.evaluate(() => {
+      window.fadeatlas.setMode('original');
+      window.fadeatlas.setTime(0);
+    });
+    const right = await shot(page);
+    await page.evaluate(() => {
+      window.fadeatlas.setMode('mockup');
+      window.fadeatlas.setTime(-100);
+      window.fadeatlas.setCompare({ mode: 'original', timeYears: 0, split: 0.5 });
+    });
+    const split = await shot(page, 'dress-compare');
+    const cut = Math.round(width * 0.5);
+    let leftDiff = 0;
+    let rightDiff = 0;
+    let sidesDiffer = 0;
+    // Rows under the two state labels at the top are skipped: the labels are drawn over the canvas.
+    for (let y = 48; y < split.height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = (y * width + x) * 4;
+        const d = (a: Shot) => Math.abs(split.data[i] - a.data[i]) + Math.abs(split.data[i + 1] - a.data[i + 1]) + Math.abs(split.data[i + 2] - a.data[i + 2]);
+        if (x < cut - 2 && d(left) > 6) leftDiff++;
+        if (x > cut + 24 && d(right) > 6) rightDiff++;
+        if (Math.abs(left.data[i] - right.data[i]) + Math.abs(left.data[i + 1] - right.data[i + 1]) > 12) sidesDiffer++;
+      }
+    }
+    expect(sidesDiffer, 'the two states differ').toBeGreaterThan(1000);
+    expect(leftDiff, 'left of the wipe = the current state').toBeLessThan(50);
+    // The handle (a 44 px strip with its label) sits on the wipe; the right side beyond it is the compare state.
+    expect(rightDiff, 'right of the wipe = the compared state').toBeLessThan(400);
+    await page.context().close();
+  });
+
+  it('the shareable link reopens the same state', async () => {
+    const page = await open('object=kimono');
+    await page.evaluate(() => {
+      window.fadeatlas.setMode('mockup');
+      window.fadeatlas.setTime(-12.5);
+      window.fadeatlas.setLight({ kelvin: 4200 });
+      window.fadeatlas.setCompare({ mode: 'original', timeYears: 0, split: 0.4 });
+    });
+    const before = await page.evaluate(() => window.fadeatlas.getState());
+    const link = await page.evaluate(() => window.fadeatlas.shareUrl());
+    expect(link).toContain('object=kimono');
+    const page2 = await open(link.split('?')[1]);
+    const after = await page2.evaluate(() => window.fadeatlas.getState());
+    expect(after.objectId).toBe('kimono');
+    expect(after.mode).toBe(before.mode);
+    expect(after.timeYears).toBeCloseTo(before.timeYears, 2);
+    expect(after.light.kelvin).toBe(before.light.kelvin);
+    for (let k = 0; k < 3; k++) {
+      expect(after.camera.position[k]).toBeCloseTo(before.camera.position[k], 2);
+      expect(after.camera.target[k]).toBeCloseTo(before.camera.target[k], 2);
+    }
+    await page.context().close();
+    await page2.context().close();
+  });
+
+  it('every visitor control is reachable by keyboard, with visible focus; arrows move the timeline', async () => {
+    const page = await open('object=dress');
+    const reached = new Set<string>();
+    for (let i = 0; i < 40; i++) {
+      await page.keyboard.press('Tab');
+      const f = await page.evaluate(() => {
+        const a = document.activeElement as HTMLElement | null;
+        if (!a) return null;
+        const style = getComputedStyle(a);
+        return {
+          key: a.id || a.dataset.mode || a.dataset.kelvin || a.textContent?.trim() || `${a.tagName}.${a.className}`,
+          outline: style.outlineStyle !== 'none' && style.outlineWidth !== '0px',
+        };
+      });
+      if (f) {
+        reached.add(f.key);
+        if (f.key !== 'BODY') expect(f.outline, `focus is visible on ${f.key}`).toBe(true);
+      }
+    }
+    for (const want of ['object-picker', 'original', 'mockup', 'spectral', 'reference', 'future', 'timeline', 'kelvin', 'compare', 'reset-view', 'diffuse-only']) {
+      expect([...reached], `Tab reaches ${want}`).toContain(want);
+    }
+    await page.focus('#timeline');
+    const t0 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    const t1 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
+    expect(t1).toBeGreaterThan(t0);
+    await page.context().close();
+  });
+});
+
+describe('kiosk', () => {
+  it('starts the attract loop when idle and resets to the start state', async () => {
+    const page = await open('object=dress&kiosk=1&kioskAttract=1&kioskReset=3');
+    expect(await page.evaluate(() => document.documentElement.classList.contains('kiosk'))).toBe(true);
+    await page.evaluate(() => window.fadeatlas.setMode('mockup'));
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
+    const t1 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
+    await page.waitForTimeout(600);
+    const t2 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
+    expect(t2, 'the attract loop sweeps the timeline').not.toBe(t1);
+    await page.waitForFunction(() => (window.fadeatlas.kiosk()?.resets ?? 0) >= 1, undefined, { timeout: 20_000 });
+    const state = await page.evaluate(() => window.fadeatlas.getState());
+    expect(state.objectId).toBe('dress');
+    await page.mouse.move(10, 10);
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 5_000 });
+    const contextMenuBlocked = await page.evaluate(() => !window.dispatchEvent(new MouseEvent('contextmenu', { cancelable: true })));
+    expect(contextMenuBlocked).toBe(true);
+    await page.context().close();
+  });
+
+  it('recovers from WebGL context loss and draws again', async () => {
+    const page = await open('object=kimono');
+    const before = await shot(page);
+    await page.evaluate(async () => {
+      const gl = (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext();
+      const ext = gl.getExtension('WEBGL_lose_context')!;
+      ext.loseContext();
+      await new Promise((r) => setTimeout(r, 300));
+      ext.restoreContext();
+    });
+    await page.waitForFunction(() => window.fadeatlas.debug().contextLosses === 1);
+    await page.waitForTimeout(500);
+    const after = await shot(page, 'kimono-after-context-loss');
+    const diff = count(changed(before, after, 12));
+    expect(diff, 'the restored frame matches the one before the loss').toBeLessThan(0.01 * VIEW.width * VIEW.height);
+    await page.context().close();
+  });
+});
