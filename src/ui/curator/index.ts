@@ -40,7 +40,7 @@ type RegionVisibility = 'show' | 'isolate' | 'hide';
 export interface CuratorDebug {
   regions(): EditableRegion[];
   /** Screen position (CSS px, relative to the canvas) → atlas texel and its current label, or null off the model. */
-  texelAt(x: number, y: number): { u: number; v: number; x: number; y: number; label: number } | null;
+  texelAt(x: number, y: number): { u: number; v: number; x: number; y: number; label: number; hsv: [number, number, number] } | null;
   /** FNV-1a of the labels the page holds now, and their size. */
   labelsDigest(): { hash: number; width: number; height: number; counts: number[] };
   /** Changes the picked box's hue tolerance by `deltaDeg` and counts frames until pixel (x, y) changes. */
@@ -222,7 +222,10 @@ export function mountCurator(host: CuratorHost): void {
         bf.add(p, 'vMax', 0, 1, 0.01).name('v max').onChange(change);
         bf.add({ remove: () => {
           region.boxes.splice(bi, 1);
-          if (lastPick && lastPick.region === ri && lastPick.box >= bi) lastPick = null;
+          if (lastPick && lastPick.region === ri) {
+            if (lastPick.box === bi) lastPick = null;
+            else if (lastPick.box > bi) lastPick.box--;
+          }
           rebuildRegionFolders();
           syncPreview();
         } }, 'remove').name('remove box');
@@ -447,7 +450,8 @@ export function mountCurator(host: CuratorHost): void {
       const hit = uvAt(r.left + x, r.top + y);
       if (!hit) return null;
       const t = uvToTexel(hit.u, hit.v, scene.atlasSize.width, scene.atlasSize.height);
-      return { ...hit, ...t, label: scene.labels.data[t.y * scene.atlasSize.width + t.x] };
+      const hsv = scene.atlasRgba ? texelHsv(scene.atlasRgba, scene.atlasSize.width, t.x, t.y) : ([0, 0, 0] as [number, number, number]);
+      return { ...hit, ...t, label: scene.labels.data[t.y * scene.atlasSize.width + t.x], hsv };
     },
     labelsDigest: () => {
       const l = scene?.labels.data ?? new Uint8Array(0);

@@ -1,0 +1,192 @@
+// The curator workbench end to end in Chromium on the demo dress: pick a colour on the model, narrow
+// the rule, see the GPU preview follow within a frame, apply in the Worker, export the segmentation
+// PNG and object.json and check them against the page's labels, eq. 1 run here, and the schema;
+// then unmix the hyperspectral detail in workers and check the abundance maps.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { readFile, mkdir, writeFile } from 'node:fs/promises';
+import { decode } from 'fast-png';
+import type { Browser, Download, Page } from 'playwright-core';
+import { launchChromium, openPage, waitForReady } from './chromium';
+import { segmentRegions, type RegionRule } from '../../src/segmentation';
+import { validateObject } from '../../src/dataset';
+
+const baseUrl = inject('baseUrl');
+const results = new URL('../../test-results/', import.meta.url);
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+  await mkdir(results, { recursive: true });
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+function fnv1a(bytes: Uint8Array): number {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < bytes.length; i++) {
+    h ^= bytes[i];
+    h = Math.imul(h, 0x01000193);
+  }
+  return h >>> 0;
+}
+
+async function downloadBytes(page: Page, buttonName: string): Promise<{ name: string; bytes: Uint8Array }> {
+  const [download] = (await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: buttonName }).click()])) as [Download, void];
+  const path = await download.path();
+  return { name: download.suggestedFilename(), bytes: new Uint8Array(await readFile(path)) };
+}
+
+/** The lil-gui folder titled `title` (its title is a button directly inside it). */
+function folder(page: Page, title: string) {
+  return page.locator(`xpath=//div[contains(concat(' ', @class, ' '), ' lil-gui ')][button[contains(@class, 'lil-title') and normalize-space() = '${title}']]`);
+}
+
+describe('curator workbench', () => {
+  it('picks, previews within a frame, applies, exports and re-validates the segmentation of the dress', async () => {
+    const { page, log } = await openPage(browser, `${baseUrl}?object=dress&curator=1`, { width: 800, height: 600 });
+    await waitForReady(page);
+    await page.waitForFunction(() => !!window.fadeatlasCurator);
+    await page.evaluate(() => window.fadeatlas.frame());
+
+    // Ground texels on screen (left of the docked panel), found by raycasting a grid.
+    const candidates = await page.evaluate(() => {
+      const out: { x: number; y: number; tx: number; ty: number; hsv: [number, number, number]; label: number }[] = [];
+      const h = document.querySelector('#canvas')!.clientHeight;
+      for (let y = 4; y < h - 4; y += 5) {
+        for (let x = 320; x < 470; x += 5) {
+          const t = window.fadeatlasCurator!.texelAt(x, y);
+          if (t) out.push({ x, y, tx: t.x, ty: t.y, hsv: t.hsv, label: t.label });
+        }
+      }
+      return out;
+    });
+    const ground = candidates.filter((c) => c.label === 1 && c.hsv[0] > 140 && c.hsv[0] < 220);
+    console.log(`${candidates.length} texels under the grid, ${ground.length} ground`);
+    expect(ground.length, 'ground texels visible on the model').toBeGreaterThan(20);
+    const pick = ground[Math.floor(ground.length / 2)];
+    const canvasBox = (await page.locator('#canvas').boundingBox())!;
+
+    // Pick a colour by clicking the model.
+    const before = await page.evaluate(() => window.fadeatlasCurator!.regions()[0].boxes.length);
+    await page.getByRole('button', { name: /pick a colour/ }).click();
+    await page.mouse.click(canvasBox.x + pick.x, canvasBox.y + pick.y);
+    const boxes = await page.evaluate(() => window.fadeatlasCurator!.regions()[0].boxes);
+    expect(boxes.length).toBe(before + 1);
+    const picked = boxes[boxes.length - 1];
+    // The default tolerance is ±15°, ±0.15, ±0.2 around the picked texel's HSV (rgbToHsv of its bytes).
+    expect(picked.h[0]).toBeCloseTo((pick.hsv[0] - 15 + 360) % 360, 6);
+    expect(picked.h[1]).toBeCloseTo((pick.hsv[0] + 15) % 360, 6);
+    expect(picked.s[0]).toBeCloseTo(Math.max(0, pick.hsv[1] - 0.15), 6);
+    expect(picked.v[1]).toBeCloseTo(Math.min(1, pick.hsv[2] + 0.2), 6);
+
+    // Remove the ground's original box through the panel: only the picked one is left.
+    const groundFolder = folder(page, '1. Turquoise ground');
+    await groundFolder.locator('xpath=./div/div/button[normalize-space() = "box 1"]').click();
+    await groundFolder.locator('xpath=./div/div[button[normalize-space() = "box 1"]]').getByRole('button', { name: 'remove box' }).click();
+    const after = await page.evaluate(() => window.fadeatlasCurator!.regions()[0].boxes);
+    expect(after).toEqual([picked]);
+    await page.evaluate(() => window.fadeatlas.frame());
+    await page.screenshot({ path: new URL('curator-picked.png', results).pathname });
+
+    // A ground texel inside the default box but outside a narrow one: narrowing must un-tint it at once.
+    const narrow = { hDeg: 2, s: 0.02, v: 0.02 };
+    const edge = ground.find((c) => {
+      const dh = Math.min(Math.abs(c.hsv[0] - pick.hsv[0]), 360 - Math.abs(c.hsv[0] - pick.hsv[0]));
+      const inside = dh <= 15 && Math.abs(c.hsv[1] - pick.hsv[1]) <= 0.15 && Math.abs(c.hsv[2] - pick.hsv[2]) <= 0.2;
+      const outside = dh > 2.5 || Math.abs(c.hsv[1] - pick.hsv[1]) > 0.03 || Math.abs(c.hsv[2] - pick.hsv[2]) > 0.03;
+      return inside && outside;
+    });
+    expect(edge, 'a ground texel the narrow box drops').toBeTruthy();
+    const latency = await page.evaluate(([x, y, t]) => window.fadeatlasCurator!.measurePreviewLatency(x, y, t), [edge!.x, edge!.y, narrow] as const);
+    console.log(`GPU preview: overlay updated ${latency.frames} frame(s) after the slider change (pixel ${latency.before} -> ${latency.after})`);
+    expect(latency.frames, 'frames from slider change to updated overlay').toBe(1);
+    await page.screenshot({ path: new URL('curator-narrow.png', results).pathname });
+
+    // A moderate tolerance by typing into the slider's number field, as a curator would.
+    await page.evaluate(() => window.fadeatlasCurator!.setTolerance({ hDeg: 20, s: 0.35, v: 0.45 }));
+    const hueInput = folder(page, 'pick tolerance').locator('.lil-controller').filter({ hasText: '± hue' }).locator('input');
+    await hueInput.fill('25');
+    await hueInput.press('Enter');
+    const edited = await page.evaluate(() => window.fadeatlasCurator!.regions()[0].boxes[0]);
+    expect(edited.h[0]).toBeCloseTo((pick.hsv[0] - 25 + 360) % 360, 6);
+
+    // Apply: the segmentation Worker with clean-up; progress shows, then the overlay shows the mask.
+    await page.getByRole('button', { name: 'apply rules (segment in a Worker)' }).click();
+    await page.waitForFunction(() => window.fadeatlasCurator!.applying() !== null);
+    await page.evaluate(() => window.fadeatlasCurator!.applying());
+    await expect.poll(() => page.locator('.curator-progress-text').first().textContent()).toContain('Applied');
+    await page.evaluate(() => window.fadeatlas.frame());
+    await page.screenshot({ path: new URL('curator-applied.png', results).pathname });
+    const digest = await page.evaluate(() => window.fadeatlasCurator!.labelsDigest());
+
+    // Export the segmentation PNG: the very labels the page holds.
+    const png = await downloadBytes(page, 'export segmentation PNG');
+    expect(png.name).toBe('dress-segmentation.png');
+    await writeFile(new URL('curator-segmentation.png', results), png.bytes);
+    const img = decode(png.bytes);
+    expect([img.width, img.height, img.channels, img.depth]).toEqual([2048, 2048, 1, 8]);
+    const labels = img.data as Uint8Array;
+    expect(fnv1a(labels)).toBe(digest.hash);
+    const counts = [0, 0, 0, 0];
+    for (let i = 0; i < labels.length; i++) counts[labels[i]]++;
+    expect(counts).toEqual(digest.counts);
+    expect(labels[pick.ty * 2048 + pick.tx], 'the picked texel is ground').toBe(1);
+
+    // Export object.json: it validates and carries the edited rule.
+    const json = await downloadBytes(page, 'export rules (object.json)');
+    expect(json.name).toBe('object.json');
+    const manifest = JSON.parse(new TextDecoder().decode(json.bytes));
+    const valid = validateObject(manifest);
+    expect(valid.ok, JSON.stringify(!valid.ok && valid.problems)).toBe(true);
+    expect(manifest.regions[0].rule.boxes).toEqual([edited]);
+
+    // Independently: eq. 1 with the exported rules on the atlas, here in Node, against the mask.
+    const atlas = decode(new Uint8Array(await readFile(new URL('../../public/datasets/dress/atlas.png', import.meta.url))));
+    const n = atlas.width * atlas.height;
+    const rgba = new Uint8Array(n * 4);
+    for (let i = 0; i < n; i++) {
+      for (let c = 0; c < 3; c++) rgba[i * 4 + c] = (atlas.data as Uint8Array)[i * atlas.channels + c];
+      rgba[i * 4 + 3] = atlas.channels === 4 ? (atlas.data as Uint8Array)[i * 4 + 3] : 255;
+    }
+    const rules: RegionRule[] = manifest.regions.map((r: { id: string; priority?: number; rule: { boxes: RegionRule['boxes'] } }) => ({ id: r.id, priority: r.priority ?? 0, boxes: r.rule.boxes }));
+    const eq1 = segmentRegions(rgba, atlas.width, atlas.height, rules);
+    let both = 0;
+    let eq1Ground = 0;
+    for (let i = 0; i < n; i++) {
+      if (eq1[i] === 1) {
+        eq1Ground++;
+        if (labels[i] === 1) both++;
+      }
+    }
+    console.log(`eq. 1 ground texels ${eq1Ground}, mask ground ${counts[1]}, both ${both}`);
+    expect(both / eq1Ground, 'share of eq. 1 ground kept by the clean-up').toBeGreaterThan(0.9);
+
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  it('unmixes the hyperspectral detail in workers into abundance maps that sum to 1', async () => {
+    const { page, log } = await openPage(browser, `${baseUrl}?object=dress&curator=1`, { width: 800, height: 600 });
+    await waitForReady(page);
+    await page.waitForFunction(() => !!window.fadeatlasCurator);
+    await page.getByRole('button', { name: 'Spectral endmembers and unmixing' }).click();
+    await page.getByRole('button', { name: 'load and unmix' }).click();
+    await page.waitForFunction(() => window.fadeatlasCurator!.unmix() !== null, undefined, { timeout: 120_000 });
+    const s = (await page.evaluate(() => window.fadeatlasCurator!.unmix()))!;
+    console.log(`unmixing: ${s.width} x ${s.height}, ${s.endmembers.length} endmembers, ${s.workers} workers, ${s.seconds.toFixed(2)} s, sums ${s.sumMin}..${s.sumMax}, mean RMSE ${s.meanRmse}`);
+    expect(s.endmembers).toEqual(['cotton', 'turquoise', 'red', 'brown']);
+    expect(s.workers).toBeGreaterThanOrEqual(1);
+    expect(s.workers).toBeLessThanOrEqual(4);
+    expect(Math.abs(s.sumMin - 1)).toBeLessThan(1e-3);
+    expect(Math.abs(s.sumMax - 1)).toBeLessThan(1e-3);
+    expect(s.meanRmse).toBeGreaterThan(0);
+    expect(s.meanRmse).toBeLessThan(0.05);
+    // One canvas per endmember and the RMSE map, each with a legend.
+    await expect.poll(() => page.locator('.curator-map').count()).toBe(5);
+    await page.locator('.curator').screenshot({ path: new URL('curator-unmixing.png', results).pathname });
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+});
