@@ -214,12 +214,12 @@ export function mountCurator(host: CuratorHost): void {
           bf.title(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);
           syncPreview();
         };
-        bf.add(p, 'hMin', 0, 360, 1).name('h min (°)').onChange(change);
-        bf.add(p, 'hMax', 0, 360, 1).name('h max (°)').onChange(change);
-        bf.add(p, 'sMin', 0, 1, 0.01).name('s min').onChange(change);
-        bf.add(p, 'sMax', 0, 1, 0.01).name('s max').onChange(change);
-        bf.add(p, 'vMin', 0, 1, 0.01).name('v min').onChange(change);
-        bf.add(p, 'vMax', 0, 1, 0.01).name('v max').onChange(change);
+        bf.add(p, 'hMin', 0, 360, 1).name('h min (°)').decimals(1).onChange(change);
+        bf.add(p, 'hMax', 0, 360, 1).name('h max (°)').decimals(1).onChange(change);
+        bf.add(p, 'sMin', 0, 1, 0.01).name('s min').decimals(3).onChange(change);
+        bf.add(p, 'sMax', 0, 1, 0.01).name('s max').decimals(3).onChange(change);
+        bf.add(p, 'vMin', 0, 1, 0.01).name('v min').decimals(3).onChange(change);
+        bf.add(p, 'vMax', 0, 1, 0.01).name('v max').decimals(3).onChange(change);
         bf.add({ remove: () => {
           region.boxes.splice(bi, 1);
           if (lastPick && lastPick.region === ri) {
