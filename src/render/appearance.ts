@@ -100,6 +100,19 @@ export function lightsFor(manifest: ObjectManifest, key: LightSetting): LightPar
   return out;
 }
 
+/**
+ * The HSI detail resolves the fading across the region (millimetres), not the scan's weave and
+ * shading: restored to "as made" its spread is nearly 0, and a transfer to it would flatten the
+ * scan's texture. The target keeps at least half of the region's own spread per channel.
+ */
+export const MIN_SPREAD_KEPT = 0.5;
+
+function withSpreadFloor(target: LabStats, source: LabStats): LabStats {
+  const sd: [number, number, number] = [0, 0, 0];
+  for (let c = 0; c < 3; c++) sd[c] = Math.max(target.sdLab[c], MIN_SPREAD_KEPT * source.sdLab[c]);
+  return { meanLab: target.meanLab, sdLab: sd };
+}
+
 function fugitiveModeOf(state: AppearanceState): 'today' | 'mockup' | 'transfer' {
   if (state.mode === 'original') return 'today';
   if (state.mode === 'mockup' && state.mockupVariant === 'replace') return 'mockup';
@@ -137,7 +150,8 @@ export function applyAppearance(
           mockup = fixedMockup ?? targets.mockupAt(ri, state.timeYears);
           if (mockup && state.mockupVariant === 'keepPattern') target = mockup.diffuseStats;
         } else if (state.mode === 'spectral' || state.mode === 'future') {
-          target = targets.spectral(ri, state.timeYears, state.light) ?? target;
+          const spectral = targets.spectral(ri, state.timeYears, state.light);
+          if (spectral) target = withSpreadFloor(spectral, source);
         } else if (state.mode === 'reference' && photoId) {
           target = targets.reference(photoId, ri) ?? target;
         }

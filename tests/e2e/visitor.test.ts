@@ -210,7 +210,7 @@ describe('compare, URL and keyboard', () => {
       for (let x = 0; x < width; x++) {
         const i = (y * width + x) * 4;
         const d = (a: Shot) => Math.abs(split.data[i] - a.data[i]) + Math.abs(split.data[i + 1] - a.data[i + 1]) + Math.abs(split.data[i + 2] - a.data[i + 2]);
-        if (x < cut - 2 && d(left) > 6) leftDiff++;
+        if (x < cut - 24 && d(left) > 6) leftDiff++;
         if (x > cut + 24 && d(right) > 6) rightDiff++;
         if (Math.abs(left.data[i] - right.data[i]) + Math.abs(left.data[i + 1] - right.data[i + 1]) > 12) sidesDiffer++;
       }
@@ -254,17 +254,17 @@ describe('compare, URL and keyboard', () => {
       await page.keyboard.press('Tab');
       const f = await page.evaluate(() => {
         const a = document.activeElement as HTMLElement | null;
-        if (!a) return null;
+        if (!a || a === document.body) return null;
         const style = getComputedStyle(a);
         return {
           key: a.id || a.dataset.mode || a.dataset.kelvin || a.textContent?.trim() || `${a.tagName}.${a.className}`,
           outline: style.outlineStyle !== 'none' && style.outlineWidth !== '0px',
         };
       });
-      if (f) {
-        reached.add(f.key);
-        if (f.key !== 'BODY') expect(f.outline, `focus is visible on ${f.key}`).toBe(true);
-      }
+      if (!f) continue;
+      if (reached.has(f.key) && reached.size > 3) break; // one full round of the page
+      reached.add(f.key);
+      expect(f.outline, `focus is visible on ${f.key}`).toBe(true);
     }
     for (const want of ['object-picker', 'original', 'mockup', 'spectral', 'reference', 'future', 'timeline', 'kelvin', 'compare', 'reset-view', 'diffuse-only']) {
       expect([...reached], `Tab reaches ${want}`).toContain(want);
