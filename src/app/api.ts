@@ -63,6 +63,8 @@ export interface FadeatlasApi {
   getState(): AppStateSnapshot;
   listObjects(): ObjectListing[];
   loadObject(id: string): Promise<void>;
+  /** Opens an object from files (an object folder's, paths from webkitRelativePath or the name). */
+  openFiles(files: File[]): Promise<void>;
   setMode(mode: ModeName, options?: ModeOptions): void;
   /** Years relative to today; negative = past. */
   setTime(years: number): void;

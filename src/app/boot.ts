@@ -15,6 +15,9 @@ import { fetchIndex, fetchManifest, resolveObjectRequest, ObjectLoadError, type 
 import { createTargets, displayOf, loadPhotoStats, type SpectralEvidence } from './targets';
 import { loadSpectralEvidence, type LoadedSpectralEvidence } from './spectralEvidence';
 import { parseUrlState, formatUrlState, type UrlState } from './urlState';
+import { filesFromDataTransfer, filesFromInput, openDroppedFiles, type DroppedFile } from './droppedObject';
+import { releaseVirtualFolder } from '../render/virtualFiles';
+import type { ObjectManifest } from '../dataset';
 import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState, RenderStats } from './api';
 import type { TargetProvider } from '../render/appearance';
 import { collectStats, gpuBreakdown } from '../render/stats';
@@ -22,6 +25,8 @@ import type { CuratorHost } from './curatorHost';
 
 interface OpenObject {
   scene: ObjectScene;
+  /** The picker entry it came from (an index id), or a dropped object's own. */
+  pickerValue: string;
   targets: TargetProvider;
   spectral: SpectralEvidence | null;
   timeline: TimelineConfig;
@@ -44,6 +49,21 @@ function element<T extends HTMLElement>(id: string): T {
   const el = document.getElementById(id);
   if (!el) throw new Error(`index.html lacks #${id}`);
   return el as T;
+}
+
+/** The page's static text comes from the strings file too, so one file translates everything. */
+function applyStaticStrings(): void {
+  document.documentElement.lang = STRINGS.language;
+  const set = (selector: string, text: string): void => {
+    const el = document.querySelector(selector);
+    if (el) el.textContent = text;
+  };
+  set('.skip-link', STRINGS.skipToControls);
+  set('#loading', STRINGS.loading);
+  set('#object-picker-label', STRINGS.objectLabel);
+  set('#open-files-label span', STRINGS.openFiles);
+  set('.drop-hint', STRINGS.dropHint);
+  document.getElementById('controls')?.setAttribute('aria-label', STRINGS.controlsLabel);
 }
 
 function defaultAppearance(): AppearanceState {
@@ -112,6 +132,7 @@ export async function boot(): Promise<void> {
   const canvas = element<HTMLCanvasElement>('canvas');
   const viewport = element<HTMLDivElement>('viewport');
   const controls = element<HTMLElement>('controls');
+  applyStaticStrings();
   const url = parseUrlState(location.search);
   const params = new URLSearchParams(location.search);
 
@@ -299,7 +320,35 @@ export async function boot(): Promise<void> {
   };
 
   // ---- objects -------------------------------------------------------------------------------
+  /** Selects the picker's option for `value`, adding one for a dropped object not in the index. */
+  const showPickerValue = (value: string, title: string): void => {
+    picker.querySelector('option[data-dropped]')?.remove();
+    if (![...picker.options].some((o) => o.value === value)) {
+      const option = document.createElement('option');
+      option.value = value;
+      option.dataset.dropped = '1';
+      option.textContent = `${title} (${STRINGS.droppedObject})`;
+      picker.append(option);
+    }
+    picker.value = value;
+  };
+
+  const openDropped = (files: DroppedFile[]): Promise<void> =>
+    openObject(async () => {
+      const dropped = await openDroppedFiles(files);
+      return { manifest: dropped.manifest, baseUrl: dropped.baseUrl, pickerValue: `dropped:${dropped.manifest.id}` };
+    });
+
   async function loadObject(id: string): Promise<void> {
+    return openObject(async () => {
+      const entry = resolveObjectRequest(id, index);
+      summary.textContent = STRINGS.summaryLoading(entry.title);
+      const { manifest, baseUrl } = await fetchManifest(entry);
+      return { manifest, baseUrl, pickerValue: entry.id };
+    });
+  }
+
+  async function openObject(prepare: () => Promise<{ manifest: ObjectManifest; baseUrl: URL; pickerValue: string }>): Promise<void> {
     if (!viewer) throw new Error('the viewer is not running');
     const v = viewer;
     const generation = ++loadGeneration;
@@ -307,9 +356,8 @@ export async function boot(): Promise<void> {
     const wasReady = pageState === 'ready';
     setState('loading');
     try {
-      const entry = resolveObjectRequest(id, index);
-      summary.textContent = STRINGS.summaryLoading(entry.title);
-      const { manifest, baseUrl } = await fetchManifest(entry);
+      const { manifest, baseUrl, pickerValue } = await prepare();
+      summary.textContent = STRINGS.summaryLoading(manifest.title);
       const scene = await openObjectScene(manifest, baseUrl, v.renderer, { keepAtlasPixels: curatorMode });
       let photoStats;
       let spectral: SpectralEvidence | null;
@@ -326,16 +374,18 @@ export async function boot(): Promise<void> {
       if (previous) {
         v.scene.remove(previous.scene.root);
         previous.scene.dispose();
+        releaseVirtualFolder(previous.scene.baseUrl);
       }
+      showPickerValue(pickerValue, manifest.title);
       const display = () => displayOf(manifest);
       current = {
         scene,
+        pickerValue,
         spectral,
         targets: createTargets(scene, photoStats, spectral, display),
         timeline: timelineFor(scene, spectral),
       };
       v.scene.add(scene.root);
-      picker.value = entry.id;
       meta.textContent = [manifest.date, manifest.accession].filter(Boolean).join(' · ');
       meta.title = manifest.credits ?? '';
       choices = modeChoicesFor(scene, spectral);
@@ -359,7 +409,7 @@ export async function boot(): Promise<void> {
       if (previous) lines.push(STRINGS.keptPrevious);
       showAlert(lines);
       if (previous) {
-        picker.value = previous.scene.id;
+        showPickerValue(current?.pickerValue ?? previous.scene.id, previous.scene.title);
         summary.textContent = STRINGS.summaryReady(previous.scene.title);
       }
       setState(wasReady || previous ? 'ready' : 'error');
@@ -423,6 +473,7 @@ export async function boot(): Promise<void> {
     getState: snapshot,
     listObjects: () => index.map((e) => ({ id: e.id, title: e.title, path: e.path })),
     loadObject,
+    openFiles: (files) => openDropped(files.map((f) => ({ path: (f as File & { webkitRelativePath?: string }).webkitRelativePath || f.name, file: f }))),
     setMode: (mode, options = {}) => {
       const valid: ModeName[] = ['original', 'mockup', 'spectral', 'reference', 'future'];
       if (!valid.includes(mode)) throw new Error(`unknown mode "${mode}" (one of ${valid.join(', ')})`);
@@ -516,8 +567,35 @@ export async function boot(): Promise<void> {
       picker.append(option);
     }
     picker.addEventListener('change', () => {
+      if (picker.selectedOptions[0]?.dataset.dropped) return;
       void loadObject(picker.value).catch(() => undefined);
     });
+    if (params.get('kiosk') !== '1') {
+      // Bring your own object: drop a folder (or object.json with its files) anywhere on the page.
+      document.addEventListener('dragover', (e) => {
+        if (!e.dataTransfer?.types.includes('Files')) return;
+        e.preventDefault();
+        document.documentElement.classList.add('dropping');
+      });
+      document.addEventListener('dragleave', (e) => {
+        if (e.relatedTarget === null) document.documentElement.classList.remove('dropping');
+      });
+      document.addEventListener('drop', (e) => {
+        document.documentElement.classList.remove('dropping');
+        if (!e.dataTransfer?.files.length) return;
+        e.preventDefault();
+        void filesFromDataTransfer(e.dataTransfer)
+          .then((files) => openDropped(files))
+          .catch(() => undefined);
+      });
+      const openInput = element<HTMLInputElement>('open-files');
+      openInput.addEventListener('change', () => {
+        if (openInput.files?.length) void openDropped(filesFromInput(openInput.files)).catch(() => undefined);
+        openInput.value = '';
+      });
+    } else {
+      element<HTMLElement>('open-files-label').hidden = true;
+    }
     const first = url.object ?? index[0]?.id;
     if (!first) throw new Error(STRINGS.noObjects);
     await loadObject(first);

@@ -2,8 +2,12 @@
 // thread), and exact RGBA bytes (fast-png) where the pixels themselves are data.
 import { decode } from 'fast-png';
 import type { DecodedImage } from './material';
+import { virtualFile } from './virtualFiles';
 
+/** The bytes at a URL: a dropped file's (see virtualFiles), or fetched from our origin. */
 export async function fetchBytes(url: string): Promise<Uint8Array> {
+  const dropped = virtualFile(url);
+  if (dropped) return new Uint8Array(await dropped.arrayBuffer());
   const response = await fetch(url);
   if (!response.ok) throw new Error(`HTTP ${response.status} ${response.statusText}`);
   return new Uint8Array(await response.arrayBuffer());

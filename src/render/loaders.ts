@@ -17,6 +17,7 @@ import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
 import { KTX2Loader } from 'three/addons/loaders/KTX2Loader.js';
 import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
+import './virtualFiles'; // dropped objects resolve through the default loading manager
 
 export type TextureRole = 'baseColour' | 'diffuse' | 'normal' | 'roughness' | 'f0' | 'specular' | 'labels' | 'data';
 

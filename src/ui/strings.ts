@@ -2,10 +2,16 @@
 // this file alone. Keys are stable; values are plain text (always set with textContent).
 export const STRINGS = {
   appName: 'fadeatlas',
+  language: 'en',
+  skipToControls: 'Skip to the controls',
   loading: 'Loading…',
   objectLabel: 'Object',
+  controlsLabel: 'Controls',
   noObjects: 'No objects are listed in datasets/index.json. Run `npm run demo` to create the built-in demo objects.',
   loadFailed: 'Could not open this object:',
+  droppedObject: 'from your files',
+  openFiles: 'Open an object folder…',
+  dropHint: 'Drop an object folder (or its object.json with its files) to open it',
   keptPrevious: 'The object that was open before is still shown.',
   webglMissing: 'This browser cannot draw 3D graphics (WebGL 2 is not available).',
   summaryReady: (title: string) => `${title}, shown as it looks today.`,
