@@ -18,6 +18,7 @@ const here = import.meta.dirname;
 const suites: { file: string; fn: string }[] = [
   { file: 'segmentation.bench.ts', fn: 'runSegmentationBench' },
   { file: 'unmix.bench.ts', fn: 'runUnmixBench' },
+  { file: 'unmixWorkers.bench.ts', fn: 'runUnmixWorkersBench' },
   { file: 'timeline.bench.ts', fn: 'runTimelineBench' },
   { file: 'browser.bench.ts', fn: 'runBrowserBench' },
 ];
