@@ -10,6 +10,11 @@ import type { Browser, Download, Page } from 'playwright-core';
 import { launchChromium, openPage, waitForReady } from './chromium';
 import { segmentRegions, type RegionRule } from '../../src/segmentation';
 import { validateObject } from '../../src/dataset';
+import { encode } from 'fast-png';
+
+function encodeSmallPng(): Uint8Array {
+  return encode({ width: 4, height: 4, data: new Uint8Array(16), channels: 1, depth: 8 });
+}
 
 const baseUrl = inject('baseUrl');
 const results = new URL('../../test-results/', import.meta.url);
@@ -41,6 +46,12 @@ async function downloadBytes(page: Page, buttonName: string): Promise<{ name: st
 /** The lil-gui folder titled `title` (its title is a button directly inside it). */
 function folder(page: Page, title: string) {
   return page.locator(`xpath=//div[contains(concat(' ', @class, ' '), ' lil-gui ')][button[contains(@class, 'lil-title') and normalize-space() = '${title}']]`);
+}
+
+/** Opens the folder `title` unless it is open already (its title button toggles it). */
+async function openFolder(page: Page, title: string): Promise<void> {
+  const f = folder(page, title).first();
+  if (await f.evaluate((el) => el.classList.contains('lil-closed'))) await f.locator('xpath=./button').click();
 }
 
 describe('curator workbench', () => {
@@ -122,6 +133,7 @@ describe('curator workbench', () => {
     const digest = await page.evaluate(() => window.fadeatlasCurator!.labelsDigest());
 
     // Export the segmentation PNG: the very labels the page holds.
+    await openFolder(page, 'Import / export');
     const png = await downloadBytes(page, 'export segmentation PNG');
     expect(png.name).toBe('dress-segmentation.png');
     await writeFile(new URL('curator-segmentation.png', results), png.bytes);
@@ -171,7 +183,7 @@ describe('curator workbench', () => {
     const { page, log } = await openPage(browser, `${baseUrl}?object=dress&curator=1`, { width: 800, height: 600 });
     await waitForReady(page);
     await page.waitForFunction(() => !!window.fadeatlasCurator);
-    await page.getByRole('button', { name: 'Spectral endmembers and unmixing' }).click();
+    await openFolder(page, 'Spectral endmembers and unmixing');
     await page.getByRole('button', { name: 'load and unmix' }).click();
     await page.waitForFunction(() => window.fadeatlasCurator!.unmix() !== null, undefined, { timeout: 120_000 });
     const s = (await page.evaluate(() => window.fadeatlasCurator!.unmix()))!;
@@ -186,6 +198,63 @@ describe('curator workbench', () => {
     // One canvas per endmember and the RMSE map, each with a legend.
     await expect.poll(() => page.locator('.curator-map').count()).toBe(5);
     await page.locator('.curator').screenshot({ path: new URL('curator-unmixing.png', results).pathname });
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  it('charts colourfulness over time, restores the state, exports CSV, a named screenshot and a link, and rejects bad imports', async () => {
+    const { page, log } = await openPage(browser, `${baseUrl}?object=dress&curator=1`, { width: 800, height: 600 });
+    await waitForReady(page);
+    await page.waitForFunction(() => !!window.fadeatlasCurator);
+    await page.evaluate(() => window.fadeatlas.setTime(0));
+    const stateBefore = await page.evaluate(() => window.fadeatlas.getState());
+
+    // The chart: 3 steps per mode, then the app is back where it was.
+    const chart = folder(page, 'Colourfulness over time (Fig. 12)');
+    await openFolder(page, 'Colourfulness over time (Fig. 12)');
+    const steps = chart.locator('.lil-controller').filter({ hasText: 'steps' }).locator('input');
+    await steps.fill('3');
+    await steps.press('Enter');
+    await page.getByRole('button', { name: 'render the chart' }).click();
+    await expect.poll(() => chart.locator('.curator-progress-text').textContent(), { timeout: 120_000 }).toMatch(/at 3 steps/);
+    const stateAfter = await page.evaluate(() => window.fadeatlas.getState());
+    expect({ mode: stateAfter.mode, t: stateAfter.timeYears, k: stateAfter.light.kelvin }).toEqual({ mode: stateBefore.mode, t: stateBefore.timeYears, k: stateBefore.light.kelvin });
+    const csv = new TextDecoder().decode((await downloadBytes(page, 'export CSV')).bytes);
+    const rows = csv.trim().split('\n');
+    expect(rows[0]).toBe('years,mockup,spectral');
+    expect(rows).toHaveLength(4);
+    const values = rows.slice(1).flatMap((r) => r.split(',').slice(1).map(Number));
+    expect(values.every((v) => Number.isFinite(v) && v > 0 && v < 200), csv).toBe(true);
+    // The restored past is more colourful than the faded future (paper Figure 12's trend).
+    const spectral = rows.slice(1).map((r) => Number(r.split(',')[2]));
+    expect(spectral[0]).toBeGreaterThan(spectral[2]);
+    await page.locator('.curator').screenshot({ path: new URL('curator-chart.png', results).pathname });
+
+    // Screenshot named after the state; the link reopens it.
+    await openFolder(page, 'Export the view');
+    const shot = await downloadBytes(page, 'save screenshot (PNG)');
+    expect(shot.name).toBe(`dress-${stateAfter.mode}-${stateAfter.timeYears.toFixed(1)}y-${Math.round(stateAfter.light.kelvin)}K.png`);
+    const shotImg = decode(shot.bytes);
+    expect(shotImg.width).toBeGreaterThan(100);
+    await page.getByRole('button', { name: 'copy shareable link' }).click();
+    await expect.poll(() => page.locator('.curator-link').inputValue()).toContain('object=dress');
+
+    // Imports: a PNG of the wrong size and an invalid object.json are refused with a reason.
+    await openFolder(page, 'Import / export');
+    const small = encodeSmallPng();
+    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'import segmentation PNG…' }).click()]);
+    await chooser.setFiles({ name: 'small.png', mimeType: 'image/png', buffer: Buffer.from(small) });
+    await expect.poll(() => page.locator('#alert').textContent()).toContain('is 4 x 4 px but the atlas is 2048 x 2048');
+    const [chooser2] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'import rules (object.json)…' }).click()]);
+    await chooser2.setFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify({ format: 'fadeatlas/1', id: 'dress' })) });
+    await expect.poll(() => page.locator('#alert').textContent()).toContain('bad.json is not a valid object.json');
+    expect(await page.locator('#alert').textContent()).toMatch(/title|model/);
+
+    // Readouts: colourfulness of object and frame, and a ΔE00 line per region.
+    await openFolder(page, 'Readouts');
+    await page.getByRole('button', { name: 'measure now' }).click();
+    await expect.poll(() => folder(page, 'Readouts').locator('.curator-readout').textContent()).toMatch(/object \d+\.\d, frame \d+\.\d/);
+    expect(await folder(page, 'Readouts').locator('.curator-readout').textContent()).toContain('ΔE00');
     expect(log.errors).toEqual([]);
     await page.close();
   });

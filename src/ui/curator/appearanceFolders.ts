@@ -57,7 +57,7 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorHost): void {
   all.push(
     materials.add(state, 'mockupVariant', ['replace', 'keepPattern']).name('mockup variant').onChange((v: 'replace' | 'keepPattern') => host.setAppearance({ mockupVariant: v })),
   );
-  let mockupCtrl: Controller | null = null;
+  const mockupCtrl = materials.add(state, 'mockupId', ['(by timeline)']).name('mockup').onChange((id: string) => host.setAppearance({ mockupId: id === '(by timeline)' ? null : id }));
   const tiling = document.createElement('div');
   tiling.className = 'curator-readout';
   materials.$children.append(tiling);
@@ -86,10 +86,8 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorHost): void {
   );
 
   const onObject = (scene: ObjectScene): void => {
-    mockupCtrl?.destroy();
-    const ids = ['(by timeline)', ...scene.mockups.map((m) => m.spec.id)];
     state.mockupId = host.appearance().mockupId ?? '(by timeline)';
-    mockupCtrl = materials.add(state, 'mockupId', ids).name('mockup').onChange((id: string) => host.setAppearance({ mockupId: id === '(by timeline)' ? null : id }));
+    mockupCtrl.options(['(by timeline)', ...scene.mockups.map((m) => m.spec.id)]);
     tiling.replaceChildren(
       ...(scene.mockups.length ? scene.mockups : []).map((m) => {
         const row = document.createElement('div');

@@ -132,13 +132,19 @@ export function mountCurator(host: CuratorHost): void {
     sTol: tolerance.s,
     vTol: tolerance.v,
   };
-  let regionCtrl: Controller | null = null;
+  let regionLabels: string[] = [];
   rulesFolder
     .add(rulesState, 'view', ['off', 'rules (live)', 'applied mask'] satisfies PreviewView[])
     .name('overlay')
     .onChange((v: PreviewView) => {
       view = v;
       syncPreview();
+    });
+  const regionCtrl = rulesFolder
+    .add(rulesState, 'region', [''])
+    .name('picked colours go to')
+    .onChange((l: string) => {
+      selected = Math.max(0, regionLabels.indexOf(l));
     });
   const pickCtrl = rulesFolder.add(rulesState, 'pick').name('pick a colour (click model or atlas)');
   const onTolerance = (): void => {
@@ -354,14 +360,9 @@ export function mountCurator(host: CuratorHost): void {
     lastPick = null;
     if (next.atlasRgba) preview.setAtlas(next.atlasRgba, next.atlasSize.width, next.atlasSize.height);
     const labels = regions.map((r, i) => `${i + 1}. ${r.label}`);
+    regionLabels = labels;
     rulesState.region = labels[selected] ?? '';
-    regionCtrl?.destroy();
-    regionCtrl = rulesFolder
-      .add(rulesState, 'region', labels)
-      .name('picked colours go to')
-      .onChange((l: string) => {
-        selected = Math.max(0, labels.indexOf(l));
-      });
+    regionCtrl.options(labels.length ? labels : ['(no regions)']);
     visCtrls.splice(0).forEach((c) => c.destroy());
     regions.forEach((r, i) => {
       const holder = { v: 'show' as RegionVisibility };
@@ -438,6 +439,7 @@ export function mountCurator(host: CuratorHost): void {
     },
   }, 'link').name('copy shareable link');
   viewFolder.$children.append(linkOut);
+  viewFolder.close();
 
   [tolFolder, applyFolder, visibilityFolder].forEach((f) => f.open());
   host.onObjectChange(onObject);

@@ -90,4 +90,5 @@ export function mountSegmentationIo(gui: GUI, host: CuratorHost, ctx: Segmentati
   folder.add(actions, 'importPng').name('import segmentation PNG…');
   folder.add(actions, 'importJson').name('import rules (object.json)…');
   folder.$children.append(status);
+  folder.close();
 }

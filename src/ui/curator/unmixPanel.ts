@@ -113,7 +113,7 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
     }
   };
 
-  let detailCtrl: ReturnType<GUI['add']> | null = null;
+  const detailCtrl = folder.add(state, 'detail', ['']).name('detail');
   const runCtrl = folder.add({ run: () => void run() }, 'run').name('load and unmix');
   host.onObjectChange((scene) => {
     running?.cancel();
@@ -121,10 +121,10 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
     summary = null;
     detailIds = (scene.manifest.hyperspectral ?? []).map((h) => h.id);
     state.detail = detailIds[0] ?? '';
-    detailCtrl?.destroy();
-    detailCtrl = null;
+    detailCtrl.options(detailIds.length ? detailIds : ['(none)']);
+    detailCtrl.updateDisplay();
+    detailCtrl.enable(detailIds.length > 0);
     if (detailIds.length) {
-      detailCtrl = folder.add(state, 'detail', detailIds).name('detail');
       note.textContent = `Endmembers: the spectra of the region that names the detail (${endmemberSpecs(scene.manifest, state.detail).map((d) => d.id).join(', ') || 'none'}).`;
     } else {
       note.textContent = 'This object has no hyperspectral detail.';
