@@ -258,4 +258,40 @@ describe('curator workbench', () => {
     expect(log.errors).toEqual([]);
     await page.close();
   });
+
+  it('cancels a running apply without touching the labels, and isolates or hides a region in the overlay', async () => {
+    const { page, log } = await openPage(browser, `${baseUrl}?object=dress&curator=1`, { width: 800, height: 600 });
+    await waitForReady(page);
+    await page.waitForFunction(() => !!window.fadeatlasCurator);
+    const before = await page.evaluate(() => window.fadeatlasCurator!.labelsDigest());
+    await page.getByRole('button', { name: 'apply rules (segment in a Worker)' }).click();
+    await page.getByRole('button', { name: 'Cancel' }).first().click();
+    await expect.poll(() => page.locator('.curator-progress-text').first().textContent()).toContain('Cancelled');
+    expect((await page.evaluate(() => window.fadeatlasCurator!.labelsDigest())).hash).toBe(before.hash);
+
+    // A ground pixel on screen: tinted when shown, dimmed (not tinted) when another region is isolated.
+    const spot = await page.evaluate(() => {
+      const h = document.querySelector('#canvas')!.clientHeight;
+      for (let y = 4; y < h - 4; y += 5) for (let x = 320; x < 470; x += 5) {
+        const t = window.fadeatlasCurator!.texelAt(x, y);
+        if (t && t.label === 1) return { x, y };
+      }
+      return null;
+    });
+    expect(spot).toBeTruthy();
+    const vis = (name: string) => folder(page, 'show / isolate / hide').locator('.lil-controller').filter({ hasText: name }).locator('select');
+    const measure = async () => (await page.evaluate(([x, y]) => window.fadeatlasCurator!.measurePreviewLatency(x, y, {}), [spot!.x, spot!.y] as const)).before;
+    const shown = await measure();
+    await vis('2. Red emblems').selectOption('isolate');
+    const isolatedOther = await measure();
+    await vis('2. Red emblems').selectOption('show');
+    await vis('1. Turquoise ground').selectOption('hide');
+    const hidden = await measure();
+    console.log(`ground pixel shown ${shown}, another region isolated ${isolatedOther}, hidden ${hidden}`);
+    // Isolating another region dims the untinted ground to 0.3 of the hidden-tint colour.
+    for (let c = 0; c < 3; c++) expect(Math.abs(isolatedOther[c] - 0.3 * hidden[c])).toBeLessThanOrEqual(3);
+    expect(shown.slice(0, 3)).not.toEqual(hidden.slice(0, 3));
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
 });

@@ -5,6 +5,7 @@ import GUI, { type Controller } from 'lil-gui';
 import { Raycaster, Vector2, type Mesh } from 'three';
 import type { CuratorHost } from '../../app/curatorHost';
 import type { ObjectScene } from '../../render/objectScene';
+import { regionSlots } from '../../render/appearance';
 import { SegmentationPreview, MAX_PREVIEW_REGIONS } from '../../render/segmentationPreview';
 import { JobCancelledError, type RunningJob } from '../../workers/client';
 import type { SegmentationJobResult } from '../../workers/segmentation.worker';
@@ -21,8 +22,8 @@ import { mountChart } from './colourfulnessChart';
 import { injectLilGuiStyles } from './lilGuiStyles';
 import { regionAreaStats, type HsvBox } from '../../segmentation';
 
-/** Tint per region (sRGB 0..1), chosen to stand out against the demo dyes. */
-const REGION_TINTS: [number, number, number][] = [
+/** Tints for regions without a FugitiveMaterial slot (sRGB 0..1). */
+const EXTRA_TINTS: [number, number, number][] = [
   [1, 0.15, 0.65],
   [1, 0.85, 0.1],
   [0.2, 0.9, 1],
@@ -97,6 +98,8 @@ export function mountCurator(host: CuratorHost): void {
   let lastPick: { region: number; box: number; hsv: [number, number, number] } | null = null;
   let view: PreviewView = 'rules (live)';
   let visibility: RegionVisibility[] = [];
+  /** Region i's tint: the FugitiveMaterial overlay colour of its slot, so both overlays agree. */
+  let tints: [number, number, number][] = [];
   let applyJob: RunningJob<SegmentationJobResult> | null = null;
   let applyPromise: Promise<void> | null = null;
 
@@ -106,7 +109,7 @@ export function mountCurator(host: CuratorHost): void {
     for (let i = 0; i < MAX_PREVIEW_REGIONS; i++) {
       const vis = visibility[i] ?? 'hide';
       const shown = i < regions.length && (isolating ? vis === 'isolate' : vis !== 'hide');
-      const [r, g, b] = REGION_TINTS[i % REGION_TINTS.length];
+      const [r, g, b] = tints[i] ?? EXTRA_TINTS[i % EXTRA_TINTS.length];
       preview.setTint(i, r, g, b, shown ? 0.6 : 0);
     }
     preview.setOthersBrightness(isolating ? 0.3 : 1);
@@ -153,11 +156,14 @@ export function mountCurator(host: CuratorHost): void {
       const box = regions[lastPick.region]?.boxes[lastPick.box];
       if (box) {
         const b = boxAroundHsv(lastPick.hsv[0], lastPick.hsv[1], lastPick.hsv[2], tolerance);
-        box.h = b.h;
-        box.s = b.s;
-        box.v = b.v;
-        // The box rows are proxies onto box.h/s/v: re-point them, cheaper than rebuilding.
-        rebuildRegionFolders();
+        // In place: the box rows are proxies onto these very arrays, so a redisplay is enough.
+        box.h[0] = b.h[0];
+        box.h[1] = b.h[1];
+        box.s[0] = b.s[0];
+        box.s[1] = b.s[1];
+        box.v[0] = b.v[0];
+        box.v[1] = b.v[1];
+        for (const f of regionFolders) f.controllersRecursive().forEach((c) => c.updateDisplay());
       }
     }
     syncPreview();
@@ -309,7 +315,7 @@ export function mountCurator(host: CuratorHost): void {
       const row = document.createElement('div');
       const swatch = document.createElement('span');
       swatch.className = 'curator-swatch';
-      const [r, g, b] = REGION_TINTS[i % REGION_TINTS.length];
+      const [r, g, b] = tints[i] ?? EXTRA_TINTS[i % EXTRA_TINTS.length];
       swatch.style.background = `rgb(${r * 255}, ${g * 255}, ${b * 255})`;
       const text = document.createElement('span');
       text.textContent = `${regions[i]?.label ?? i + 1}: ${s.texels.toLocaleString('en')} texels, ${(100 * s.surfaceFraction).toFixed(1)}% of the surface`;
@@ -357,6 +363,12 @@ export function mountCurator(host: CuratorHost): void {
     regions = editableRegions(next.manifest);
     selected = Math.max(0, regions.findIndex((r) => next.manifest.regions?.find((m) => m.id === r.id)?.fugitive !== false));
     visibility = regions.map(() => 'show');
+    const slots = regionSlots(next.manifest);
+    const slotColours = next.materials[0]?.uniforms.regionOverlayColour.value;
+    tints = regions.map((_, i) => {
+      const slot = slots.indexOf(i);
+      return slot >= 0 && slotColours ? [slotColours[slot * 3], slotColours[slot * 3 + 1], slotColours[slot * 3 + 2]] : EXTRA_TINTS[i % EXTRA_TINTS.length];
+    });
     lastPick = null;
     if (next.atlasRgba) preview.setAtlas(next.atlasRgba, next.atlasSize.width, next.atlasSize.height);
     const labels = regions.map((r, i) => `${i + 1}. ${r.label}`);
