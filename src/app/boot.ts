@@ -11,6 +11,7 @@ import type { FugitiveMaterial } from '../render/material';
 import { STRINGS, type ModeKey } from '../ui/strings';
 import { createVisitorPanel, type ModeChoice, type TimelineConfig } from '../ui/visitorPanel';
 import { startKiosk, kioskOptionsFromUrl, type KioskController } from '../ui/kiosk';
+import { createDetailPanel } from '../ui/detailPanel';
 import { fetchIndex, fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
 import { createTargets, displayOf, loadPhotoStats, type SpectralEvidence } from './targets';
 import { loadSpectralEvidence, type LoadedSpectralEvidence } from './spectralEvidence';
@@ -184,6 +185,9 @@ export async function boot(): Promise<void> {
     const cmp = compareAppearance();
     if (cmp) applyAppearance(current.scene, current.scene.compareMaterials, cmp, current.targets);
     syncStageLights();
+    const spectralMode = appearance.mode === 'spectral' || appearance.mode === 'future';
+    detail.setVisible(spectralMode);
+    if (spectralMode) detail.update(appearance.timeYears, appearance.light.kelvin, panel.timeLabel(appearance.timeYears));
     summary.textContent = STRINGS.summaryState(
       current.scene.title,
       describeMode(appearance.mode, appearance.photoId),
@@ -278,6 +282,7 @@ export async function boot(): Promise<void> {
     },
   });
   let choices: ModeChoice[] = [];
+  const detail = createDetailPanel(controls);
 
   // The compare wipe's handle: draggable by mouse and touch, and by arrow keys.
   const handle = document.createElement('div');
@@ -389,6 +394,9 @@ export async function boot(): Promise<void> {
       meta.textContent = [manifest.date, manifest.accession].filter(Boolean).join(' · ');
       meta.title = manifest.credits ?? '';
       choices = modeChoicesFor(scene, spectral);
+      const loaded = spectral as LoadedSpectralEvidence | null;
+      const hsi = manifest.hyperspectral?.find((h) => h.id === manifest.regions?.[loaded?.regionIndex ?? -1]?.hyperspectral);
+      detail.show(loaded?.model ?? null, displayOf(manifest), hsi?.sizeMm ?? null);
       panel.setModes(choices, choices[0]);
       panel.configureTimeline(current.timeline);
       appearance = { ...appearance, mode: 'original', photoId: null, timeYears: 0, light: { ...appearance.light, kelvin: manifest.lights?.find((l) => l.type !== 'ambient')?.kelvin ?? appearance.light.kelvin } };

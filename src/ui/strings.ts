@@ -46,6 +46,9 @@ export const STRINGS = {
   kelvinLabel: 'Colour temperature',
   kelvinValue: (k: number) => `${k} K`,
 
+  detailTitle: 'Measured detail',
+  detailSize: (wCm: number, hCm: number) => `${wCm} × ${hCm} cm, hyperspectral image`,
+
   compareLabel: 'Compare',
   compareOff: 'Compare two states',
   compareOn: 'Stop comparing',
