@@ -51,6 +51,11 @@ export function startKiosk(options: KioskOptions, hooks: KioskHooks): KioskContr
   let lastFrame = 0;
 
   const prevent = (e: Event): void => e.preventDefault();
+  // Full screen needs a user gesture: the first touch asks for it (a kiosk browser may already be).
+  const goFullscreen = (): void => {
+    if (!document.fullscreenElement) void root.requestFullscreen?.().catch(() => undefined);
+  };
+  window.addEventListener('pointerdown', goFullscreen, { once: true });
   const onInput = (): void => {
     lastInput = performance.now();
     resetDone = false;
@@ -115,6 +120,7 @@ export function startKiosk(options: KioskOptions, hooks: KioskHooks): KioskContr
       window.clearInterval(tick);
       if (attracting) stopAttract();
       for (const t of inputs) window.removeEventListener(t, onInput, { capture: true });
+      window.removeEventListener('pointerdown', goFullscreen);
       window.removeEventListener('contextmenu', prevent);
       document.removeEventListener('gesturestart', prevent);
       window.removeEventListener('wheel', noPageZoom);
