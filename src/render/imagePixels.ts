@@ -1,6 +1,10 @@
 // Decoding images for the renderer: browser-decoded bitmaps for textures (fast, off the main
 // thread), and exact RGBA bytes (fast-png) where the pixels themselves are data.
 import { decode } from 'fast-png';
+import { FloatType, RGFormat, RedFormat } from 'three';
+import { EXRLoader } from 'three/addons/loaders/EXRLoader.js';
+import { HDRLoader } from 'three/addons/loaders/HDRLoader.js';
+import { linearToSrgb } from '../colour';
 import type { DecodedImage } from './material';
 import { virtualFile } from './virtualFiles';
 
@@ -66,4 +70,67 @@ export function bitmapRgba(bitmap: ImageBitmap): Uint8Array {
   ctx.drawImage(bitmap, 0, 0);
   const data = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
   return new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+}
+
+export type ImageKind = 'png' | 'jpeg' | 'webp' | 'exr' | 'hdr';
+
+/** The image format, from the file's signature (the name's extension only breaks ties). */
+export function imageKind(bytes: Uint8Array, name: string): ImageKind {
+  const b = bytes;
+  if (b[0] === 0x89 && b[1] === 0x50 && b[2] === 0x4e && b[3] === 0x47) return 'png';
+  if (b[0] === 0xff && b[1] === 0xd8 && b[2] === 0xff) return 'jpeg';
+  if (b[0] === 0x52 && b[1] === 0x49 && b[2] === 0x46 && b[3] === 0x46 && b[8] === 0x57 && b[9] === 0x45 && b[10] === 0x42 && b[11] === 0x50) return 'webp';
+  if (b[0] === 0x76 && b[1] === 0x2f && b[2] === 0x31 && b[3] === 0x01) return 'exr';
+  if (b[0] === 0x23 && b[1] === 0x3f) return 'hdr'; // "#?RADIANCE" / "#?RGBE"
+  const ext = name.toLowerCase().split('.').pop();
+  throw new Error(`is not a PNG, JPEG, WebP, OpenEXR or Radiance HDR image${ext ? ` (its name ends in .${ext})` : ''}`);
+}
+
+/**
+ * Any map image as 8-bit pixels for packing. PNG through fast-png (exact, 16-bit kept), JPEG and
+ * WebP through the browser's decoder, OpenEXR and Radiance HDR through three.js's loaders — their
+ * linear floats are clamped to 0..1 and stored sRGB-encoded when `srgbStorage` (the map's texture
+ * is decoded as sRGB by the GPU), linearly otherwise.
+ */
+export async function decodeImage(bytes: Uint8Array, name: string, srgbStorage: boolean): Promise<DecodedImage> {
+  const kind = imageKind(bytes, name);
+  if (kind === 'png') return decodePng(bytes);
+  if (kind === 'jpeg' || kind === 'webp') {
+    const bitmap = await decodeBitmap(bytes, kind === 'jpeg' ? 'image/jpeg' : 'image/webp');
+    try {
+      return { width: bitmap.width, height: bitmap.height, channels: 4, data: bitmapRgba(bitmap) };
+    } finally {
+      bitmap.close();
+    }
+  }
+  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
+  let tex: { width: number; height: number; data: ArrayLike<number>; format?: number };
+  try {
+    const parsed = kind === 'exr' ? new EXRLoader().setDataType(FloatType).parse(buffer) : new HDRLoader().setDataType(FloatType).parse(buffer);
+    tex = parsed as unknown as typeof tex;
+  } catch (e) {
+    throw new Error(`is not a readable ${kind === 'exr' ? 'OpenEXR' : 'Radiance HDR'} file (${(e as Error).message})`);
+  }
+  const channels = tex.format === RedFormat ? 1 : tex.format === RGFormat ? 2 : 4; // RGBAFormat (or unset): 4
+  const { width, height } = tex;
+  const out = new Uint8Array(width * height * 4);
+  const q = (v: number, colour: boolean): number => {
+    const c = Math.min(1, Math.max(0, Number.isFinite(v) ? v : 0));
+    return Math.round(255 * (colour && srgbStorage ? linearToSrgb(c) : c));
+  };
+  for (let y = 0; y < height; y++) {
+    // three's EXRLoader returns rows bottom-up (GL order); our maps are top-down like PNG.
+    const sy = kind === 'exr' ? height - 1 - y : y;
+    for (let x = 0; x < width; x++) {
+      const s = (sy * width + x) * channels;
+      const o = (y * width + x) * 4;
+      const r = tex.data[s];
+      out[o] = q(r, true);
+      out[o + 1] = q(channels > 1 ? tex.data[s + 1] : r, true);
+      out[o + 2] = q(channels > 2 ? tex.data[s + 2] : r, true);
+      // Alpha carries data (F0 in the specular map): never colour-encoded.
+      out[o + 3] = channels === 4 ? q(tex.data[s + 3], false) : 255;
+    }
+  }
+  return { width, height, channels: 4, data: out };
 }

@@ -20,7 +20,7 @@ import type { MockupSpec, ObjectManifest } from '../dataset';
 import { decodeSegmentationPng, type RegionRule } from '../segmentation';
 import { applyMatrix3ToRgba8 } from './whiteBalancePixels';
 import { loadGltf, configureTexture } from './loaders';
-import { fetchBytes, decodePng, decodeBitmap, bitmapRgba, toRgba8 } from './imagePixels';
+import { fetchBytes, decodeImage, decodeBitmap, bitmapRgba, toRgba8, imageKind } from './imagePixels';
 import {
   FugitiveMaterial,
   packMockupTextures,
@@ -178,8 +178,10 @@ async function loadMockups(manifest: ObjectManifest, baseUrl: URL): Promise<{ im
   const images = await Promise.all(
     specs.map(async (m, i) => {
       const load = async (role: keyof MockupSpec['maps']) => {
-        const path = m.maps[role].path;
-        return guarded(`mockups[${i}].maps.${role} (${path})`, async () => decodePng(await fetchBytes(new URL(path, baseUrl).href)));
+        const map = m.maps[role];
+        // Diffuse (and sRGB-declared specular) arrays are decoded as sRGB by the GPU.
+        const srgb = role === 'diffuse' || (role === 'specular' && map.colourSpace !== 'linear');
+        return guarded(`mockups[${i}].maps.${role} (${map.path})`, async () => decodeImage(await fetchBytes(new URL(map.path, baseUrl).href), map.path, srgb));
       };
       const [diffuse, normal, specular, roughness] = await Promise.all([load('diffuse'), load('normal'), load('specular'), load('roughness')]);
       return { diffuse, normal, specular, roughness, specularColourSpace: m.maps.specular.colourSpace } satisfies MockupMapImages;
@@ -205,7 +207,12 @@ export async function openObjectScene(
   const segPath = manifest.segmentation?.path;
   const [gltf, atlasBitmap, segBytes, mockupData] = await Promise.all([
     guarded(modelPath, () => loadGltf(new URL(modelPath, baseUrl).href, renderer)),
-    guarded(atlasPath, async () => decodeBitmap(await fetchBytes(new URL(atlasPath, baseUrl).href))),
+    guarded(atlasPath, async () => {
+      const bytes = await fetchBytes(new URL(atlasPath, baseUrl).href);
+      const kind = imageKind(bytes, atlasPath);
+      if (kind === 'exr' || kind === 'hdr') throw new Error('an atlas must be an 8-bit sRGB image (PNG, JPEG or WebP), not a float image');
+      return decodeBitmap(bytes, `image/${kind}`);
+    }),
     segPath ? guarded(segPath, () => fetchBytes(new URL(segPath, baseUrl).href)) : Promise.resolve(null),
     loadMockups(manifest, baseUrl),
   ]);

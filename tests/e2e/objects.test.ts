@@ -8,6 +8,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { decode } from 'fast-png';
+import { DataTexture, FloatType, RGBAFormat } from 'three';
+import { EXRExporter } from 'three/addons/exporters/EXRExporter.js';
 import { launchChromium, waitForReady } from './chromium';
 
 const baseUrl = inject('baseUrl');
@@ -59,6 +61,42 @@ function copyObject(id: string, edit?: (json: Record<string, unknown>) => void):
   return folder;
 }
 
+/** A PNG's pixels as linear-or-not floats 0..1, rows bottom-up (GL order, as EXRExporter expects). */
+function pngToFloatRgbaBottomUp(png: Uint8Array): { data: Float32Array; width: number; height: number } {
+  const img = decode(png);
+  const src = img.data as Uint8Array | Uint16Array;
+  const max = img.depth === 16 ? 65535 : 255;
+  const data = new Float32Array(img.width * img.height * 4);
+  for (let y = 0; y < img.height; y++) {
+    for (let x = 0; x < img.width; x++) {
+      const s = (y * img.width + x) * img.channels;
+      const o = ((img.height - 1 - y) * img.width + x) * 4;
+      for (let c = 0; c < 4; c++) data[o + c] = c < img.channels ? src[s + c] / max : 1;
+    }
+  }
+  return { data, width: img.width, height: img.height };
+}
+
+/** A minimal Radiance HDR (RGBE, flat scanlines) writer: the reader under test is three's HDRLoader. */
+function writeRgbe(png: Uint8Array): Uint8Array {
+  const img = decode(png);
+  const src = img.data as Uint8Array;
+  const header = new TextEncoder().encode(`#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y ${img.height} +X ${img.width}\n`);
+  const out = new Uint8Array(header.length + img.width * img.height * 4);
+  out.set(header);
+  for (let i = 0; i < img.width * img.height; i++) {
+    const rgb = [0, 1, 2].map((c) => src[i * img.channels + c] / 255);
+    const v = Math.max(...rgb);
+    const o = header.length + i * 4;
+    if (v < 1e-32) continue;
+    const e = Math.ceil(Math.log2(v) + 1e-9);
+    const scale = 256 / 2 ** e;
+    for (let c = 0; c < 3; c++) out[o + c] = Math.min(255, Math.floor(rgb[c] * scale));
+    out[o + 3] = e + 128;
+  }
+  return out;
+}
+
 describe('objects in the browser', () => {
   it.each(['kimono', 'dress'])('%s loads and renders', async (id) => {
     const page = await open(`object=${id}`);
@@ -80,6 +118,71 @@ describe('objects in the browser', () => {
     await page.waitForFunction(() => window.fadeatlas.getState().objectId === 'my-dress' && window.fadeatlas.getState().state === 'ready', undefined, { timeout: 60_000 });
     expect(await page.locator('#object-picker').evaluate((s: HTMLSelectElement) => s.selectedOptions[0].textContent)).toContain('A museum\'s own dress');
     expect(await drawn(page)).toBeGreaterThan(0.05);
+    await page.context().close();
+  });
+
+  it('reads mockup maps in JPEG, WebP, OpenEXR and Radiance HDR as it reads PNG', async () => {
+    const page = await open('object=dress');
+    const show = async (folder: string, id: string) => {
+      await page.setInputFiles('#open-files', folder);
+      await page.waitForFunction((i) => window.fadeatlas.getState().objectId === i && window.fadeatlas.getState().state === 'ready', id, { timeout: 60_000 });
+      await page.evaluate(() => {
+        window.fadeatlas.setMode('mockup', { mockupVariant: 'replace' });
+        window.fadeatlas.setTime(-1000); // the unaged mockup, mockups[0]
+      });
+      await page.evaluate(() => window.fadeatlas.frame());
+      return decode(new Uint8Array(await page.locator('#canvas').screenshot()));
+    };
+    const reference = await show(copyObject('dress', (j) => (j.id = 'png-dress')), 'png-dress');
+    let converted = '';
+    const folder = copyObject('dress', (j) => {
+      j.id = 'formats-dress';
+      const maps = (j.mockups as { maps: Record<string, { path: string }> }[])[0].maps;
+      const rename = (role: string, ext: string) => (maps[role].path = maps[role].path.replace(/\.png$/, ext));
+      converted = maps.diffuse.path;
+      rename('diffuse', '.jpg');
+      rename('normal', '.webp');
+      rename('specular', '.exr');
+      rename('roughness', '.hdr');
+    });
+    const mapDir = join(folder, converted.slice(0, converted.lastIndexOf('/')));
+    const png = (name: string) => new Uint8Array(readFileSync(join(mapDir, `${name}.png`)));
+    // JPEG and WebP come from the browser's own encoder; EXR from three's exporter; HDR from the writer above.
+    for (const [name, type] of [['diffuse', 'image/jpeg'], ['normal', 'image/webp']] as const) {
+      const b64 = await page.evaluate(async ({ bytes, mime }) => {
+        const bitmap = await createImageBitmap(new Blob([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], { type: 'image/png' }));
+        const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+        canvas.getContext('2d')!.drawImage(bitmap, 0, 0);
+        const blob = await canvas.convertToBlob({ type: mime, quality: 0.98 });
+        const u8 = new Uint8Array(await blob.arrayBuffer());
+        let s = '';
+        for (const v of u8) s += String.fromCharCode(v);
+        return btoa(s);
+      }, { bytes: Buffer.from(png(name)).toString('base64'), mime: type });
+      writeFileSync(join(mapDir, `${name}.${type === 'image/jpeg' ? 'jpg' : 'webp'}`), Buffer.from(b64, 'base64'));
+    }
+    const spec = pngToFloatRgbaBottomUp(png('specular'));
+    const exr = await new EXRExporter().parse(new DataTexture(spec.data, spec.width, spec.height, RGBAFormat, FloatType), { type: FloatType });
+    writeFileSync(join(mapDir, 'specular.exr'), exr);
+    writeFileSync(join(mapDir, 'roughness.hdr'), writeRgbe(png('roughness')));
+    const formats = await show(folder, 'formats-dress');
+    await page.evaluate(() => window.fadeatlas.setMode('original'));
+    await page.evaluate(() => window.fadeatlas.frame());
+    const today = decode(new Uint8Array(await page.locator('#canvas').screenshot()));
+    let diffRef = 0;
+    let diffToday = 0;
+    const n = reference.width * reference.height;
+    for (let i = 0; i < n; i++) {
+      for (let c = 0; c < 3; c++) {
+        diffRef += Math.abs((formats.data as Uint8Array)[i * formats.channels + c] - (reference.data as Uint8Array)[i * reference.channels + c]);
+        diffToday += Math.abs((formats.data as Uint8Array)[i * formats.channels + c] - (today.data as Uint8Array)[i * today.channels + c]);
+      }
+    }
+    console.log(`mockup maps from JPEG/WebP/EXR/HDR vs PNG: mean diff ${(diffRef / (3 * n)).toFixed(3)}, vs today ${(diffToday / (3 * n)).toFixed(3)}`);
+    // The same look as from PNG (lossy JPEG/WebP and 8-bit RGBE mantissas differ by a level or two)…
+    expect(diffRef / (3 * n), 'mean |formats - png| per channel').toBeLessThan(1.5);
+    // …and the mockup really was applied (far from today's look).
+    expect(diffToday / (3 * n)).toBeGreaterThan(3 * (diffRef / (3 * n)) + 1);
     await page.context().close();
   });
 
