@@ -10,6 +10,7 @@ import type { Browser, Page } from 'playwright-core';
 import { decode } from 'fast-png';
 import { DataTexture, FloatType, RGBAFormat } from 'three';
 import { EXRExporter } from 'three/addons/exporters/EXRExporter.js';
+import { srgbToLinear } from '../../src/colour';
 import { launchChromium, waitForReady } from './chromium';
 
 const baseUrl = inject('baseUrl');
@@ -61,8 +62,11 @@ function copyObject(id: string, edit?: (json: Record<string, unknown>) => void):
   return folder;
 }
 
-/** A PNG's pixels as linear-or-not floats 0..1, rows bottom-up (GL order, as EXRExporter expects). */
-function pngToFloatRgbaBottomUp(png: Uint8Array): { data: Float32Array; width: number; height: number } {
+/**
+ * A PNG's pixels as the floats an EXR holds, rows bottom-up (GL order, as EXRExporter expects):
+ * EXR is linear, so sRGB-encoded colour channels are decoded (alpha is data and stays).
+ */
+function pngToFloatRgbaBottomUp(png: Uint8Array, srgbColour: boolean): { data: Float32Array; width: number; height: number } {
   const img = decode(png);
   const src = img.data as Uint8Array | Uint16Array;
   const max = img.depth === 16 ? 65535 : 255;
@@ -71,7 +75,10 @@ function pngToFloatRgbaBottomUp(png: Uint8Array): { data: Float32Array; width: n
     for (let x = 0; x < img.width; x++) {
       const s = (y * img.width + x) * img.channels;
       const o = ((img.height - 1 - y) * img.width + x) * 4;
-      for (let c = 0; c < 4; c++) data[o + c] = c < img.channels ? src[s + c] / max : 1;
+      for (let c = 0; c < 4; c++) {
+        const v = c < img.channels ? src[s + c] / max : 1;
+        data[o + c] = srgbColour && c < 3 ? srgbToLinear(v) : v;
+      }
     }
   }
   return { data, width: img.width, height: img.height };
@@ -135,11 +142,13 @@ describe('objects in the browser', () => {
     };
     const reference = await show(copyObject('dress', (j) => (j.id = 'png-dress')), 'png-dress');
     let converted = '';
+    let specularSrgb = true;
     const folder = copyObject('dress', (j) => {
       j.id = 'formats-dress';
       const maps = (j.mockups as { maps: Record<string, { path: string }> }[])[0].maps;
       const rename = (role: string, ext: string) => (maps[role].path = maps[role].path.replace(/\.png$/, ext));
       converted = maps.diffuse.path;
+      specularSrgb = (maps.specular as { colourSpace?: string }).colourSpace !== 'linear';
       rename('diffuse', '.jpg');
       rename('normal', '.webp');
       rename('specular', '.exr');
@@ -161,7 +170,7 @@ describe('objects in the browser', () => {
       }, { bytes: Buffer.from(png(name)).toString('base64'), mime: type });
       writeFileSync(join(mapDir, `${name}.${type === 'image/jpeg' ? 'jpg' : 'webp'}`), Buffer.from(b64, 'base64'));
     }
-    const spec = pngToFloatRgbaBottomUp(png('specular'));
+    const spec = pngToFloatRgbaBottomUp(png('specular'), specularSrgb);
     const exr = await new EXRExporter().parse(new DataTexture(spec.data, spec.width, spec.height, RGBAFormat, FloatType), { type: FloatType });
     writeFileSync(join(mapDir, 'specular.exr'), exr);
     writeFileSync(join(mapDir, 'roughness.hdr'), writeRgbe(png('roughness')));
@@ -180,7 +189,7 @@ describe('objects in the browser', () => {
     }
     console.log(`mockup maps from JPEG/WebP/EXR/HDR vs PNG: mean diff ${(diffRef / (3 * n)).toFixed(3)}, vs today ${(diffToday / (3 * n)).toFixed(3)}`);
     // The same look as from PNG (lossy JPEG/WebP and 8-bit RGBE mantissas differ by a level or two)…
-    expect(diffRef / (3 * n), 'mean |formats - png| per channel').toBeLessThan(1.5);
+    expect(diffRef / (3 * n), 'mean |formats - png| per channel').toBeLessThan(0.5);
     // …and the mockup really was applied (far from today's look).
     expect(diffToday / (3 * n)).toBeGreaterThan(3 * (diffRef / (3 * n)) + 1);
     await page.context().close();
