@@ -62,7 +62,7 @@ describe('curator workbench', () => {
     await page.evaluate(() => window.fadeatlas.frame());
 
     // Ground texels on screen (left of the docked panel), found by raycasting a grid.
-    const candidates = await page.evaluate(() => {
+    const gridTexels = () => page.evaluate(() => {
       const out: { x: number; y: number; tx: number; ty: number; hsv: [number, number, number]; label: number }[] = [];
       const h = document.querySelector('#canvas')!.clientHeight;
       for (let y = 4; y < h - 4; y += 5) {
@@ -73,6 +73,7 @@ describe('curator workbench', () => {
       }
       return out;
     });
+    const candidates = await gridTexels();
     const ground = candidates.filter((c) => c.label === 1 && c.hsv[0] > 140 && c.hsv[0] < 220);
     console.log(`${candidates.length} texels under the grid, ${ground.length} ground`);
     expect(ground.length, 'ground texels visible on the model').toBeGreaterThan(20);
@@ -103,12 +104,24 @@ describe('curator workbench', () => {
 
     // A ground texel inside the default box but outside a narrow one: narrowing must un-tint it at once.
     const narrow = { hDeg: 2, s: 0.02, v: 0.02 };
-    const edge = ground.find((c) => {
+    // Found again now: the page's layout (and so the view) may have shifted since the first grid.
+    const groundNow = (await gridTexels()).filter((c) => c.label === 1 && c.hsv[0] > 140 && c.hsv[0] < 220);
+    const background = await page.evaluate(() => window.fadeatlasCurator!.pixelAt(2, 2));
+    const inEdge = (c: (typeof groundNow)[number]): boolean => {
       const dh = Math.min(Math.abs(c.hsv[0] - pick.hsv[0]), 360 - Math.abs(c.hsv[0] - pick.hsv[0]));
       const inside = dh <= 15 && Math.abs(c.hsv[1] - pick.hsv[1]) <= 0.15 && Math.abs(c.hsv[2] - pick.hsv[2]) <= 0.2;
       const outside = dh > 2.5 || Math.abs(c.hsv[1] - pick.hsv[1]) > 0.03 || Math.abs(c.hsv[2] - pick.hsv[2]) > 0.03;
       return inside && outside;
-    });
+    };
+    let edge: (typeof groundNow)[number] | undefined;
+    for (const c of groundNow.filter(inEdge)) {
+      // The rendered pixel must be the model: a raycast can hit a triangle edge-on where nothing is drawn.
+      const p = await page.evaluate(([x, y]) => window.fadeatlasCurator!.pixelAt(x, y), [c.x, c.y] as const);
+      if (Math.abs(p[0] - background[0]) + Math.abs(p[1] - background[1]) + Math.abs(p[2] - background[2]) > 30) {
+        edge = c;
+        break;
+      }
+    }
     expect(edge, 'a ground texel the narrow box drops').toBeTruthy();
     const latency = await page.evaluate(([x, y, t]) => window.fadeatlasCurator!.measurePreviewLatency(x, y, t), [edge!.x, edge!.y, narrow] as const);
     console.log(`GPU preview: overlay updated ${latency.frames} frame(s) after the slider change (pixel ${latency.before} -> ${latency.after})`);

@@ -2,7 +2,7 @@
 // rules (live GPU preview, pick a colour, apply in a Worker, import/export), the appearance state,
 // hyperspectral unmixing, readouts, the colourfulness-over-time chart and view export.
 import GUI, { type Controller } from 'lil-gui';
-import { Raycaster, Vector2, type Mesh } from 'three';
+import { Raycaster, Vector2, type Mesh, type Object3D } from 'three';
 import type { CuratorHost } from '../../app/curatorHost';
 import type { ObjectScene } from '../../render/objectScene';
 import { regionSlots } from '../../render/appearance';
@@ -47,6 +47,8 @@ export interface CuratorDebug {
   /** Changes the picked box's hue tolerance by `deltaDeg` and counts frames until pixel (x, y) changes. */
   measurePreviewLatency(x: number, y: number, tolerance: Partial<HsvTolerance>): Promise<{ frames: number; before: number[]; after: number[] }>;
   setTolerance(t: Partial<HsvTolerance>): void;
+  /** Renders now and reads canvas pixel (x, y) (CSS px from the top-left), RGBA bytes. */
+  pixelAt(x: number, y: number): number[];
   unmix(): UnmixSummary | null;
   applying(): Promise<void> | null;
 }
@@ -96,7 +98,8 @@ export function mountCurator(host: CuratorHost): void {
   let tolerance: HsvTolerance = { ...DEFAULT_TOLERANCE };
   /** The last picked colour and the box it made, so tolerance edits re-centre that box. */
   let lastPick: { region: number; box: number; hsv: [number, number, number] } | null = null;
-  let view: PreviewView = 'rules (live)';
+  // The rendered view until the curator edits a rule; then eq. 1 live, until Apply.
+  let view: PreviewView = 'off';
   let visibility: RegionVisibility[] = [];
   /** Region i's tint: the FugitiveMaterial overlay colour of its slot, so both overlays agree. */
   let tints: [number, number, number][] = [];
@@ -110,7 +113,7 @@ export function mountCurator(host: CuratorHost): void {
       const vis = visibility[i] ?? 'hide';
       const shown = i < regions.length && (isolating ? vis === 'isolate' : vis !== 'hide');
       const [r, g, b] = tints[i] ?? EXTRA_TINTS[i % EXTRA_TINTS.length];
-      preview.setTint(i, r, g, b, shown ? 0.6 : 0);
+      preview.setTint(i, r, g, b, shown ? 0.5 : 0);
     }
     preview.setOthersBrightness(isolating ? 0.3 : 1);
   };
@@ -122,6 +125,15 @@ export function mountCurator(host: CuratorHost): void {
     if (view === 'off') preview.detach();
     else preview.attach(scene.meshes);
     host.requestRender();
+  };
+
+  const onRulesEdited = (): void => {
+    if (view === 'off') {
+      view = 'rules (live)';
+      rulesState.view = view;
+      viewCtrl.updateDisplay();
+    }
+    syncPreview();
   };
 
   // ---- rules folder ----------------------------------------------------------------------------
@@ -136,7 +148,7 @@ export function mountCurator(host: CuratorHost): void {
     vTol: tolerance.v,
   };
   let regionLabels: string[] = [];
-  rulesFolder
+  const viewCtrl = rulesFolder
     .add(rulesState, 'view', ['off', 'rules (live)', 'applied mask'] satisfies PreviewView[])
     .name('overlay')
     .onChange((v: PreviewView) => {
@@ -166,7 +178,7 @@ export function mountCurator(host: CuratorHost): void {
         for (const f of regionFolders) f.controllersRecursive().forEach((c) => c.updateDisplay());
       }
     }
-    syncPreview();
+    onRulesEdited();
   };
   const tolFolder = rulesFolder.addFolder('pick tolerance');
   const hTolCtrl = tolFolder.add(rulesState, 'hTol', 0, 180, 1).name('± hue (°)').onChange(onTolerance);
@@ -218,13 +230,13 @@ export function mountCurator(host: CuratorHost): void {
     regions.forEach((region, ri) => {
       const f = rulesFolder.addFolder(`${ri + 1}. ${region.label}`);
       regionFolders.push(f);
-      f.add(region, 'priority', -10, 10, 1).onChange(syncPreview);
+      f.add(region, 'priority', -10, 10, 1).onChange(onRulesEdited);
       region.boxes.forEach((box, bi) => {
         const bf = f.addFolder(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);
         const p = boxProxy(box);
         const change = (): void => {
           bf.title(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);
-          syncPreview();
+          onRulesEdited();
         };
         bf.add(p, 'hMin', 0, 360, 1).name('h min (°)').decimals(1).onChange(change);
         bf.add(p, 'hMax', 0, 360, 1).name('h max (°)').decimals(1).onChange(change);
@@ -239,14 +251,14 @@ export function mountCurator(host: CuratorHost): void {
             else if (lastPick.box > bi) lastPick.box--;
           }
           rebuildRegionFolders();
-          syncPreview();
+          onRulesEdited();
         } }, 'remove').name('remove box');
         if (!(lastPick?.region === ri && lastPick.box === bi)) bf.close();
       });
       f.add({ add: () => {
         region.boxes.push({ h: [0, 360], s: [0, 1], v: [0, 1] });
         rebuildRegionFolders();
-        syncPreview();
+        onRulesEdited();
       } }, 'add').name('add box');
       if (!(open[ri] ?? ri === selected)) f.close();
     });
@@ -260,7 +272,9 @@ export function mountCurator(host: CuratorHost): void {
     const r = canvas.getBoundingClientRect();
     ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
     raycaster.setFromCamera(ndc, host.viewer.camera);
-    const hit = raycaster.intersectObjects(scene.meshes as Mesh[], false).find((h) => h.uv);
+    // The raycaster ignores visibility: skip hits on hidden meshes (or under hidden parents).
+    const shown = (o: Object3D | null): boolean => !o || (o.visible && shown(o.parent));
+    const hit = raycaster.intersectObjects(scene.meshes as Mesh[], false).find((h) => h.uv && shown(h.object));
     return hit?.uv ? { u: hit.uv.x, v: hit.uv.y } : null;
   };
   const pickUv = (u: number, v: number): void => {
@@ -277,12 +291,7 @@ export function mountCurator(host: CuratorHost): void {
     lastPick = { region: selected, box: region.boxes.length - 1, hsv };
     pickInfo.textContent = `Picked texel (${t.x}, ${t.y}): H ${hsv[0].toFixed(1)}°, S ${hsv[1].toFixed(3)}, V ${hsv[2].toFixed(3)} → new box ${region.boxes.length} of “${region.label}”. The tolerance sliders now reshape it.`;
     rebuildRegionFolders();
-    if (view === 'off') {
-      view = 'rules (live)';
-      rulesState.view = view;
-    }
-    syncPreview();
-    gui.controllersRecursive().forEach((c) => c.updateDisplay());
+    onRulesEdited();
   };
   const armPick = (): void => {
     rulesState.picking = !rulesState.picking;
@@ -384,8 +393,7 @@ export function mountCurator(host: CuratorHost): void {
           if (view === 'off') {
             view = 'applied mask';
             rulesState.view = view;
-            rulesState.view = view;
-            gui.controllersRecursive().forEach((c) => c.updateDisplay());
+            viewCtrl.updateDisplay();
           }
           syncPreview();
         }),
@@ -405,7 +413,7 @@ export function mountCurator(host: CuratorHost): void {
       regions = next;
       lastPick = null;
       rebuildRegionFolders();
-      syncPreview();
+      onRulesEdited();
     },
     labelsChanged: () => {
       refreshRegionStats();
@@ -456,6 +464,13 @@ export function mountCurator(host: CuratorHost): void {
   [tolFolder, applyFolder, visibilityFolder].forEach((f) => f.open());
   host.onObjectChange(onObject);
 
+  const px = new Uint8Array(4);
+  const readPixel = (x: number, y: number): number[] => {
+    const gl = host.viewer.renderer.getContext();
+    const ratio = host.viewer.pixelRatio;
+    gl.readPixels(Math.floor(x * ratio), gl.drawingBufferHeight - 1 - Math.floor(y * ratio), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return Array.from(px);
+  };
   window.fadeatlasCurator = {
     regions: () => regions,
     texelAt: (x, y) => {
@@ -473,14 +488,12 @@ export function mountCurator(host: CuratorHost): void {
       for (let i = 0; i < l.length; i++) if (l[i] < counts.length) counts[l[i]]++;
       return { hash: fnv1a(l), width: scene?.atlasSize.width ?? 0, height: scene?.atlasSize.height ?? 0, counts };
     },
+    pixelAt: (x, y) => {
+      host.viewer.renderNow();
+      return readPixel(x, y);
+    },
     measurePreviewLatency: (x, y, t) => {
-      const gl = host.viewer.renderer.getContext();
-      const px = new Uint8Array(4);
-      const ratio = host.viewer.pixelRatio;
-      const read = (): number[] => {
-        gl.readPixels(Math.floor(x * ratio), gl.drawingBufferHeight - 1 - Math.floor(y * ratio), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-        return Array.from(px);
-      };
+      const read = (): number[] => readPixel(x, y);
       return new Promise((resolve) => {
         host.viewer.renderNow();
         const before = read();

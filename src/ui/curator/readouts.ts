@@ -32,7 +32,7 @@ export function mountReadouts(gui: GUI, host: CuratorHost, scene: () => ObjectSc
         return;
       }
       const dE = deltaE2000(today.meanLab, target.meanLab);
-      const when = a.timeYears === 0 ? 'today' : `${a.timeYears > 0 ? '+' : ''}${a.timeYears.toFixed(1)} y`;
+      const when = a.timeYears === 0 ? 't = 0 (today)' : `${a.timeYears > 0 ? '+' : ''}${a.timeYears.toFixed(1)} y`;
       lines.push(`${label}: ΔE00 ${dE.toFixed(2)} between today's atlas mean and the model's mean at ${when}, ${Math.round(a.light.kelvin)} K`);
     });
     out.replaceChildren(
