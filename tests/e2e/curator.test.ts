@@ -277,6 +277,16 @@ describe('curator workbench', () => {
     await waitForReady(page);
     await page.waitForFunction(() => !!window.fadeatlasCurator);
     const before = await page.evaluate(() => window.fadeatlasCurator!.labelsDigest());
+
+    // Keyboard pick on the atlas view: arrows move the cross-hair, Enter picks that texel.
+    const boxesBefore = await page.evaluate(() => window.fadeatlasCurator!.regions()[0].boxes.length);
+    await page.locator('.curator-atlas').focus();
+    for (let i = 0; i < 4; i++) await page.keyboard.press('Shift+ArrowUp');
+    await page.keyboard.press('Enter');
+    const boxesAfter = await page.evaluate(() => window.fadeatlasCurator!.regions()[0].boxes);
+    expect(boxesAfter).toHaveLength(boxesBefore + 1);
+    expect(await page.locator('.curator-note').first().textContent()).toMatch(/Picked texel \(1024, 512\)/);
+
     await page.getByRole('button', { name: 'apply rules (segment in a Worker)' }).click();
     await page.getByRole('button', { name: 'Cancel' }).first().click();
     await expect.poll(() => page.locator('.curator-progress-text').first().textContent()).toContain('Cancelled');

@@ -196,7 +196,7 @@ export function mountCurator(host: CuratorHost): void {
   atlasView.height = 256;
   atlasView.tabIndex = 0;
   atlasView.setAttribute('role', 'img');
-  atlasView.setAttribute('aria-label', 'The object\u2019s texture atlas; click to pick a colour');
+  atlasView.setAttribute('aria-label', 'The object\u2019s texture atlas: click, or move with the arrow keys and press Enter, to pick a colour');
   rulesFolder.$children.append(atlasView);
   const drawAtlasView = (): void => {
     const ctx = atlasView.getContext('2d');
@@ -217,9 +217,39 @@ export function mountCurator(host: CuratorHost): void {
     }
     ctx.putImageData(img, 0, 0);
   };
+  // Keyboard: arrows move a cross-hair over the atlas (Shift for bigger steps), Enter picks there.
+  const cursor = { u: 0.5, v: 0.5, shown: false };
+  const drawCursor = (): void => {
+    drawAtlasView();
+    if (!cursor.shown) return;
+    const ctx = atlasView.getContext('2d');
+    if (!ctx) return;
+    const x = cursor.u * atlasView.width;
+    const y = cursor.v * atlasView.height;
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 1;
+    ctx.strokeRect(x - 4.5, y - 4.5, 9, 9);
+  };
+  atlasView.addEventListener('keydown', (e) => {
+    const step = e.shiftKey ? 1 / 16 : 1 / 256;
+    const moves: Record<string, [number, number]> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] };
+    const m = moves[e.key];
+    if (m) {
+      cursor.u = Math.min(0.999, Math.max(0, cursor.u + m[0]));
+      cursor.v = Math.min(0.999, Math.max(0, cursor.v + m[1]));
+      cursor.shown = true;
+      drawCursor();
+      e.preventDefault();
+    } else if (e.key === 'Enter' || e.key === ' ') {
+      if (!rulesState.picking) armPick();
+      pickUv(cursor.u, cursor.v);
+      e.preventDefault();
+    }
+  });
   atlasView.addEventListener('click', (e) => {
     if (!scene?.atlasRgba) return;
     const r = atlasView.getBoundingClientRect();
+    if (!rulesState.picking) armPick(); // a click on the atlas is a pick by itself
     pickUv((e.clientX - r.left) / r.width, (e.clientY - r.top) / r.height);
   });
 
