@@ -286,9 +286,8 @@ describe('kiosk', () => {
     await page.evaluate(() => window.fadeatlas.setMode('mockup'));
     await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
     const t1 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
-    await page.waitForTimeout(600);
-    const t2 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
-    expect(t2, 'the attract loop sweeps the timeline').not.toBe(t1);
+    // The sweep moves the timeline every frame (frames are slow on a loaded software renderer).
+    await page.waitForFunction((t) => Math.abs(window.fadeatlas.getState().timeYears - t) > 0.01, t1, { timeout: 15_000 });
     await page.waitForFunction(() => (window.fadeatlas.kiosk()?.resets ?? 0) >= 1, undefined, { timeout: 20_000 });
     const state = await page.evaluate(() => window.fadeatlas.getState());
     expect(state.objectId).toBe('dress');
