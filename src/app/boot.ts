@@ -12,6 +12,7 @@ import { STRINGS, type ModeKey } from '../ui/strings';
 import { createVisitorPanel, type ModeChoice, type TimelineConfig } from '../ui/visitorPanel';
 import { startKiosk, kioskOptionsFromUrl, type KioskController } from '../ui/kiosk';
 import { createDetailPanel } from '../ui/detailPanel';
+import { createAboutPanel } from '../ui/aboutPanel';
 import { fetchIndex, fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
 import { createTargets, displayOf, loadPhotoStats, type SpectralEvidence } from './targets';
 import { loadSpectralEvidence, type LoadedSpectralEvidence } from './spectralEvidence';
@@ -283,6 +284,7 @@ export async function boot(): Promise<void> {
   });
   let choices: ModeChoice[] = [];
   const detail = createDetailPanel(controls);
+  const about = createAboutPanel(controls);
 
   // The compare wipe's handle: draggable by mouse and touch, and by arrow keys.
   const handle = document.createElement('div');
@@ -393,6 +395,7 @@ export async function boot(): Promise<void> {
       v.scene.add(scene.root);
       meta.textContent = [manifest.date, manifest.accession].filter(Boolean).join(' · ');
       meta.title = manifest.credits ?? '';
+      about.show(manifest);
       choices = modeChoicesFor(scene, spectral);
       const loaded = spectral as LoadedSpectralEvidence | null;
       const hsi = manifest.hyperspectral?.find((h) => h.id === manifest.regions?.[loaded?.regionIndex ?? -1]?.hyperspectral);

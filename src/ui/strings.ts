@@ -46,6 +46,11 @@ export const STRINGS = {
   kelvinLabel: 'Colour temperature',
   kelvinValue: (k: number) => `${k} K`,
 
+  aboutObject: 'About this object',
+  credits: 'Credits',
+  licence: 'Licence',
+  accession: 'Accession number',
+
   detailTitle: 'Measured detail',
   detailSize: (wCm: number, hCm: number) => `${wCm} × ${hCm} cm, hyperspectral image`,
 
