@@ -40,7 +40,7 @@ type RegionVisibility = 'show' | 'isolate' | 'hide';
 /** What tests read through window.fadeatlasCurator (small, read-mostly). */
 export interface CuratorDebug {
   regions(): EditableRegion[];
-  /** Screen position (CSS px, relative to the canvas) → atlas texel and its current label, or null off the model. */
+  /** Pixel (x, y) of the canvas (CSS px; through its centre) → atlas texel, its label and HSV, or null off the model. */
   texelAt(x: number, y: number): { u: number; v: number; x: number; y: number; label: number; hsv: [number, number, number] } | null;
   /** FNV-1a of the labels the page holds now, and their size. */
   labelsDigest(): { hash: number; width: number; height: number; counts: number[] };
@@ -491,6 +491,23 @@ export function mountCurator(host: CuratorHost): void {
   viewFolder.$children.append(linkOut);
   viewFolder.close();
 
+  // The panel covers the right of the canvas: shift the projection so the object is centred in
+  // what stays visible (a view offset keeps raycasts and read-backs consistent with the image).
+  const camera = host.viewer.camera;
+  const layout = { centreLeft: true };
+  const centreView = (): void => {
+    const w = canvas.clientWidth;
+    const h = canvas.clientHeight;
+    const p = container.offsetWidth;
+    if (layout.centreLeft && p > 0 && p < w * 0.8) camera.setViewOffset(w, h, Math.round(p / 2), 0, w, h);
+    else camera.clearViewOffset();
+    host.requestRender();
+  };
+  new ResizeObserver(centreView).observe(container);
+  new ResizeObserver(centreView).observe(canvas);
+  viewFolder.add(layout, 'centreLeft').name('centre the object beside the panel').onChange(centreView);
+  centreView();
+
   [tolFolder, applyFolder, visibilityFolder].forEach((f) => f.open());
   host.onObjectChange(onObject);
 
@@ -506,7 +523,8 @@ export function mountCurator(host: CuratorHost): void {
     texelAt: (x, y) => {
       if (!scene) return null;
       const r = canvas.getBoundingClientRect();
-      const hit = uvAt(r.left + x, r.top + y);
+      // Through the pixel's centre, where the GPU shades it: one screen pixel spans several texels.
+      const hit = uvAt(r.left + x + 0.5, r.top + y + 0.5);
       if (!hit) return null;
       const t = uvToTexel(hit.u, hit.v, scene.atlasSize.width, scene.atlasSize.height);
       const hsv = scene.atlasRgba ? texelHsv(scene.atlasRgba, scene.atlasSize.width, t.x, t.y) : ([0, 0, 0] as [number, number, number]);
