@@ -212,6 +212,17 @@ describe('curator workbench', () => {
     // One canvas per endmember and the RMSE map, each with a legend.
     await expect.poll(() => page.locator('.curator-map').count()).toBe(5);
     await page.locator('.curator').screenshot({ path: new URL('curator-unmixing.png', results).pathname });
+
+    // Endmembers extracted from the cube itself (N-FINDR, k = 4): pixels of the cube, sums still 1.
+    const unmixFolder = folder(page, 'Spectral endmembers and unmixing');
+    await unmixFolder.locator('.lil-controller').filter({ hasText: 'endmembers' }).locator('select').selectOption('N-FINDR (from the cube)');
+    await page.getByRole('button', { name: 'load and unmix' }).click();
+    await page.waitForFunction(() => window.fadeatlasCurator!.unmix()?.endmembers[0].startsWith('pixel'), undefined, { timeout: 120_000 });
+    const e = (await page.evaluate(() => window.fadeatlasCurator!.unmix()))!;
+    console.log(`N-FINDR endmembers ${e.endmembers.join(', ')}; sums ${e.sumMin}..${e.sumMax}, mean RMSE ${e.meanRmse}`);
+    expect(e.endmembers).toHaveLength(4);
+    expect(Math.abs(e.sumMin - 1)).toBeLessThan(1e-3);
+    expect(Math.abs(e.sumMax - 1)).toBeLessThan(1e-3);
     expect(log.errors).toEqual([]);
     await page.close();
   });

@@ -4,7 +4,7 @@
 import type GUI from 'lil-gui';
 import type { CuratorHost } from '../../app/curatorHost';
 import { loadHyperspectral, type ObjectManifest } from '../../dataset';
-import { readSpectraCsv, resampleSpectrum, type HyperCube } from '../../spectral';
+import { nfindr, readSpectraCsv, resampleSpectrum, type HyperCube } from '../../spectral';
 import { JobCancelledError } from '../../workers/client';
 import { createProgressRow } from './progressRow';
 import { mapCanvas } from './colourScale';
@@ -53,7 +53,8 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
   maps.className = 'curator-maps';
   let summary: UnmixSummary | null = null;
   let running: { cancel(): void } | null = null;
-  const state = { detail: '' };
+  const SOURCES = ['object.json dyes', 'N-FINDR (from the cube)'] as const;
+  const state = { detail: '', source: SOURCES[0] as (typeof SOURCES)[number], k: 4 };
   let detailIds: string[] = [];
 
   const fetchBytes = async (url: string): Promise<Uint8Array> => {
@@ -68,7 +69,8 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
     const detail = state.detail || detailIds[0];
     if (!detail) return;
     const specs = endmemberSpecs(scene.manifest, detail);
-    if (!specs.length) {
+    const extracted = state.source !== SOURCES[0];
+    if (!specs.length && !extracted) {
       note.textContent = `No region names endmember spectra for “${detail}” (regions[].spectra → spectra[].dyes).`;
       return;
     }
@@ -77,7 +79,7 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
     let endmembers: Float64Array[];
     try {
       cube = await loadHyperspectral(fetchBytes, scene.baseUrl.href, scene.manifest, detail);
-      endmembers = await Promise.all(
+      endmembers = extracted ? [] : await Promise.all(
         specs.map(async (d) => {
           const table = readSpectraCsv(new TextDecoder().decode(await fetchBytes(new URL(d.path, scene.baseUrl).href)));
           if (!table.series.length) throw new Error(`${d.path} has no spectrum column`);
@@ -89,13 +91,20 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
       host.alert([`Hyperspectral detail “${detail}”: ${(e as Error).message}`]);
       return;
     }
+    let ids = specs.map((s) => s.id);
+    if (extracted) {
+      // N-FINDR picks k pixels of the cube itself (their spectra span the largest simplex).
+      const k = Math.max(2, Math.min(8, Math.round(state.k)));
+      const found = nfindr(cube, k, { seed: 1 });
+      endmembers = found.endmembers;
+      ids = found.pixelIndices.map((p) => `pixel (${p % cube.width}, ${Math.floor(p / cube.width)})`);
+    }
     const workers = Math.max(1, Math.min(4, navigator.hardwareConcurrency || 2));
     const job = unmixInWorkers(cube, endmembers, 'fcls', workers, (f) => progress.update(f, `${workers} workers`));
     running = job;
     progress.start(`Unmixing ${cube.width} x ${cube.height} x ${cube.bands} (FCLS)`, () => job.cancel());
     try {
       const result = await job.promise;
-      const ids = specs.map((s) => s.id);
       summary = summarise(detail, ids, result);
       let rmseMax = 0;
       for (let p = 0; p < result.rmse.length; p++) if (result.rmse[p] > rmseMax) rmseMax = result.rmse[p];
@@ -114,6 +123,8 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
   };
 
   const detailCtrl = folder.add(state, 'detail', ['']).name('detail');
+  folder.add(state, 'source', [...SOURCES]).name('endmembers');
+  folder.add(state, 'k', 2, 8, 1).name('k (N-FINDR)');
   const runCtrl = folder.add({ run: () => void run() }, 'run').name('load and unmix');
   host.onObjectChange((scene) => {
     running?.cancel();
@@ -121,6 +132,8 @@ export function mountUnmixPanel(gui: GUI, host: CuratorHost): { summary(): Unmix
     summary = null;
     detailIds = (scene.manifest.hyperspectral ?? []).map((h) => h.id);
     state.detail = detailIds[0] ?? '';
+    state.k = Math.max(2, Math.min(8, endmemberSpecs(scene.manifest, state.detail).length || 4));
+    folder.controllersRecursive().forEach((c) => c.updateDisplay());
     detailCtrl.options(detailIds.length ? detailIds : ['(none)']);
     detailCtrl.updateDisplay();
     detailCtrl.enable(detailIds.length > 0);
