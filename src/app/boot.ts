@@ -368,8 +368,12 @@ export async function boot(): Promise<void> {
       const scene = await openObjectScene(manifest, baseUrl, v.renderer, { keepAtlasPixels: curatorMode });
       let photoStats;
       let spectral: SpectralEvidence | null;
+      let spectralUnavailable: string | null;
       try {
-        [photoStats, spectral] = await Promise.all([loadPhotoStats(scene), loadSpectralEvidence(scene)]);
+        const [stats, outcome] = await Promise.all([loadPhotoStats(scene), loadSpectralEvidence(scene)]);
+        photoStats = stats;
+        spectral = outcome.evidence;
+        spectralUnavailable = outcome.unavailable;
       } catch (e) {
         scene.dispose();
         throw e;
@@ -408,7 +412,7 @@ export async function boot(): Promise<void> {
       compare = null;
       panel.setCompare(false);
       resetView();
-      showAlert([]);
+      showAlert(spectralUnavailable ? [STRINGS.spectralUnavailable, spectralUnavailable] : []);
       refresh();
       updateSplit();
       for (const fn of objectListeners) fn(scene);

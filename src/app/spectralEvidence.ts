@@ -1,8 +1,11 @@
 // Wires an object's spectral evidence into the app: reads the region's ageing series, endmember
-// CSVs and HSI detail, builds the spectral timeline model (unmixing, dye kinetics, today's dose)
-// and answers the renderer's question "what colour statistics at time t under this light".
-import { loadHyperspectral } from '../dataset';
+// CSVs and HSI detail (every file problem an error naming its object.json field), builds the
+// spectral timeline model (unmixing, dye kinetics, today's dose) and answers the renderer's
+// question "what colour statistics at time t under this light". Evidence that reads correctly but
+// cannot be modelled (no dye fades in the series) leaves the object open without the spectral modes.
+import { loadHyperspectral, loadSpectraForObject, ManifestError, formatProblems } from '../dataset';
 import { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, type SpectralModel, type Timeline } from '../spectral/timeline';
+import type { HyperCube } from '../spectral';
 import type { ObjectScene } from '../render/objectScene';
 import { fetchBytes } from '../render/imagePixels';
 import { displayOf, type SpectralEvidence } from './targets';
@@ -14,40 +17,79 @@ export interface LoadedSpectralEvidence extends SpectralEvidence {
   regionIndex: number;
 }
 
-/** Null when the object has no fugitive region with both an ageing series and a detail cube. */
-export async function loadSpectralEvidence(scene: ObjectScene): Promise<LoadedSpectralEvidence | null> {
+export type SpectralOutcome = { evidence: LoadedSpectralEvidence | null; unavailable: string | null };
+
+/** Reflectance lives in about 0..1.5: far outside it the header lies about the data (byte order, type, scale). */
+export function implausibleReflectance(cube: HyperCube): string | null {
+  const d = cube.data;
+  const step = Math.max(1, Math.floor(d.length / 200_000));
+  let bad = 0;
+  let seen = 0;
+  let max = -Infinity;
+  let min = Infinity;
+  for (let i = 0; i < d.length; i += step) {
+    const v = d[i];
+    seen++;
+    if (v < -0.5 || v > 2) bad++;
+    if (v > max) max = v;
+    if (v < min) min = v;
+  }
+  if (bad / seen < 0.01) return null;
+  return `${((100 * bad) / seen).toFixed(0)} % of its values lie outside the reflectance range (from ${min.toPrecision(3)} to ${max.toPrecision(3)}): check the header's byte order, data type and reflectance scale factor`;
+}
+
+export async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome> {
   const manifest = scene.manifest;
   const regions = manifest.regions ?? [];
   const regionIndex = regions.findIndex((r) => r.fugitive !== false && r.spectra && r.hyperspectral);
-  if (regionIndex < 0) return null;
+  if (regionIndex < 0) return { evidence: null, unavailable: null };
   const region = regions[regionIndex];
   const spec = manifest.spectra?.find((s) => s.id === region.spectra);
-  if (!spec?.dyes?.length) return null;
-  const url = (p: string) => new URL(p, scene.baseUrl).href;
-  const decoder = new TextDecoder();
-  const paths = [spec.path, ...spec.dyes.map((d) => d.path)];
-  const [texts, cube] = await Promise.all([
-    Promise.all(paths.map(async (p) => [p, decoder.decode(await fetchBytes(url(p)))] as const)),
-    loadHyperspectral((p) => fetchBytes(new URL(p, document.baseURI).href), scene.baseUrl.pathname, manifest, region.hyperspectral!),
-  ]);
-  const model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: new Map(texts), cube }, { regionId: region.id });
+  if (!spec?.dyes?.length) return { evidence: null, unavailable: null };
+  const folder = scene.baseUrl.href;
+  const fetcher = (url: string) => fetchBytes(url);
+  let cube: HyperCube;
+  const texts = new Map<string, string>();
+  try {
+    // The dataset loaders check every CSV (and the columns its series name) and the cube, naming fields.
+    const [, loadedCube] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest), loadHyperspectral(fetcher, folder, manifest, region.hyperspectral!)]);
+    cube = loadedCube;
+    const decoder = new TextDecoder();
+    for (const p of [spec.path, ...spec.dyes.map((d) => d.path)]) texts.set(p, decoder.decode(await fetchBytes(new URL(p, scene.baseUrl).href)));
+  } catch (e) {
+    if (e instanceof ManifestError) throw new Error(formatProblems(e.problems));
+    throw e;
+  }
+  const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
+  const lie = implausibleReflectance(cube);
+  if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
+  let model: SpectralModel;
+  let timeline: Timeline;
   const display = displayOf(manifest);
-  const timeline = buildTimeline(model, display);
+  try {
+    model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionId: region.id });
+    timeline = buildTimeline(model, display);
+  } catch (e) {
+    return { evidence: null, unavailable: (e as Error).message };
+  }
   const out = createDetailColourStats();
   let lastKey = '';
   return {
-    model,
-    timeline,
-    regionIndex,
-    todayDoseLuxHours: model.todayDoseLuxHours,
-    statsAt(ri: number, tYears: number, light: LightSetting) {
-      if (ri !== regionIndex) return null;
-      const key = `${tYears}|${light.kelvin}`;
-      if (key !== lastKey) {
-        detailColourStats(model, tYears, display, { kelvin: light.kelvin, locus: 'planckian' }, out);
-        lastKey = key;
-      }
-      return { meanLab: out.meanLab, sdLab: out.sdLab };
+    unavailable: null,
+    evidence: {
+      model,
+      timeline,
+      regionIndex,
+      todayDoseLuxHours: model.todayDoseLuxHours,
+      statsAt(ri: number, tYears: number, light: LightSetting) {
+        if (ri !== regionIndex) return null;
+        const key = `${tYears}|${light.kelvin}`;
+        if (key !== lastKey) {
+          detailColourStats(model, tYears, display, { kelvin: light.kelvin, locus: 'planckian' }, out);
+          lastKey = key;
+        }
+        return { meanLab: out.meanLab, sdLab: out.sdLab };
+      },
     },
   };
 }

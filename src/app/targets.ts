@@ -36,10 +36,14 @@ export function mockupDose(manifest: ObjectManifest, ageingHours: number): numbe
 export async function loadPhotoStats(scene: ObjectScene): Promise<Map<string, LabStats>> {
   const out = new Map<string, LabStats>();
   await Promise.all(
-    (scene.manifest.photos ?? []).map(async (photo) => {
-      const image = decodePng(await fetchBytes(new URL(photo.path, scene.baseUrl).href));
-      const rgba = toRgba8(image);
-      out.set(photo.id, photoRegionStats(rgba, image.width, image.height, photo.region, photo.greyPatch));
+    (scene.manifest.photos ?? []).map(async (photo, i) => {
+      try {
+        const image = decodePng(await fetchBytes(new URL(photo.path, scene.baseUrl).href));
+        const rgba = toRgba8(image);
+        out.set(photo.id, photoRegionStats(rgba, image.width, image.height, photo.region, photo.greyPatch));
+      } catch (e) {
+        throw new Error(`photos[${i}].path (${photo.path}): ${(e as Error).message}`);
+      }
     }),
   );
   return out;

@@ -256,7 +256,8 @@ export async function openObjectScene(
       labels = (await job.promise).labels;
     }
     const regionCount = manifest.regions?.length ?? 0;
-    const wb = whiteBalanceMatrix(manifest.model.captureIlluminant as CaptureIlluminant);
+    // No stated capture light: the atlas is taken as already balanced to D65 (identity).
+    const wb = whiteBalanceMatrix((manifest.model.captureIlluminant ?? { name: 'D65' }) as CaptureIlluminant);
     const capturedStats = regionLabStats(rgba, labels, regionCount);
     const balancedStats = regionLabStats(applyMatrix3ToRgba8(rgba, wb.elements), labels, regionCount);
 

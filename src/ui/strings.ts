@@ -13,6 +13,7 @@ export const STRINGS = {
   openFiles: 'Open an object folder…',
   dropHint: 'Drop an object folder (or its object.json with its files) to open it',
   keptPrevious: 'The object that was open before is still shown.',
+  spectralUnavailable: 'The spectral modes are not available for this object:',
   webglMissing: 'This browser cannot draw 3D graphics (WebGL 2 is not available).',
   summaryReady: (title: string) => `${title}, shown as it looks today.`,
   summaryLoading: (title: string) => `Loading ${title}…`,
