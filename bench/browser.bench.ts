@@ -94,9 +94,9 @@ async function newPage(browser: Browser, width: number, height: number): Promise
   return context.newPage();
 }
 
-async function rendererString(browser: Browser, url: string): Promise<string> {
+async function rendererString(browser: Browser): Promise<string> {
   const page = await newPage(browser, 64, 64);
-  await page.goto(url + 'favicon.svg');
+  await page.goto('about:blank');
   const s = await page.evaluate(() => {
     const gl = document.createElement('canvas').getContext('webgl2');
     if (!gl) return 'no WebGL 2';
@@ -227,7 +227,7 @@ export async function runBrowserBench(): Promise<BenchRow[]> {
   const browser = await launchChromium(['--enable-precise-memory-info', '--js-flags=--expose-gc']);
   try {
     const cpu = cpus();
-    const renderer = await rendererString(browser, server.url);
+    const renderer = await rendererString(browser);
     console.log(`browser bench machine: ${cpu[0]?.model ?? '?'}, ${cpu.length} cores; WebGL: ${renderer}`);
     rows.push({ name: 'browser machine', median: cpu.length, unit: 'cores', runs: 1, note: `${cpu[0]?.model ?? '?'}; ${renderer}` });
 
