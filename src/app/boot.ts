@@ -68,6 +68,12 @@ function applyStaticStrings(): void {
   document.getElementById('controls')?.setAttribute('aria-label', STRINGS.controlsLabel);
 }
 
+/** The objects a kiosk keeps offline: `?kioskObjects=a,b` (ids from the index), default all. */
+function kioskObjects(params: URLSearchParams, ids: string[]): string[] {
+  const wanted = (params.get('kioskObjects') ?? '').split(',').map((s) => s.trim()).filter(Boolean);
+  return wanted.length ? ids.filter((id) => wanted.includes(id)) : ids;
+}
+
 function defaultAppearance(): AppearanceState {
   return {
     mode: 'original',
@@ -683,6 +689,9 @@ export async function boot(): Promise<void> {
     const v = viewer;
     const opts = kioskOptionsFromUrl(params);
     const startObject = current?.scene.id ?? null;
+    void import('./offline').then((m) => m.startOffline({ objects: kioskObjects(params, index.map((e) => e.id)) })).catch((e) => {
+      console.warn('offline precache failed', e);
+    });
     kiosk = startKiosk(opts, {
       attractStart: () => {
         if (!opts.reducedMotion) v.controls.autoRotate = true;
