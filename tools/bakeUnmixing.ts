@@ -23,14 +23,16 @@ export async function bakeUnmixing(
       continue;
     }
     const cube = await loadHyperspectral(fsFetch, folder + '/', manifest, detail.id);
+    const si = (manifest.spectra ?? []).indexOf(spectra);
     const endmembers = await Promise.all(
-      spectra.dyes.map(async (d) => {
-        const table = readSpectraCsv(await readFile(join(folder, d.path), 'utf8'));
-        if (!table.series.length) throw new Error(`${d.path} has no spectrum column`);
+      spectra.dyes.map(async (d, di) => {
+        const field = `spectra[${si}].dyes[${di}].path (${d.path})`;
         try {
+          const table = readSpectraCsv(await readFile(join(folder, d.path), 'utf8'));
+          if (!table.series.length) throw new Error('has no spectrum column');
           return resampleSpectrum(table.wavelengthsNm, table.series[0].values, cube.wavelengths);
         } catch (e) {
-          throw new Error(`spectra dye "${d.id}" (${d.path}): ${(e as Error).message}`);
+          throw new Error(`${field}: ${(e as Error).message}`);
         }
       }),
     );
