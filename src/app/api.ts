@@ -58,6 +58,14 @@ export interface CompareSetting {
   split?: number;
 }
 
+export interface DebugHooks {
+  (): { renderer: unknown; scene: unknown; camera: unknown; controls: unknown; objectRoot: unknown; contextLosses: number };
+  /** Swaps the object's FugitiveMaterial for three.js's MeshPhysicalMaterial with anisotropy (the benchmark's baseline). */
+  useReferenceMaterial(on: boolean): void;
+  /** GPU bytes per live texture and geometry (as memory()). */
+  gpuAssets(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
+}
+
 export interface FadeatlasApi {
   ready: Promise<void>;
   getState(): AppStateSnapshot;
@@ -82,8 +90,8 @@ export interface FadeatlasApi {
   kiosk(): { attracting: boolean; resets: number } | null;
   /** GPU memory estimate per live texture and geometry, largest first. */
   memory(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
-  /** For benchmarks and tests, not a stable contract: the three.js objects behind the view. */
-  debug(): { renderer: unknown; scene: unknown; camera: unknown; controls: unknown; objectRoot: unknown; contextLosses: number };
+  /** For benchmarks and tests, not a stable contract: the three.js objects behind the view, plus hooks. */
+  debug: DebugHooks;
 }
 
 declare global {

@@ -1,7 +1,24 @@
 // Composition root: builds the viewer, reads the object index, opens the requested object, wires
 // the visitor controls (and kiosk mode) to the appearance state, and publishes window.fadeatlas.
 // A failed object load shows why and keeps the object already open.
-import { AmbientLight, Color, CylinderGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, SpotLight, type Object3D } from 'three';
+import {
+  AmbientLight,
+  Color,
+  CylinderGeometry,
+  DataTexture,
+  DoubleSide,
+  LinearMipmapLinearFilter,
+  Mesh,
+  MeshBasicMaterial,
+  MeshPhysicalMaterial,
+  MeshStandardMaterial,
+  RGBAFormat,
+  RepeatWrapping,
+  SpotLight,
+  Vector2,
+  type Object3D,
+  type Texture,
+} from 'three';
 import { lightColourLinearSrgb, colourfulness as measureColourfulness } from '../colour';
 import { yearsFromDose } from '../spectral';
 import { Viewer } from '../render/viewer';
@@ -66,6 +83,41 @@ function applyStaticStrings(): void {
   set('#open-files-label span', STRINGS.openFiles);
   set('.drop-hint', STRINGS.dropHint);
   document.getElementById('controls')?.setAttribute('aria-label', STRINGS.controlsLabel);
+}
+
+/**
+ * three.js's own physically based material with anisotropy on the same mesh, atlas and weave normal
+ * map, lit by the stage lights: the baseline FugitiveMaterial's frame time is compared against.
+ */
+function referenceMaterialFor(scene: ObjectScene): { scene: ObjectScene; material: MeshPhysicalMaterial } {
+  const material = new MeshPhysicalMaterial({
+    map: scene.atlas,
+    roughness: 0.8,
+    metalness: 0,
+    anisotropy: 0.6,
+    side: DoubleSide,
+  });
+  // FugitiveMaterial keeps the mockup normals in a texture array; MeshPhysicalMaterial takes a 2D
+  // map, so the baseline gets layer 0 as its own texture, tiled at the same physical size.
+  const normalArray = scene.materials[0]?.uniforms.mockupNormalMap.value as (Texture & { image: { data: Uint8Array; width: number; height: number } }) | null;
+  if (normalArray?.image?.data && scene.mockups[0]) {
+    const { width, height, data } = normalArray.image;
+    const layer0 = new DataTexture(data.slice(0, width * height * 4), width, height, RGBAFormat);
+    layer0.wrapS = layer0.wrapT = RepeatWrapping;
+    layer0.repeat.set(...scene.mockups[0].uvRepeat);
+    layer0.generateMipmaps = true;
+    layer0.minFilter = LinearMipmapLinearFilter;
+    layer0.needsUpdate = true;
+    material.normalMap = layer0;
+    material.normalScale = new Vector2(1, 1);
+  }
+  material.name = 'reference MeshPhysicalMaterial';
+  const dispose = material.dispose.bind(material);
+  material.dispose = () => {
+    material.normalMap?.dispose();
+    dispose();
+  };
+  return { scene, material };
 }
 
 /** The objects a kiosk keeps offline: `?kioskObjects=a,b` (ids from the index), default all. */
@@ -161,6 +213,8 @@ export async function boot(): Promise<void> {
   let viewer: Viewer | null = null;
   let kiosk: KioskController | null = null;
   let loadGeneration = 0;
+  /** The benchmark's baseline material for the open object (debug.useReferenceMaterial). */
+  let reference: { scene: ObjectScene; material: MeshPhysicalMaterial } | null = null;
   const curatorMode = params.get('curator') === '1';
   const objectListeners = new Set<(scene: ObjectScene) => void>();
 
@@ -389,6 +443,10 @@ export async function boot(): Promise<void> {
         return;
       }
       if (previous) {
+        if (reference?.scene === previous.scene) {
+          reference.material.dispose();
+          reference = null;
+        }
         v.scene.remove(previous.scene.root);
         previous.scene.dispose();
         releaseVirtualFolder(previous.scene.baseUrl);
@@ -560,14 +618,30 @@ export async function boot(): Promise<void> {
     },
     kiosk: () => (kiosk ? { attracting: kiosk.attracting, resets: kiosk.resets } : null),
     memory: () => (viewer ? gpuBreakdown(viewer) : []),
-    debug: () => ({
-      renderer: viewer?.renderer,
-      scene: viewer?.scene,
-      camera: viewer?.camera,
-      controls: viewer?.controls,
-      objectRoot: current?.scene.root,
-      contextLosses: viewer?.contextLosses ?? 0,
-    }),
+    debug: Object.assign(
+      () => ({
+        renderer: viewer?.renderer,
+        scene: viewer?.scene,
+        camera: viewer?.camera,
+        controls: viewer?.controls,
+        objectRoot: current?.scene.root,
+        contextLosses: viewer?.contextLosses ?? 0,
+      }),
+      {
+        useReferenceMaterial: (on: boolean) => {
+          if (!current) return;
+          const scene = current.scene;
+          if (on) {
+            reference ??= referenceMaterialFor(scene);
+            scene.meshes.forEach((m) => (m.material = reference!.material));
+          } else {
+            setMeshMaterials(scene.materials);
+          }
+          viewer?.requestRender();
+        },
+        gpuAssets: () => (viewer ? gpuBreakdown(viewer) : []),
+      },
+    ),
   };
   window.fadeatlas = api;
 

@@ -1,10 +1,77 @@
-// Kiosk offline support: registers the service worker and precaches the chosen objects.
-// (Placeholder entry point; the implementation follows.)
+// Kiosk offline support: registers the service worker (production builds only, so the dev
+// server's HMR is untouched) and has it precache the chosen objects. Progress is published on
+// <html data-offline="…">: registering, caching, ready, error (with a console warning), or off.
+import { assetPaths, type ObjectManifest } from '../dataset';
+import { fetchIndex, fetchManifest } from './objectSource';
+import type { PrecacheReply, PrecacheRequest } from '../sw/serviceWorker';
+
 export interface OfflineOptions {
   /** Index ids of the objects to keep available offline. */
   objects: string[];
 }
 
-export async function startOffline(_options: OfflineOptions): Promise<void> {
-  return;
+export type OfflineStatus = 'off' | 'registering' | 'caching' | 'ready' | 'error';
+
+function setStatus(status: OfflineStatus): void {
+  document.documentElement.dataset.offline = status;
+}
+
+/** A .gltf (not .glb) names its buffers and images itself; those files must travel with it. */
+async function gltfDependencies(gltfUrl: URL): Promise<URL[]> {
+  if (!/\.gltf$/i.test(gltfUrl.pathname)) return [];
+  const response = await fetch(gltfUrl);
+  if (!response.ok) throw new Error(`${gltfUrl.pathname}: HTTP ${response.status}`);
+  const json = (await response.json()) as { buffers?: { uri?: string }[]; images?: { uri?: string }[] };
+  return [...(json.buffers ?? []), ...(json.images ?? [])]
+    .map((x) => x.uri)
+    .filter((u): u is string => !!u && !u.startsWith('data:'))
+    .map((u) => new URL(u, gltfUrl));
+}
+
+async function objectUrls(manifest: ObjectManifest, baseUrl: URL): Promise<URL[]> {
+  const files = assetPaths(manifest).map((a) => new URL(a.path, baseUrl));
+  return [...files, ...(await gltfDependencies(new URL(manifest.model.gltf, baseUrl)))];
+}
+
+function ask(worker: ServiceWorker, request: PrecacheRequest): Promise<PrecacheReply> {
+  return new Promise((resolvePromise) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = (e: MessageEvent<PrecacheReply>) => resolvePromise(e.data);
+    worker.postMessage(request, [channel.port2]);
+  });
+}
+
+export async function startOffline(options: OfflineOptions): Promise<void> {
+  if (!import.meta.env.PROD || !('serviceWorker' in navigator)) {
+    setStatus('off');
+    return;
+  }
+  try {
+    setStatus('registering');
+    const scope = new URL('./', document.baseURI);
+    await navigator.serviceWorker.register(new URL('sw.js', scope), { scope: scope.href });
+    const registration = await navigator.serviceWorker.ready;
+    const worker = registration.active;
+    if (!worker) throw new Error('the service worker did not become active');
+    setStatus('caching');
+    const index = await fetchIndex();
+    const urls: URL[] = [];
+    const refresh: URL[] = [new URL('datasets/index.json', scope)];
+    for (const id of options.objects) {
+      const entry = index.find((e) => e.id === id);
+      if (!entry) throw new Error(`kioskObjects names "${id}", which is not in datasets/index.json`);
+      const { manifest, baseUrl } = await fetchManifest(entry);
+      refresh.push(new URL(entry.path, new URL('datasets/', scope)));
+      urls.push(...(await objectUrls(manifest, baseUrl)));
+    }
+    const outside = [...urls, ...refresh].find((u) => u.origin !== location.origin || !u.href.startsWith(scope.href));
+    if (outside) throw new Error(`${outside.href} is outside the app's folder and cannot be kept offline`);
+    const reply = await ask(worker, { type: 'fadeatlas-precache', urls: urls.map((u) => u.href), refresh: refresh.map((u) => u.href) });
+    if (!reply.ok) throw new Error(reply.error ?? 'the service worker could not cache the objects');
+    document.documentElement.dataset.offlineFiles = String(reply.fetched + reply.alreadyCached);
+    setStatus('ready');
+  } catch (e) {
+    console.warn('fadeatlas: offline precache failed:', (e as Error)?.message ?? e);
+    setStatus('error');
+  }
 }

@@ -32,6 +32,7 @@ import {
   type CaptureIlluminant,
 } from './material';
 import { regionLabStats, type RegionLabStats } from './colourTransfer';
+import { fibreDefaultsFrom } from './fibreDefaults';
 import { runJob } from '../workers/client';
 import type { SegmentationJob, SegmentationJobResult } from '../workers/segmentation.worker';
 
@@ -289,6 +290,7 @@ export async function openObjectScene(
       });
     }
 
+    const fibre = fibreDefaultsFrom(mockupData.specs, mockupData.images);
     const materials: FugitiveMaterial[] = [];
     const compareMaterials: FugitiveMaterial[] = [];
     for (const m of meshes) {
@@ -302,6 +304,11 @@ export async function openObjectScene(
         mat.uniforms.segmentationMap.value = labelTex;
         mat.uniforms.atlasWhiteBalance.value.copy(wb);
         if (arrays) bindMockupTextures(mat, arrays);
+        if (fibre) {
+          mat.uniforms.fibreSpecular.value.set(...fibre.specularLinear);
+          mat.uniforms.fibreF0.value = fibre.f0;
+          mat.uniforms.fibreRoughness.value.set(fibre.alphaX, fibre.alphaY, fibre.rotationRad);
+        }
         return mat;
       };
       const primary = make();
