@@ -3,6 +3,7 @@
 import { defineConfig, type Plugin } from 'vite';
 import { readdirSync, existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
+import { createHash } from 'node:crypto';
 
 const root = import.meta.dirname;
 
@@ -34,6 +35,44 @@ function ownOriginDecoders(): Plugin {
           this.emitFile({ type: 'asset', fileName: `decoders/${name}/${f}`, source: readFileSync(resolve(dir, f)) });
         }
       }
+    },
+  };
+}
+
+/**
+ * Kiosk offline support: builds src/sw/serviceWorker.ts to sw.js at the site root (a stable name,
+ * so the browser's update check finds it) and writes into it the precache manifest — every shell
+ * file of this build (not the datasets, not the test pages) and a version hashed from their bytes.
+ */
+function serviceWorker(): Plugin {
+  const placeholder = /(["'`])__FADEATLAS_PRECACHE_MANIFEST__\1/;
+  let publicDir = '';
+  return {
+    name: 'fadeatlas-service-worker',
+    apply: 'build',
+    enforce: 'post',
+    configResolved(config) {
+      publicDir = config.publicDir;
+    },
+    buildStart() {
+      this.emitFile({ type: 'chunk', id: resolve(root, 'src/sw/serviceWorker.ts'), fileName: 'sw.js' });
+    },
+    generateBundle(_options, bundle) {
+      const isTestFile = (f: string) => f.startsWith('tests/') || /(^|\/)test-[^/]*$/.test(f);
+      const files = Object.keys(bundle).filter((f) => f !== 'sw.js' && !f.endsWith('.map') && !isTestFile(f));
+      if (!files.includes('index.html')) throw new Error('fadeatlas-service-worker: index.html is not in the bundle yet');
+      const publicFiles = existsSync(publicDir) ? readdirSync(publicDir, { withFileTypes: true }).filter((d) => d.isFile()).map((d) => d.name) : [];
+      const all = [...new Set([...files, ...publicFiles])].sort();
+      const hash = createHash('sha256');
+      for (const f of all) {
+        const out = bundle[f];
+        const bytes = out ? (out.type === 'chunk' ? out.code : out.source) : readFileSync(resolve(publicDir, f));
+        hash.update(f).update('\0').update(bytes).update('\0');
+      }
+      const sw = bundle['sw.js'];
+      if (!sw || sw.type !== 'chunk' || !placeholder.test(sw.code)) throw new Error('fadeatlas-service-worker: sw.js lacks the manifest placeholder');
+      const manifest = { version: hash.digest('hex').slice(0, 16), files: all };
+      sw.code = sw.code.replace(placeholder, () => JSON.stringify(JSON.stringify(manifest)));
     },
   };
 }
@@ -82,7 +121,7 @@ function contentSecurityPolicy(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [ownOriginDecoders(), contentSecurityPolicy()],
+  plugins: [ownOriginDecoders(), contentSecurityPolicy(), serviceWorker()],
   define: {
     __FADEATLAS_ALLOWED_ORIGINS__: JSON.stringify((process.env.FADEATLAS_ALLOWED_ORIGINS ?? '').split(/\s+/).filter(Boolean)),
   },

@@ -1,5 +1,5 @@
-// Kiosk offline support: registers the service worker (production builds only, so the dev
-// server's HMR is untouched) and has it precache the chosen objects. Progress is published on
+// Kiosk offline support: registers the service worker (built apps only: never under the dev
+// server, so HMR is untouched) and has it precache the chosen objects. Progress is published on
 // <html data-offline="…">: registering, caching, ready, error (with a console warning), or off.
 import { assetPaths, type ObjectManifest } from '../dataset';
 import { fetchIndex, fetchManifest } from './objectSource';
@@ -42,7 +42,9 @@ function ask(worker: ServiceWorker, request: PrecacheRequest): Promise<PrecacheR
 }
 
 export async function startOffline(options: OfflineOptions): Promise<void> {
-  if (!import.meta.env.PROD || !('serviceWorker' in navigator)) {
+  // import.meta.hot, not env.PROD: the e2e build runs under Vitest (NODE_ENV=test, so PROD is
+  // false) yet is a real build with sw.js; only the dev server has HMR and no sw.js.
+  if (import.meta.hot || !('serviceWorker' in navigator)) {
     setStatus('off');
     return;
   }

@@ -1,0 +1,107 @@
+// Kiosk offline mode in real Chromium: after one online load with ?kioskObjects=dress the service
+// worker holds the app shell and the dress, so a reload with the network cut still opens and draws
+// it; an object that was not chosen fails with a message and the dress stays; nothing leaves the origin.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { decode } from 'fast-png';
+import type { Browser } from 'playwright-core';
+import { launchChromium, waitForReady } from './chromium';
+
+const baseUrl = inject('baseUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+/** Fraction of pixels that differ from the corner (background) colour by more than a few levels. */
+function drawnFraction(png: Uint8Array): number {
+  const img = decode(png);
+  const ch = img.channels;
+  const d = img.data as Uint8Array;
+  const [r0, g0, b0] = [d[0], d[1], d[2]];
+  let drawn = 0;
+  for (let i = 0; i < img.width * img.height; i++) {
+    const k = i * ch;
+    if (Math.abs(d[k] - r0) + Math.abs(d[k + 1] - g0) + Math.abs(d[k + 2] - b0) > 12) drawn++;
+  }
+  return drawn / (img.width * img.height);
+}
+
+describe('kiosk offline', () => {
+  it('reloads and draws the chosen object with the network off; an unchosen one fails and the dress stays', async () => {
+    const context = await browser.newContext({ viewport: { width: 960, height: 600 }, deviceScaleFactor: 1 });
+    const requests: string[] = [];
+    const failed: string[] = [];
+    // Context-level events include the service worker's own fetches, not only the page's.
+    context.on('request', (r) => requests.push(r.url()));
+    context.on('requestfailed', (r) => failed.push(r.url()));
+    const page = await context.newPage();
+    const pageFailed: string[] = [];
+    page.on('requestfailed', (r) => pageFailed.push(r.url()));
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    const url = new URL('?kiosk=1&object=dress&kioskObjects=dress', baseUrl).href;
+    await page.goto(url);
+    await waitForReady(page);
+    await page.waitForFunction(() => ['ready', 'error'].includes(document.documentElement.dataset.offline ?? ''), undefined, { timeout: 120_000 });
+    const offline = await page.evaluate(() => ({ ...document.documentElement.dataset }));
+    expect(offline.offline).toBe('ready');
+    expect(Number(offline.offlineFiles)).toBeGreaterThan(5);
+
+    // What the service worker holds: the shell and the dress, nothing of the kimono.
+    const cached = await page.evaluate(async () => {
+      const out: string[] = [];
+      for (const name of await caches.keys()) for (const r of await (await caches.open(name)).keys()) out.push(new URL(r.url).pathname);
+      return { names: await caches.keys(), paths: out };
+    });
+    expect(cached.names).toHaveLength(1);
+    expect(cached.names[0]).toMatch(/^fadeatlas-[0-9a-f]{16}$/);
+    expect(cached.paths).toEqual(expect.arrayContaining(['/index.html', '/datasets/index.json', '/datasets/dress/object.json', '/datasets/dress/model.glb', '/datasets/dress/atlas.png']));
+    expect(cached.paths.some((p) => p.startsWith('/assets/main-') && p.endsWith('.js'))).toBe(true);
+    expect(cached.paths.filter((p) => p.includes('/kimono/'))).toEqual([]);
+    expect(cached.paths.filter((p) => p.startsWith('/tests/'))).toEqual([]);
+
+    await context.setOffline(true);
+    const fromNetworkBefore = requests.length;
+    await page.reload();
+    await waitForReady(page);
+    const state = await page.evaluate(() => window.fadeatlas.getState());
+    expect(state.objectId).toBe('dress');
+    expect(state.errors).toEqual([]);
+    expect(await page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
+    await page.evaluate(() => window.fadeatlas.frame());
+    const shot = await page.locator('#canvas').screenshot();
+    const fraction = drawnFraction(new Uint8Array(shot));
+    console.log(`offline reload: ${(fraction * 100).toFixed(1)} % of canvas pixels drawn, ${requests.length - fromNetworkBefore} requests after going offline`);
+    expect(fraction, 'share of canvas pixels that are not background').toBeGreaterThan(0.05);
+
+    const result = await page.evaluate(() => window.fadeatlas.loadObject('kimono').then(() => 'loaded', (e: Error) => e.message));
+    expect(result).not.toBe('loaded');
+    const alert = await page.evaluate(() => ({ text: document.getElementById('alert')?.textContent ?? '', hidden: document.getElementById('alert')?.hidden }));
+    expect(alert.hidden).toBe(false);
+    expect(alert.text).toMatch(/kimono\/object\.json/);
+    const after = await page.evaluate(() => window.fadeatlas.getState());
+    expect(after.state).toBe('ready');
+    expect(after.objectId).toBe('dress');
+
+    const origin = new URL(baseUrl).origin;
+    expect(requests.filter((u) => !u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:'))).toEqual([]);
+    // Offline, the page saw only the kimono fail: everything the dress needs came from the cache.
+    expect(pageFailed.length).toBeGreaterThan(0);
+    expect(pageFailed.filter((u) => !u.includes('/kimono/'))).toEqual([]);
+    // The worker's own failed fetches are its network-first tries for the index and object.json.
+    expect(failed.filter((u) => !u.includes('/kimono/') && !/\/datasets\/(index|dress\/object)\.json$/.test(u))).toEqual([]);
+    // Chromium logs each failed load as "Failed to load resource" without its URL: one per kimono failure.
+    const resourceErrors = errors.filter((e) => e.startsWith('Failed to load resource'));
+    expect(resourceErrors.length).toBe(pageFailed.length);
+    expect(errors.filter((e) => !e.startsWith('Failed to load resource'))).toEqual([]);
+    await context.close();
+  });
+});
