@@ -5,7 +5,11 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { decode } from 'fast-png';
 import type { Browser } from 'playwright-core';
+import { mkdtempSync, rmSync, symlinkSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
 import { launchChromium, waitForReady } from './chromium';
+import { startStaticServer } from '../../tools/staticServer';
 
 const baseUrl = inject('baseUrl');
 let browser: Browser;
@@ -50,7 +54,9 @@ describe('kiosk offline', () => {
     const url = new URL('?kiosk=1&object=dress&kioskObjects=dress', baseUrl).href;
     await page.goto(url);
     await waitForReady(page);
+    const readyAt = Date.now();
     await page.waitForFunction(() => ['ready', 'error'].includes(document.documentElement.dataset.offline ?? ''), undefined, { timeout: 120_000 });
+    const precacheMs = Date.now() - readyAt;
     const offline = await page.evaluate(() => ({ ...document.documentElement.dataset }));
     expect(offline.offline).toBe('ready');
     expect(Number(offline.offlineFiles)).toBeGreaterThan(5);
@@ -58,9 +64,17 @@ describe('kiosk offline', () => {
     // What the service worker holds: the shell and the dress, nothing of the kimono.
     const cached = await page.evaluate(async () => {
       const out: string[] = [];
-      for (const name of await caches.keys()) for (const r of await (await caches.open(name)).keys()) out.push(new URL(r.url).pathname);
-      return { names: await caches.keys(), paths: out };
+      let bytes = 0;
+      for (const name of await caches.keys()) {
+        const cache = await caches.open(name);
+        for (const r of await cache.keys()) {
+          out.push(new URL(r.url).pathname);
+          bytes += (await (await cache.match(r))?.blob())?.size ?? 0;
+        }
+      }
+      return { names: await caches.keys(), paths: out, bytes };
     });
+    console.log(`precache: ${cached.paths.length} files, ${(cached.bytes / 1e6).toFixed(1)} MB, ready ${precacheMs} ms after the page`);
     expect(cached.names).toHaveLength(1);
     expect(cached.names[0]).toMatch(/^fadeatlas-[0-9a-f]{16}$/);
     expect(cached.paths).toEqual(expect.arrayContaining(['/index.html', '/datasets/index.json', '/datasets/dress/object.json', '/datasets/dress/model.glb', '/datasets/dress/atlas.png']));
@@ -103,5 +117,51 @@ describe('kiosk offline', () => {
     expect(resourceErrors.length).toBe(pageFailed.length);
     expect(errors.filter((e) => !e.startsWith('Failed to load resource'))).toEqual([]);
     await context.close();
+  });
+
+  it('works from a sub-path: scope and cache follow the folder, an older build\'s cache is dropped, other caches kept', async () => {
+    // The same build served from /kiosk-app/ (a symlink to what globalSetup built).
+    const dir = mkdtempSync(join(tmpdir(), 'fadeatlas-subpath-'));
+    const built = process.env.FADEATLAS_E2E_DIST ?? resolve(import.meta.dirname, '../../dist-test');
+    symlinkSync(built, join(dir, 'kiosk-app'), 'dir');
+    const server = await startStaticServer(dir);
+    const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
+    try {
+      const page = await context.newPage();
+      const app = new URL('kiosk-app/', server.url).href;
+      // Without kiosk=1 no service worker is registered: seed an older build's cache and a foreign one.
+      await page.goto(`${app}?object=dress`);
+      await waitForReady(page);
+      expect(await page.evaluate(() => navigator.serviceWorker.getRegistrations().then((r) => r.length))).toBe(0);
+      await page.evaluate(async () => {
+        await (await caches.open('fadeatlas-0000000000000000')).put('index.html', new Response('old'));
+        await (await caches.open('someone-else')).put('x', new Response('x'));
+      });
+      await page.goto(`${app}?kiosk=1&object=dress&kioskObjects=dress`);
+      await waitForReady(page);
+      await page.waitForFunction(() => ['ready', 'error'].includes(document.documentElement.dataset.offline ?? ''), undefined, { timeout: 120_000 });
+      expect(await page.evaluate(() => document.documentElement.dataset.offline)).toBe('ready');
+      const info = await page.evaluate(async () => {
+        const reg = await navigator.serviceWorker.getRegistration();
+        const names = await caches.keys();
+        const ours = names.find((n) => /^fadeatlas-[0-9a-f]{16}$/.test(n) && n !== 'fadeatlas-0000000000000000');
+        const paths = ours ? (await (await caches.open(ours)).keys()).map((r) => new URL(r.url).pathname) : [];
+        return { scope: reg?.scope, script: reg?.active?.scriptURL, names, paths };
+      });
+      expect(info.scope).toBe(app);
+      expect(info.script).toBe(`${app}sw.js`);
+      expect(info.names).not.toContain('fadeatlas-0000000000000000');
+      expect(info.names).toContain('someone-else');
+      expect(info.paths).toEqual(expect.arrayContaining(['/kiosk-app/index.html', '/kiosk-app/datasets/dress/model.glb']));
+      expect(info.paths.filter((p) => !p.startsWith('/kiosk-app/'))).toEqual([]);
+      await context.setOffline(true);
+      await page.reload();
+      await waitForReady(page);
+      expect(await page.evaluate(() => window.fadeatlas.getState().objectId)).toBe('dress');
+    } finally {
+      await context.close();
+      await server.close();
+      rmSync(dir, { recursive: true, force: true });
+    }
   });
 });
