@@ -467,7 +467,7 @@ export async function boot(): Promise<void> {
       choices = modeChoicesFor(scene, spectral);
       const loaded = spectral as LoadedSpectralEvidence | null;
       const hsi = manifest.hyperspectral?.find((h) => h.id === manifest.regions?.[loaded?.regionIndex ?? -1]?.hyperspectral);
-      detail.show(loaded?.model ?? null, displayOf(manifest), hsi?.sizeMm ?? null);
+      detail.show(loaded, hsi?.sizeMm ?? null);
       panel.setModes(choices, choices[0]);
       panel.configureTimeline(current.timeline);
       appearance = { ...appearance, mode: 'original', photoId: null, timeYears: 0, light: { ...appearance.light, kelvin: manifest.lights?.find((l) => l.type !== 'ambient')?.kelvin ?? appearance.light.kelvin } };

@@ -4,7 +4,7 @@
 // question "what colour statistics at time t under this light". Evidence that reads correctly but
 // cannot be modelled (no dye fades in the series) leaves the object open without the spectral modes.
 import { loadHyperspectral, loadSpectraForObject, ManifestError, formatProblems } from '../dataset';
-import { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, type SpectralModel, type Timeline } from '../spectral/timeline';
+import type { SpectralModel, Timeline } from '../spectral/timeline';
 import type { HyperCube } from '../spectral';
 import type { ObjectScene } from '../render/objectScene';
 import { fetchBytes } from '../render/imagePixels';
@@ -15,6 +15,8 @@ export interface LoadedSpectralEvidence extends SpectralEvidence {
   model: SpectralModel;
   timeline: Timeline;
   regionIndex: number;
+  /** The detail as RGBA at tYears under a light of `kelvin` (for the visitor's detail panel). */
+  imageAt(tYears: number, kelvin: number, out: Uint8ClampedArray): Uint8ClampedArray;
 }
 
 export type SpectralOutcome = { evidence: LoadedSpectralEvidence | null; unavailable: string | null };
@@ -63,6 +65,8 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
   const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
+  // The timeline model (and the unmixing it runs) loads only for objects that have spectral evidence.
+  const { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, detailImageSrgb } = await import('../spectral/timeline');
   let model: SpectralModel;
   let timeline: Timeline;
   const display = displayOf(manifest);
@@ -81,6 +85,7 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
       timeline,
       regionIndex,
       todayDoseLuxHours: model.todayDoseLuxHours,
+      imageAt: (tYears, kelvin, buffer) => detailImageSrgb(model, tYears, display, { kelvin, locus: 'planckian' }, buffer),
       statsAt(ri: number, tYears: number, light: LightSetting) {
         if (ri !== regionIndex) return null;
         const key = `${tYears}|${light.kelvin}`;

@@ -2,8 +2,6 @@
 // thread), and exact RGBA bytes (fast-png) where the pixels themselves are data.
 import { decode } from 'fast-png';
 import { FloatType, RGFormat, RedFormat } from 'three';
-import { EXRLoader } from 'three/addons/loaders/EXRLoader.js';
-import { HDRLoader } from 'three/addons/loaders/HDRLoader.js';
 import { linearToSrgb } from '../colour';
 import type { DecodedImage } from './material';
 import { virtualFile } from './virtualFiles';
@@ -106,7 +104,11 @@ export async function decodeImage(bytes: Uint8Array, name: string, srgbStorage: 
   const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
   let tex: { width: number; height: number; data: ArrayLike<number>; format?: number };
   try {
-    const parsed = kind === 'exr' ? new EXRLoader().setDataType(FloatType).parse(buffer) : new HDRLoader().setDataType(FloatType).parse(buffer);
+    // The float loaders are loaded only for the maps that need them.
+    const parsed =
+      kind === 'exr'
+        ? new (await import('three/addons/loaders/EXRLoader.js')).EXRLoader().setDataType(FloatType).parse(buffer)
+        : new (await import('three/addons/loaders/HDRLoader.js')).HDRLoader().setDataType(FloatType).parse(buffer);
     tex = parsed as unknown as typeof tex;
   } catch (e) {
     throw new Error(`is not a readable ${kind === 'exr' ? 'OpenEXR' : 'Radiance HDR'} file (${(e as Error).message})`);

@@ -14,9 +14,9 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
-import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
-import { KTX2Loader } from 'three/addons/loaders/KTX2Loader.js';
-import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
+import type { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+import type { KTX2Loader } from 'three/addons/loaders/KTX2Loader.js';
+import { fetchBytes } from './imagePixels';
 import './virtualFiles'; // dropped objects resolve through the default loading manager
 
 export type TextureRole = 'baseColour' | 'diffuse' | 'normal' | 'roughness' | 'f0' | 'specular' | 'labels' | 'data';
@@ -34,24 +34,59 @@ export function colourSpaceForRole(role: TextureRole, declared?: 'srgb' | 'linea
   }
 }
 
-const decoderBase = new URL('decoders/', document.baseURI).href;
+const decoderBase = (): string => new URL('decoders/', document.baseURI).href;
 let draco: DRACOLoader | undefined;
 let ktx2: KTX2Loader | undefined;
 
-export function createGltfLoader(renderer?: WebGLRenderer): GLTFLoader {
+/** The extensions a glTF/GLB declares it uses, read from its JSON (the GLB's first chunk). */
+export function gltfExtensionsUsed(bytes: Uint8Array): string[] {
+  let jsonText: string;
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  if (bytes.length >= 20 && view.getUint32(0, true) === 0x46546c67) {
+    const length = view.getUint32(12, true);
+    if (view.getUint32(16, true) !== 0x4e4f534a || 20 + length > bytes.length) throw new Error('is a truncated or malformed GLB (no JSON chunk)');
+    jsonText = new TextDecoder().decode(bytes.subarray(20, 20 + length));
+  } else {
+    jsonText = new TextDecoder().decode(bytes);
+  }
+  let json: { extensionsUsed?: unknown };
+  try {
+    json = JSON.parse(jsonText) as { extensionsUsed?: unknown };
+  } catch {
+    throw new Error('is neither a GLB nor glTF JSON');
+  }
+  return Array.isArray(json.extensionsUsed) ? json.extensionsUsed.filter((e): e is string => typeof e === 'string') : [];
+}
+
+/**
+ * A GLTFLoader with only the decoders this file needs, loaded on demand (they are large, and most
+ * scans need none): Draco and Basis from our own origin's decoders/ folder, meshopt from its module.
+ */
+export async function createGltfLoader(extensions: readonly string[], renderer?: WebGLRenderer): Promise<GLTFLoader> {
   const loader = new GLTFLoader();
-  draco ??= new DRACOLoader().setDecoderPath(`${decoderBase}draco/`);
-  loader.setDRACOLoader(draco);
-  loader.setMeshoptDecoder(MeshoptDecoder);
-  if (renderer) {
-    ktx2 ??= new KTX2Loader().setTranscoderPath(`${decoderBase}basis/`).detectSupport(renderer);
+  if (extensions.includes('KHR_draco_mesh_compression')) {
+    const { DRACOLoader } = await import('three/addons/loaders/DRACOLoader.js');
+    draco ??= new DRACOLoader().setDecoderPath(`${decoderBase()}draco/`);
+    loader.setDRACOLoader(draco);
+  }
+  if (extensions.includes('EXT_meshopt_compression') || extensions.includes('KHR_meshopt_compression')) {
+    const { MeshoptDecoder } = await import('three/addons/libs/meshopt_decoder.module.js');
+    loader.setMeshoptDecoder(MeshoptDecoder);
+  }
+  if (extensions.includes('KHR_texture_basisu') && renderer) {
+    const { KTX2Loader } = await import('three/addons/loaders/KTX2Loader.js');
+    ktx2 ??= new KTX2Loader().setTranscoderPath(`${decoderBase()}basis/`).detectSupport(renderer);
     loader.setKTX2Loader(ktx2);
   }
   return loader;
 }
 
 export async function loadGltf(url: string, renderer?: WebGLRenderer): Promise<GLTF> {
-  return createGltfLoader(renderer).loadAsync(url);
+  const bytes = await fetchBytes(url);
+  const loader = await createGltfLoader(gltfExtensionsUsed(bytes), renderer);
+  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
+  // Relative resources (a .gltf's .bin and images) resolve against the file's own folder.
+  return loader.parseAsync(buffer, new URL('./', url).href);
 }
 
 export interface TextureOptions {

@@ -1,11 +1,15 @@
 // "The measured detail": the hyperspectral patch as it looks today beside how the spectral model
 // shows it at the chosen time, so a visitor sees the evidence behind the spectral modes.
-import { detailImageSrgb, type SpectralModel } from '../spectral/timeline';
-import type { DisplayConditions } from '../spectral';
 import { STRINGS } from './strings';
 
+/** What the panel draws: the detail's size and its image at a time under a light. */
+export interface DetailSource {
+  model: { width: number; height: number };
+  imageAt(tYears: number, kelvin: number, out: Uint8ClampedArray): Uint8ClampedArray;
+}
+
 export interface DetailPanel {
-  show(model: SpectralModel | null, display: DisplayConditions, sizeMm: readonly [number, number] | null): void;
+  show(source: DetailSource | null, sizeMm: readonly [number, number] | null): void;
   update(tYears: number, kelvin: number, label: string): void;
   setVisible(visible: boolean): void;
 }
@@ -34,24 +38,23 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
   figure.append(caption, note, row);
   host.append(figure);
 
-  let model: SpectralModel | null = null;
-  let display: DisplayConditions | null = null;
+  let source: DetailSource | null = null;
   let buffer: Uint8ClampedArray | null = null;
   let lastKey = '';
 
   const draw = (canvas: HTMLCanvasElement, tYears: number, kelvin: number): void => {
-    if (!model || !display || !buffer) return;
-    detailImageSrgb(model, tYears, display, { kelvin, locus: 'planckian' }, buffer);
-    canvas.getContext('2d')!.putImageData(new ImageData(buffer, model.width, model.height), 0, 0);
+    if (!source || !buffer) return;
+    source.imageAt(tYears, kelvin, buffer);
+    canvas.getContext('2d')!.putImageData(new ImageData(buffer as Uint8ClampedArray<ArrayBuffer>, source.model.width, source.model.height), 0, 0);
   };
 
   return {
-    show(m, d, sizeMm) {
-      model = m;
-      display = d;
+    show(src, sizeMm) {
+      source = src;
       lastKey = '';
-      figure.hidden = !m;
-      if (!m) return;
+      figure.hidden = !src;
+      if (!src) return;
+      const m = src.model;
       buffer = new Uint8ClampedArray(m.width * m.height * 4);
       for (const c of [today.canvas, at.canvas]) {
         c.width = m.width;
@@ -63,7 +66,7 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
       note.textContent = size;
     },
     update(tYears, kelvin, label) {
-      if (!model) return;
+      if (!source) return;
       const key = `${tYears}|${kelvin}`;
       if (key === lastKey) return;
       if (!lastKey || !lastKey.endsWith(`|${kelvin}`)) draw(today.canvas, 0, kelvin);
@@ -73,7 +76,7 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
       lastKey = key;
     },
     setVisible(visible) {
-      figure.hidden = !visible || !model;
+      figure.hidden = !visible || !source;
     },
   };
 }
