@@ -77,6 +77,8 @@ export interface FadeatlasApi {
   /** Years relative to today; negative = past. */
   setTime(years: number): void;
   setLight(light: Partial<LightSetting>): void;
+  /** Display conditions (lux, hours/day, days/year) the timeline's years are read at. */
+  setDisplay(display: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number }): void;
   /** The before/after wipe: the current state on the left, this one on the right (null: off). */
   setCompare(state: CompareSetting | null): void;
   stats(): RenderStats;

@@ -31,7 +31,8 @@ import { startKiosk, kioskOptionsFromUrl, type KioskController } from '../ui/kio
 import { createDetailPanel } from '../ui/detailPanel';
 import { createAboutPanel } from '../ui/aboutPanel';
 import { fetchIndex, fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
-import { createTargets, displayOf, loadPhotoStats, type SpectralEvidence } from './targets';
+import { createTargets, displayOf, loadPhotoStats, DEFAULT_DISPLAY, type SpectralEvidence } from './targets';
+import { doseLuxHoursPerYear, type DisplayConditions } from '../spectral';
 import { loadSpectralEvidence, type LoadedSpectralEvidence } from './spectralEvidence';
 import { parseUrlState, formatUrlState, type UrlState } from './urlState';
 import { filesFromDataTransfer, filesFromInput, openDroppedFiles, type DroppedFile } from './droppedObject';
@@ -44,6 +45,8 @@ import type { CuratorHost } from './curatorHost';
 
 interface OpenObject {
   scene: ObjectScene;
+  /** Display conditions the timeline reads years at: object.json's, or what the curator set. */
+  display: DisplayConditions;
   /** The picker entry it came from (an index id), or a dropped object's own. */
   pickerValue: string;
   targets: TargetProvider;
@@ -142,9 +145,8 @@ function defaultAppearance(): AppearanceState {
 }
 
 /** The timeline an object offers: from its spectral model when it has one, else from its date. */
-function timelineFor(scene: ObjectScene, spectral: SpectralEvidence | null): TimelineConfig {
+function timelineFor(scene: ObjectScene, spectral: SpectralEvidence | null, display: DisplayConditions): TimelineConfig {
   const m = scene.manifest;
-  const display = displayOf(m);
   const madeYear = Number.parseInt(m.date ?? '', 10);
   const madeLabel = Number.isFinite(madeYear) ? STRINGS.timeMade(String(madeYear)) : STRINGS.timeMade('?');
   let pastYears = Number.isFinite(madeYear) ? Math.max(1, CURRENT_YEAR - madeYear) : 30;
@@ -452,13 +454,14 @@ export async function boot(): Promise<void> {
         releaseVirtualFolder(previous.scene.baseUrl);
       }
       showPickerValue(pickerValue, manifest.title);
-      const display = () => displayOf(manifest);
+      const display = displayOf(manifest);
       current = {
         scene,
+        display,
         pickerValue,
         spectral,
-        targets: createTargets(scene, photoStats, spectral, display),
-        timeline: timelineFor(scene, spectral),
+        targets: createTargets(scene, photoStats, spectral, () => current?.display ?? display),
+        timeline: timelineFor(scene, spectral, display),
       };
       v.scene.add(scene.root);
       meta.textContent = [manifest.date, manifest.accession].filter(Boolean).join(' · ');
@@ -495,6 +498,20 @@ export async function boot(): Promise<void> {
       v.requestRender();
       throw e;
     }
+  }
+
+  /** The curator's (or a controller's) display conditions: the timeline and targets follow. */
+  function setDisplay(d: DisplayConditions): void {
+    if (!current) return;
+    doseLuxHoursPerYear(d); // throws a RangeError naming the bad field
+    if (!(doseLuxHoursPerYear(d) > 0)) throw new RangeError('display conditions must give some light (lux, hours/day and days/year above 0)');
+    current.display = { illuminanceLux: d.illuminanceLux, hoursPerDay: d.hoursPerDay, daysPerYear: d.daysPerYear };
+    (current.spectral as LoadedSpectralEvidence | null)?.setDisplay?.(current.display);
+    current.timeline = timelineFor(current.scene, current.spectral, current.display);
+    panel.configureTimeline(current.timeline);
+    panel.setTime(appearance.timeYears);
+    refresh();
+    updateSplit();
   }
 
   // ---- automation API -------------------------------------------------------------------------
@@ -585,6 +602,7 @@ export async function boot(): Promise<void> {
       panel.setKelvin(next.kelvin);
       refresh();
     },
+    setDisplay,
     setCompare: (state) => {
       compare = state ? { mode: state.mode, timeYears: state.timeYears ?? 0, photoId: state.photoId ?? null, split: state.split ?? 0.5 } : null;
       panel.setCompare(!!compare);
@@ -753,6 +771,8 @@ export async function boot(): Promise<void> {
       },
       requestRender: () => v.requestRender(),
       alert: (lines) => showAlert(lines),
+      display: () => current?.display ?? DEFAULT_DISPLAY,
+      setDisplay,
     };
     const { mountCurator } = await import('../ui/curator');
     mountCurator(host);

@@ -7,6 +7,7 @@ import type { ObjectScene } from '../render/objectScene';
 import type { AppearanceState } from '../render/appearance';
 import type { SpectralEvidence } from './targets';
 import type { FadeatlasApi } from './api';
+import type { DisplayConditions } from '../spectral';
 
 export interface CuratorHost {
   viewer: Viewer;
@@ -27,4 +28,8 @@ export interface CuratorHost {
   requestRender(): void;
   /** Shows (or clears, with []) messages in the page's alert element. */
   alert(lines: string[]): void;
+  /** The display conditions the timeline reads years at (object.json's until the curator changes them). */
+  display(): DisplayConditions;
+  /** Sets them: the timeline, the spectral target and the mockup choice follow. Throws a RangeError on bad values. */
+  setDisplay(display: DisplayConditions): void;
 }

@@ -5,7 +5,7 @@
 // cannot be modelled (no dye fades in the series) leaves the object open without the spectral modes.
 import { loadHyperspectral, loadSpectraForObject, ManifestError, formatProblems } from '../dataset';
 import type { SpectralModel, Timeline } from '../spectral/timeline';
-import type { HyperCube } from '../spectral';
+import type { DisplayConditions, HyperCube } from '../spectral';
 import type { ObjectScene } from '../render/objectScene';
 import { fetchBytes } from '../render/imagePixels';
 import { displayOf, type SpectralEvidence } from './targets';
@@ -17,6 +17,8 @@ export interface LoadedSpectralEvidence extends SpectralEvidence {
   regionIndex: number;
   /** The detail as RGBA at tYears under a light of `kelvin` (for the visitor's detail panel). */
   imageAt(tYears: number, kelvin: number, out: Uint8ClampedArray): Uint8ClampedArray;
+  /** New display conditions (the curator's): the timeline's years are re-read at them. */
+  setDisplay(display: DisplayConditions): void;
 }
 
 export type SpectralOutcome = { evidence: LoadedSpectralEvidence | null; unavailable: string | null };
@@ -69,7 +71,7 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
   const { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, detailImageSrgb } = await import('../spectral/timeline');
   let model: SpectralModel;
   let timeline: Timeline;
-  const display = displayOf(manifest);
+  let display = displayOf(manifest);
   try {
     model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionId: region.id });
     timeline = buildTimeline(model, display);
@@ -78,12 +80,15 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
   }
   const out = createDetailColourStats();
   let lastKey = '';
-  return {
-    unavailable: null,
-    evidence: {
+  const evidence: LoadedSpectralEvidence = {
       model,
       timeline,
       regionIndex,
+      setDisplay: (d) => {
+        display = d;
+        evidence.timeline = buildTimeline(model, d);
+        lastKey = '';
+      },
       todayDoseLuxHours: model.todayDoseLuxHours,
       imageAt: (tYears, kelvin, buffer) => detailImageSrgb(model, tYears, display, { kelvin, locus: 'planckian' }, buffer),
       statsAt(ri: number, tYears: number, light: LightSetting) {
@@ -95,6 +100,6 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
         }
         return { meanLab: out.meanLab, sdLab: out.sdLab };
       },
-    },
   };
+  return { unavailable: null, evidence };
 }

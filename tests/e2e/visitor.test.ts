@@ -181,6 +181,27 @@ describe('timeline', () => {
   });
 });
 
+describe('display conditions', () => {
+  it('doubling the display illuminance halves the years back to "made" (same dose, read at twice the rate)', async () => {
+    const page = await open('object=dress');
+    const span = () => page.evaluate(() => Number((document.getElementById('timeline') as HTMLInputElement).min));
+    const before = await span();
+    await page.evaluate(() => window.fadeatlas.setDisplay({ illuminanceLux: 100, hoursPerDay: 8, daysPerYear: 300 }));
+    const after = await span();
+    expect(after / before).toBeCloseTo(0.5, 1);
+    const bad = await page.evaluate(() => {
+      try {
+        window.fadeatlas.setDisplay({ illuminanceLux: -5, hoursPerDay: 8, daysPerYear: 300 });
+        return '';
+      } catch (e) {
+        return String((e as Error).message);
+      }
+    });
+    expect(bad).toContain('illuminanceLux');
+    await page.context().close();
+  });
+});
+
 describe('compare, URL and keyboard', () => {
   it('the split wipe shows two different states either side, each equal to its own full render', async () => {
     const page = await open('object=dress');

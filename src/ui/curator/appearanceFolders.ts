@@ -63,6 +63,19 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorHost): void {
   materials.$children.append(tiling);
 
   const display = gui.addFolder('Display conditions');
+  const conditions = { ...host.display() };
+  const setDisplay = (): void => {
+    try {
+      host.setDisplay({ ...conditions });
+    } catch (e) {
+      host.alert([(e as Error).message]);
+    }
+  };
+  const displayCtrls = [
+    display.add(conditions, 'illuminanceLux', 0, 500, 5).name('illuminance (lux)').onFinishChange(setDisplay),
+    display.add(conditions, 'hoursPerDay', 0, 24, 0.5).name('hours per day').onFinishChange(setDisplay),
+    display.add(conditions, 'daysPerYear', 0, 366, 1).name('days per year').onFinishChange(setDisplay),
+  ];
   const displayText = document.createElement('div');
   displayText.className = 'curator-readout';
   display.$children.append(displayText);
@@ -96,10 +109,12 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorHost): void {
       }),
     );
     if (!scene.mockups.length) tiling.textContent = 'This object has no mockups.';
+    Object.assign(conditions, host.display());
+    displayCtrls.forEach((c) => c.updateDisplay());
     const d = scene.manifest.ageing?.display;
     displayText.textContent = d
-      ? `${d.illuminanceLux} lux, ${d.hoursPerDay} h/day, ${d.daysPerYear} days/year (object.json ageing.display)`
-      : 'Not stated in object.json: the app assumes 50 lux, 8 h/day, 300 days/year.';
+      ? `object.json ageing.display: ${d.illuminanceLux} lux, ${d.hoursPerDay} h/day, ${d.daysPerYear} days/year`
+      : 'Not stated in object.json: the defaults are 50 lux, 8 h/day, 300 days/year.';
     const sp = host.spectral();
     if (sp) displayText.textContent += ` · dose today ${(sp.todayDoseLuxHours / 1e6).toFixed(2)} Mlx·h`;
     pull();
