@@ -191,6 +191,31 @@ async function loadMockups(manifest: ObjectManifest, baseUrl: URL): Promise<{ im
   return { images, specs };
 }
 
+/**
+ * Packs the decoded mockup maps into texture arrays and measures what the materials need from them.
+ * Its own function so that no closure of openObjectScene keeps the decoded pixels alive once uploaded.
+ */
+function buildMockups(
+  data: { images: MockupMapImages[]; specs: MockupSpec[] },
+  mesh: MeshArrays,
+  metresPerUnit: number,
+): { arrays: MockupTextureArrays | null; mockups: MockupEntry[]; fibre: ReturnType<typeof fibreDefaultsFrom> } {
+  if (!data.images.length) return { arrays: null, mockups: [], fibre: null };
+  const arrays = packMockupTextures(data.images);
+  for (const [role, t] of Object.entries(arrays)) t.name = `mockups ${role} (${data.specs.length} layers)`;
+  const mockups = data.specs.map((spec, layer): MockupEntry => {
+    const img = data.images[layer].diffuse;
+    const stats = regionLabStats(toRgba8(img), new Uint8Array(img.width * img.height).fill(1), 1)[1];
+    return {
+      spec,
+      layer,
+      uvRepeat: uvRepeatForPhysicalSize(mesh.positions, mesh.uvs, mesh.indices, metresPerUnit, spec.sizeMm),
+      diffuseStats: stats,
+    };
+  });
+  return { arrays, mockups, fibre: fibreDefaultsFrom(data.specs, data.images) };
+}
+
 export interface OpenOptions {
   onProgress?: (fraction: number, stage?: string) => void;
   /** Keep the atlas's RGBA bytes (the curator re-segments and re-measures); otherwise dropped. */
@@ -268,29 +293,8 @@ export async function openObjectScene(
     const labelTex = keep(labelTexture(labels, width, height));
     labelTex.name = `segmentation ${segPath ?? '(segmented on load)'}`;
 
-    let arrays: MockupTextureArrays | null = null;
-    const mockups: MockupEntry[] = [];
-    if (mockupData.images.length) {
-      arrays = packMockupTextures(mockupData.images);
-      for (const [role, t] of Object.entries(arrays)) {
-        t.name = `mockups ${role} (${mockupData.specs.length} layers)`;
-        keep(t);
-      }
-      const metresPerUnit = manifest.model.metresPerUnit ?? 1;
-      mockupData.specs.forEach((spec, layer) => {
-        const img = mockupData.images[layer].diffuse;
-        const diffuseRgba = toRgba8(img);
-        const stats = regionLabStats(diffuseRgba, new Uint8Array(img.width * img.height).fill(1), 1)[1];
-        mockups.push({
-          spec,
-          layer,
-          uvRepeat: uvRepeatForPhysicalSize(mesh.positions, mesh.uvs, mesh.indices, metresPerUnit, spec.sizeMm),
-          diffuseStats: stats,
-        });
-      });
-    }
-
-    const fibre = fibreDefaultsFrom(mockupData.specs, mockupData.images);
+    const { arrays, mockups, fibre } = buildMockups(mockupData, mesh, manifest.model.metresPerUnit ?? 1);
+    if (arrays) for (const t of Object.values(arrays)) keep(t);
     const materials: FugitiveMaterial[] = [];
     const compareMaterials: FugitiveMaterial[] = [];
     for (const m of meshes) {
