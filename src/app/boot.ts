@@ -503,7 +503,7 @@ export async function boot(): Promise<void> {
   /** The curator's (or a controller's) display conditions: the timeline and targets follow. */
   function setDisplay(d: DisplayConditions): void {
     if (!current) return;
-    doseLuxHoursPerYear(d); // throws a RangeError naming the bad field
+    // doseLuxHoursPerYear throws a RangeError naming a bad field; 0 lux would make years meaningless.
     if (!(doseLuxHoursPerYear(d) > 0)) throw new RangeError('display conditions must give some light (lux, hours/day and days/year above 0)');
     current.display = { illuminanceLux: d.illuminanceLux, hoursPerDay: d.hoursPerDay, daysPerYear: d.daysPerYear };
     (current.spectral as LoadedSpectralEvidence | null)?.setDisplay?.(current.display);
@@ -797,7 +797,11 @@ export async function boot(): Promise<void> {
         // Sweep the timeline from the restored past to the future and back, one cycle per 40 s.
         const tl = current.timeline;
         const phase = (1 - Math.cos((2 * Math.PI * elapsed) / 40)) / 2;
-        appearance.timeYears = -tl.pastYears + phase * (tl.pastYears + tl.futureYears);
+        // The turn redraws every frame by itself; the appearance (spectral stats, detail image)
+        // is recomputed only when the sweep reaches the next timeline step.
+        const years = Math.round((-tl.pastYears + phase * (tl.pastYears + tl.futureYears)) * 10) / 10;
+        if (years === appearance.timeYears && appearance.mode !== 'original') return;
+        appearance.timeYears = years;
         if (appearance.mode === 'original') appearance.mode = current.spectral ? 'spectral' : current.scene.mockups.length ? 'mockup' : 'original';
         panel.setTime(appearance.timeYears);
         refresh();

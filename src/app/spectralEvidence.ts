@@ -51,7 +51,13 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
   const spec = manifest.spectra?.find((s) => s.id === region.spectra);
   if (!spec?.dyes?.length) return { evidence: null, unavailable: null };
   const folder = scene.baseUrl.href;
-  const fetcher = (url: string) => fetchBytes(url);
+  // The dataset loaders validate the files; the model then reads the same bytes, fetched once.
+  const fetched = new Map<string, Promise<Uint8Array>>();
+  const fetcher = (url: string): Promise<Uint8Array> => {
+    let bytes = fetched.get(url);
+    if (!bytes) fetched.set(url, (bytes = fetchBytes(url)));
+    return bytes;
+  };
   let cube: HyperCube;
   const texts = new Map<string, string>();
   try {
@@ -59,7 +65,7 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
     const [, loadedCube] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest), loadHyperspectral(fetcher, folder, manifest, region.hyperspectral!)]);
     cube = loadedCube;
     const decoder = new TextDecoder();
-    for (const p of [spec.path, ...spec.dyes.map((d) => d.path)]) texts.set(p, decoder.decode(await fetchBytes(new URL(p, scene.baseUrl).href)));
+    for (const p of [spec.path, ...spec.dyes.map((d) => d.path)]) texts.set(p, decoder.decode(await fetcher(new URL(p, scene.baseUrl).href)));
   } catch (e) {
     if (e instanceof ManifestError) throw new Error(formatProblems(e.problems));
     throw e;

@@ -7,7 +7,7 @@ import type { LabStats } from '../render/colourTransfer';
 import type { MockupEntry, ObjectScene } from '../render/objectScene';
 import type { TargetProvider } from '../render/appearance';
 import { photoRegionStats } from '../render/referencePhoto';
-import { fetchBytes, decodePng, toRgba8 } from '../render/imagePixels';
+import { fetchBytes, decodeImage, toRgba8 } from '../render/imagePixels';
 import type { LightSetting } from './api';
 
 export const DEFAULT_DISPLAY: DisplayConditions = { illuminanceLux: 50, hoursPerDay: 8, daysPerYear: 300 };
@@ -38,7 +38,8 @@ export async function loadPhotoStats(scene: ObjectScene): Promise<Map<string, La
   await Promise.all(
     (scene.manifest.photos ?? []).map(async (photo, i) => {
       try {
-        const image = decodePng(await fetchBytes(new URL(photo.path, scene.baseUrl).href));
+        // Archive photos are often JPEG: the same decoder as the mockup maps reads every format.
+        const image = await decodeImage(await fetchBytes(new URL(photo.path, scene.baseUrl).href), photo.path, true);
         const rgba = toRgba8(image);
         out.set(photo.id, photoRegionStats(rgba, image.width, image.height, photo.region, photo.greyPatch));
       } catch (e) {

@@ -6,12 +6,9 @@ import {
   DataTexture,
   Group,
   Mesh,
-  NearestFilter,
   RedFormat,
   Texture,
   UnsignedByteType,
-  ClampToEdgeWrapping,
-  NoColorSpace,
   type BufferGeometry,
   type Material,
   type WebGLRenderer,
@@ -132,15 +129,8 @@ function rulesOf(manifest: ObjectManifest): RegionRule[] {
 
 function labelTexture(labels: Uint8Array, width: number, height: number): DataTexture {
   const t = new DataTexture(labels, width, height, RedFormat, UnsignedByteType);
-  t.magFilter = NearestFilter;
-  t.minFilter = NearestFilter;
-  t.generateMipmaps = false;
-  t.wrapS = ClampToEdgeWrapping;
-  t.wrapT = ClampToEdgeWrapping;
-  t.colorSpace = NoColorSpace;
-  t.flipY = false;
-  t.unpackAlignment = 1;
-  t.needsUpdate = true;
+  t.unpackAlignment = 1; // one byte per texel: rows need not be 4-byte aligned
+  configureTexture(t, { role: 'labels' });
   return t;
 }
 
