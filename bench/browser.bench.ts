@@ -3,7 +3,7 @@
 // MeshPhysicalMaterial, GPU and JS memory after load (demo and paper scale), initial JS (gzip).
 // Figures only. Chromium here renders WebGL 2 in SwiftShader: frame times are CPU times; compare ratios.
 import { build } from 'vite';
-import { cpSync, existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -12,6 +12,7 @@ import { pathToFileURL } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
 import { startStaticServer, type StaticServer } from '../tools/staticServer';
 import { launchChromium } from '../tests/e2e/chromium';
+import { demoInputHash } from '../tools/demo/ensure';
 
 export interface BenchRow {
   name: string;
@@ -154,7 +155,7 @@ async function frameTimes(page: Page, frames: number): Promise<{ wallMs: number[
 }
 
 interface DebugHooks {
-  useReferenceMaterial?: (on: boolean) => void;
+  useReferenceMaterial?: (on: boolean) => Promise<void>;
   gpuAssets?: () => { name: string; kind: string; bytes: number }[];
 }
 
@@ -187,16 +188,30 @@ async function memoryAfterLoad(page: Page): Promise<{ heapBytes: number | null; 
 const REFERENCE_HOOK = 'window.fadeatlas.debug.useReferenceMaterial(on)';
 const ASSETS_HOOK = 'window.fadeatlas.debug.gpuAssets()';
 
-/** Generates (once; cached in bench-results/paper) the paper-scale objects and a site serving them. */
+/**
+ * Generates and bakes (once; cached in bench-results/paper) the paper-scale objects, as a museum
+ * would deploy them (segmentation atlas, abundance maps, GPU copies), and a site serving them.
+ */
 function paperSite(): { dir: string } | { reason: string } {
   const datasets = join(paperDir, 'datasets');
+  const bakedStamp = join(paperDir, 'baked.json');
   if (!existsSync(join(datasets, 'index.json'))) {
     if (process.env.FADEATLAS_BENCH_PAPER === '0') return { reason: 'FADEATLAS_BENCH_PAPER=0' };
     const t0 = performance.now();
+    rmSync(bakedStamp, { force: true });
     const r = spawnSync(join(root, 'node_modules/.bin/tsx'), ['tools/demo/generate.ts', '--scale', 'paper', '--out', datasets, '--truth', join(paperDir, 'truth')], {
       cwd: root, stdio: ['ignore', 'inherit', 'inherit'], timeout: 30 * 60_000,
     });
     if (r.status !== 0) return { reason: `paper-scale generation failed or took over 30 min (status ${r.status}, ${((performance.now() - t0) / 1000).toFixed(0)} s)` };
+  }
+  const bakeHash = bakeSourcesHash();
+  const stamp = existsSync(bakedStamp) ? (JSON.parse(readFileSync(bakedStamp, 'utf8')) as { hash?: string }).hash : undefined;
+  if (stamp !== bakeHash) {
+    for (const id of OBJECTS) {
+      const r = spawnSync(join(root, 'node_modules/.bin/tsx'), ['tools/cli.ts', 'bake', join(datasets, id)], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'], timeout: 30 * 60_000 });
+      if (r.status !== 0) return { reason: `baking the paper-scale ${id} failed (status ${r.status})` };
+    }
+    writeFileSync(bakedStamp, JSON.stringify({ hash: bakeHash }) + '\n');
   }
   const site = join(paperDir, 'site');
   rmSync(site, { recursive: true, force: true });
@@ -206,6 +221,11 @@ function paperSite(): { dir: string } | { reason: string } {
   }
   cpSync(datasets, join(site, 'datasets'), { recursive: true });
   return { dir: site };
+}
+
+/** The bake's inputs (its sources, as the demo stamp counts them): a changed bake re-bakes the paper objects. */
+function bakeSourcesHash(): string {
+  return demoInputHash(root, 'paper', 0);
 }
 
 // ---- the suite -----------------------------------------------------------------------------------

@@ -15,6 +15,7 @@ import {
 } from '../src/segmentation';
 import { readMeshData } from './glbMesh';
 import { bakeUnmixing } from './bakeUnmixing';
+import { bakeGpuTextures } from './bakeGpuTextures';
 
 export class CliError extends Error {
   constructor(message: string) {
@@ -35,6 +36,8 @@ commands:
       --max-hole N     fill holes up to N texels (default 64)
       --gutter PX      dilate each chart's labels PX texels into the gutter (default 8)
       --no-unmix       skip the hyperspectral unmixing
+      --no-ktx2        write no GPU copies (ASTC + BC7 KTX2s) of the atlas and mockup maps
+      --ktx2-level N   UASTC quality level 0 (fastest) .. 4 (default 1)
   help                                     this text`;
 
 export interface BakeOptions {
@@ -44,6 +47,9 @@ export interface BakeOptions {
   maxHole: number;
   gutter: number;
   unmix: boolean;
+  /** Write KTX2 (UASTC) GPU copies of the atlas and the 8-bit mockup maps. */
+  ktx2: boolean;
+  ktx2Level: number;
 }
 
 function objectJsonPathOf(arg: string | undefined): string {
@@ -153,11 +159,15 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<vo
   if (options.unmix && manifest.hyperspectral?.length) {
     updated = await bakeUnmixing(folder, updated, progressPrinter('unmixing'), log);
   }
+  if (options.ktx2) {
+    log(`GPU copies (ASTC 4x4 + BC7 KTX2 from UASTC level ${options.ktx2Level}, with mipmaps):`);
+    updated = (await bakeGpuTextures(folder, updated, { rgba, width, height }, { level: options.ktx2Level, log })).manifest;
+  }
   await writeFile(objectJson, serializeObject(updated));
-  log(`wrote ${segPath} and updated object.json in ${((performance.now() - started) / 1000).toFixed(1)} s`);
+  log(`wrote ${segPath}${options.ktx2 ? ', the KTX2 copies' : ''} and updated object.json in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 
-export const DEFAULT_BAKE_OPTIONS: Readonly<BakeOptions> = Object.freeze({ open: 2, close: 2, minComponent: 64, maxHole: 64, gutter: 8, unmix: true });
+export const DEFAULT_BAKE_OPTIONS: Readonly<BakeOptions> = Object.freeze({ open: 2, close: 2, minComponent: 64, maxHole: 64, gutter: 8, unmix: true, ktx2: true, ktx2Level: 1 });
 
 function parseBakeOptions(args: string[]): { target?: string; options: BakeOptions } {
   const options: BakeOptions = { ...DEFAULT_BAKE_OPTIONS };
@@ -168,13 +178,16 @@ function parseBakeOptions(args: string[]): { target?: string; options: BakeOptio
     '--min-component': 'minComponent',
     '--max-hole': 'maxHole',
     '--gutter': 'gutter',
+    '--ktx2-level': 'ktx2Level',
   };
   for (let i = 0; i < args.length; i++) {
     const a = args[i];
     if (a === '--no-unmix') options.unmix = false;
+    else if (a === '--no-ktx2') options.ktx2 = false;
     else if (a in numeric) {
       const v = Number(args[++i]);
       if (!Number.isInteger(v) || v < 0) throw new CliError(`${a} needs a whole number >= 0, got ${args[i] ?? 'nothing'}`);
+      if (a === '--ktx2-level' && v > 4) throw new CliError(`--ktx2-level is 0 .. 4, got ${v}`);
       (options[numeric[a]] as number) = v;
     } else if (a.startsWith('--')) throw new CliError(`unknown option ${a}`);
     else if (target) throw new CliError(`one object at a time (got ${target} and ${a})`);

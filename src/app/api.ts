@@ -59,9 +59,9 @@ export interface CompareSetting {
 }
 
 export interface DebugHooks {
-  (): { renderer: unknown; scene: unknown; camera: unknown; controls: unknown; objectRoot: unknown; contextLosses: number };
+  (): { renderer: unknown; scene: unknown; camera: unknown; controls: unknown; objectRoot: unknown; contextLosses: number; contextRestores: number };
   /** Swaps the object's FugitiveMaterial for three.js's MeshPhysicalMaterial with anisotropy (the benchmark's baseline). */
-  useReferenceMaterial(on: boolean): void;
+  useReferenceMaterial(on: boolean): Promise<void>;
   /** GPU bytes per live texture and geometry (as memory()). */
   gpuAssets(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
 }

@@ -41,6 +41,8 @@ import type { ObjectManifest } from '../dataset';
 import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState, RenderStats } from './api';
 import type { TargetProvider } from '../render/appearance';
 import { collectStats, gpuBreakdown } from '../render/stats';
+import { decodeImage, fetchBytes, toRgba8 } from '../render/imagePixels';
+import type { GpuCopyPreference } from '../render/gpuTextures';
 import type { CuratorHost } from './curatorHost';
 
 interface OpenObject {
@@ -92,7 +94,7 @@ function applyStaticStrings(): void {
  * three.js's own physically based material with anisotropy on the same mesh, atlas and weave normal
  * map, lit by the stage lights: the baseline FugitiveMaterial's frame time is compared against.
  */
-function referenceMaterialFor(scene: ObjectScene): { scene: ObjectScene; material: MeshPhysicalMaterial } {
+async function referenceMaterialFor(scene: ObjectScene): Promise<{ scene: ObjectScene; material: MeshPhysicalMaterial }> {
   const material = new MeshPhysicalMaterial({
     map: scene.atlas,
     roughness: 0.8,
@@ -100,14 +102,16 @@ function referenceMaterialFor(scene: ObjectScene): { scene: ObjectScene; materia
     anisotropy: 0.6,
     side: DoubleSide,
   });
-  // FugitiveMaterial keeps the mockup normals in a texture array; MeshPhysicalMaterial takes a 2D
-  // map, so the baseline gets layer 0 as its own texture, tiled at the same physical size.
-  const normalArray = scene.materials[0]?.uniforms.mockupNormalMap.value as (Texture & { image: { data: Uint8Array; width: number; height: number } }) | null;
-  if (normalArray?.image?.data && scene.mockups[0]) {
-    const { width, height, data } = normalArray.image;
-    const layer0 = new DataTexture(data.slice(0, width * height * 4), width, height, RGBAFormat);
+  // FugitiveMaterial keeps the mockup normals in a texture array (whose CPU copy is dropped once
+  // uploaded); MeshPhysicalMaterial takes a 2D map, so the baseline reads the first mockup's normal
+  // map again as its own texture, tiled at the same physical size.
+  const first = scene.mockups[0];
+  if (first) {
+    const path = first.spec.maps.normal.path;
+    const image = await decodeImage(await fetchBytes(new URL(path, scene.baseUrl).href), path, false);
+    const layer0 = new DataTexture(toRgba8(image), image.width, image.height, RGBAFormat);
     layer0.wrapS = layer0.wrapT = RepeatWrapping;
-    layer0.repeat.set(...scene.mockups[0].uvRepeat);
+    layer0.repeat.set(...first.uvRepeat);
     layer0.generateMipmaps = true;
     layer0.minFilter = LinearMipmapLinearFilter;
     layer0.needsUpdate = true;
@@ -218,6 +222,9 @@ export async function boot(): Promise<void> {
   /** The benchmark's baseline material for the open object (debug.useReferenceMaterial). */
   let reference: { scene: ObjectScene; material: MeshPhysicalMaterial } | null = null;
   const curatorMode = params.get('curator') === '1';
+  // ?gpuCopies=off|astc4x4|bc7 (diagnosis and tests): which block-compressed copies to sample.
+  const gpuCopyParam = params.get('gpuCopies');
+  const gpuCopyPreference: GpuCopyPreference = gpuCopyParam === 'off' || gpuCopyParam === 'astc4x4' || gpuCopyParam === 'bc7' ? gpuCopyParam : 'auto';
   const objectListeners = new Set<(scene: ObjectScene) => void>();
 
   const showAlert = (lines: string[]): void => {
@@ -427,7 +434,7 @@ export async function boot(): Promise<void> {
     try {
       const { manifest, baseUrl, pickerValue } = await prepare();
       summary.textContent = STRINGS.summaryLoading(manifest.title);
-      const scene = await openObjectScene(manifest, baseUrl, v.renderer, { keepAtlasPixels: curatorMode });
+      const scene = await openObjectScene(manifest, baseUrl, v.renderer, { editable: curatorMode, gpuCopies: gpuCopyPreference });
       let photoStats;
       let spectral: SpectralEvidence | null;
       let spectralUnavailable: string | null;
@@ -479,7 +486,8 @@ export async function boot(): Promise<void> {
       compare = null;
       panel.setCompare(false);
       resetView();
-      showAlert(spectralUnavailable ? [STRINGS.spectralUnavailable, spectralUnavailable] : []);
+      const notes = [...(spectralUnavailable ? [STRINGS.spectralUnavailable, spectralUnavailable] : []), ...(scene.warnings.length ? [STRINGS.gpuCopyReplaced, ...scene.warnings] : [])];
+      showAlert(notes);
       refresh();
       updateSplit();
       for (const fn of objectListeners) fn(scene);
@@ -644,13 +652,14 @@ export async function boot(): Promise<void> {
         controls: viewer?.controls,
         objectRoot: current?.scene.root,
         contextLosses: viewer?.contextLosses ?? 0,
+        contextRestores: viewer?.contextRestores ?? 0,
       }),
       {
-        useReferenceMaterial: (on: boolean) => {
+        useReferenceMaterial: async (on: boolean) => {
           if (!current) return;
           const scene = current.scene;
           if (on) {
-            reference ??= referenceMaterialFor(scene);
+            reference ??= await referenceMaterialFor(scene);
             scene.meshes.forEach((m) => (m.material = reference!.material));
           } else {
             setMeshMaterials(scene.materials);
@@ -671,6 +680,17 @@ export async function boot(): Promise<void> {
       throw new Error(`${STRINGS.webglMissing} (${(e as Error).message})`);
     }
     const v = viewer;
+    // After a lost WebGL context the open object reads its dropped pixels again before drawing.
+    v.onContextRestore = async () => {
+      const scene = current?.scene;
+      if (!scene) return;
+      try {
+        await scene.restorePixels();
+      } catch (e) {
+        showAlert([STRINGS.restoreFailed, String((e as Error)?.message ?? e)]);
+        throw e;
+      }
+    };
     v.scene.add(plinth, stageSpot, stageSpot.target, stageAmbient);
     index = await fetchIndex();
     for (const entry of index) {

@@ -42,6 +42,35 @@ export function implausibleReflectance(cube: HyperCube): string | null {
   return `${((100 * bad) / seen).toFixed(0)} % of its values lie outside the reflectance range (from ${min.toPrecision(3)} to ${max.toPrecision(3)}): check the header's byte order, data type and reflectance scale factor`;
 }
 
+/**
+ * Reads and validates the spectra CSVs and the HSI cube, each file fetched once (the dataset
+ * loaders validate the bytes the model then reads). Its own function, so that no closure of the
+ * evidence keeps the fetched bytes (the cube alone is ~90 MB at paper scale) alive.
+ */
+async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, csvPaths: string[]): Promise<{ cube: HyperCube; texts: Map<string, string> }> {
+  const manifest = scene.manifest;
+  const folder = scene.baseUrl.href;
+  const fetched = new Map<string, Promise<Uint8Array>>();
+  const fetcher = (url: string): Promise<Uint8Array> => {
+    let bytes = fetched.get(url);
+    if (!bytes) fetched.set(url, (bytes = fetchBytes(url)));
+    return bytes;
+  };
+  try {
+    // The dataset loaders check every CSV (and the columns its series name) and the cube, naming fields.
+    const [, cube] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest), loadHyperspectral(fetcher, folder, manifest, hyperspectralId)]);
+    const decoder = new TextDecoder();
+    const texts = new Map<string, string>();
+    for (const p of csvPaths) texts.set(p, decoder.decode(await fetcher(new URL(p, scene.baseUrl).href)));
+    return { cube, texts };
+  } catch (e) {
+    if (e instanceof ManifestError) throw new Error(formatProblems(e.problems));
+    throw e;
+  } finally {
+    fetched.clear();
+  }
+}
+
 export async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome> {
   const manifest = scene.manifest;
   const regions = manifest.regions ?? [];
@@ -50,26 +79,7 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
   const region = regions[regionIndex];
   const spec = manifest.spectra?.find((s) => s.id === region.spectra);
   if (!spec?.dyes?.length) return { evidence: null, unavailable: null };
-  const folder = scene.baseUrl.href;
-  // The dataset loaders validate the files; the model then reads the same bytes, fetched once.
-  const fetched = new Map<string, Promise<Uint8Array>>();
-  const fetcher = (url: string): Promise<Uint8Array> => {
-    let bytes = fetched.get(url);
-    if (!bytes) fetched.set(url, (bytes = fetchBytes(url)));
-    return bytes;
-  };
-  let cube: HyperCube;
-  const texts = new Map<string, string>();
-  try {
-    // The dataset loaders check every CSV (and the columns its series name) and the cube, naming fields.
-    const [, loadedCube] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest), loadHyperspectral(fetcher, folder, manifest, region.hyperspectral!)]);
-    cube = loadedCube;
-    const decoder = new TextDecoder();
-    for (const p of [spec.path, ...spec.dyes.map((d) => d.path)]) texts.set(p, decoder.decode(await fetcher(new URL(p, scene.baseUrl).href)));
-  } catch (e) {
-    if (e instanceof ManifestError) throw new Error(formatProblems(e.problems));
-    throw e;
-  }
+  const { cube, texts } = await readEvidenceFiles(scene, region.hyperspectral!, [spec.path, ...spec.dyes.map((d) => d.path)]);
   const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
@@ -77,6 +87,7 @@ export async function loadSpectralEvidence(scene: ObjectScene): Promise<Spectral
   const { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, detailImageSrgb } = await import('../spectral/timeline');
   let model: SpectralModel;
   let timeline: Timeline;
+  // The model keeps what it needs (abundances, doses); the cube itself is not kept past this call.
   let display = displayOf(manifest);
   try {
     model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionId: region.id });

@@ -52,6 +52,22 @@ export interface AtlasSpec {
   path: RelativePath;
   widthPx: number;
   heightPx: number;
+  /**
+   * Optional GPU copies of the same image (written by `fadeatlas bake`): the renderer samples the one
+   * this GPU supports (a quarter of the memory of RGBA8); colour statistics and segmentation still
+   * read `path`.
+   */
+  gpu?: GpuCopies;
+}
+
+/**
+ * Block-compressed copies of one 8-bit image, each a KTX2 file with its full mip chain at the image's
+ * size, levels zlib-supercompressed: ASTC 4x4 (phones, tablets, Apple, SwiftShader) and BC7 (desktop
+ * GPUs). No transcoder runs in the browser; a GPU with neither format samples the image itself.
+ */
+export interface GpuCopies {
+  astc4x4?: RelativePath;
+  bc7?: RelativePath;
 }
 
 /** A correlated colour temperature on a locus (daylight needs 4000..25000 K), or a named CIE illuminant. */
@@ -122,6 +138,8 @@ export type ColourSpace = 'srgb' | 'linear';
 export interface DiffuseMap {
   path: RelativePath;
   colourSpace: ColourSpace;
+  /** Optional GPU copies, as for the atlas; used only when every mockup's map of this role has one. */
+  gpu?: GpuCopies;
   /** Fixed layout; when present must be exactly ["r","g","b"]. */
   channels?: ['r', 'g', 'b'];
 }
@@ -129,6 +147,7 @@ export interface DiffuseMap {
 export interface NormalMap {
   path: RelativePath;
   colourSpace: ColourSpace;
+  gpu?: GpuCopies;
   channels?: ['x', 'y', 'z'];
   encoding?: 'unorm-tangent';
 }
@@ -136,12 +155,14 @@ export interface NormalMap {
 export interface SpecularMap {
   path: RelativePath;
   colourSpace: ColourSpace;
+  gpu?: GpuCopies;
   channels?: ['r', 'g', 'b', 'f0'];
 }
 /** GGX alphas ax, ay (0..1) and the anisotropy rotation (0..1 onto rotationRange degrees) in R, G, B. */
 export interface RoughnessMap {
   path: RelativePath;
   colourSpace: ColourSpace;
+  gpu?: GpuCopies;
   channels?: ['ax', 'ay', 'rotation'];
   /** Degrees; min < max. Default [0, 180]. */
   rotationRange?: Vec2;

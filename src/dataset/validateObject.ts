@@ -164,6 +164,19 @@ function validateKelvinWithLocus(sink: Sink, path: string, record: Rec): void {
   });
 }
 
+/** GPU copies of an image: `astc4x4` and/or `bc7`, each a relative path to a `.ktx2` file. */
+function validateGpuCopies(sink: Sink, path: string, value: unknown): void {
+  const copies = expectShape(sink, path, value, 'GpuCopies');
+  if (!copies) return;
+  if (!Object.keys(copies).some((k) => k === 'astc4x4' || k === 'bc7')) sink.error(path, 'names no GPU copy: give astc4x4 and/or bc7');
+  for (const key of ['astc4x4', 'bc7'] as const) {
+    field(copies, path, key, (p, v) => {
+      const rel = expectRelativePath(sink, p, v);
+      if (rel !== undefined && !/\.ktx2$/i.test(rel)) sink.error(p, `a GPU copy must be a KTX2 file (.ktx2); got ${quote(rel)}`);
+    });
+  }
+}
+
 function validateModel(sink: Sink, path: string, value: unknown): void {
   const model = expectShape(sink, path, value, 'ModelSpec');
   if (!model) return;
@@ -175,6 +188,7 @@ function validateModel(sink: Sink, path: string, value: unknown): void {
     field(atlas, p, 'path', (pp, vv) => expectRelativePath(sink, pp, vv));
     field(atlas, p, 'widthPx', (pp, vv) => expectInteger(sink, pp, vv, { min: 1 }));
     field(atlas, p, 'heightPx', (pp, vv) => expectInteger(sink, pp, vv, { min: 1 }));
+    field(atlas, p, 'gpu', (pp, vv) => validateGpuCopies(sink, pp, vv));
   });
   field(model, path, 'captureIlluminant', (p, v) => validateIlluminant(sink, p, v));
 }
@@ -247,6 +261,7 @@ function validateMap(sink: Sink, path: string, value: unknown, kind: keyof typeo
   if (!map) return;
   field(map, path, 'path', (p, v) => expectRelativePath(sink, p, v));
   field(map, path, 'colourSpace', (p, v) => expectEnum(sink, p, v, COLOUR_SPACES));
+  field(map, path, 'gpu', (p, v) => validateGpuCopies(sink, p, v));
   field(map, path, 'channels', (p, v) => {
     const expected: readonly string[] = MAP_CHANNELS[kind];
     const channels = expectArray(sink, p, v);

@@ -59,6 +59,19 @@ export function gltfExtensionsUsed(bytes: Uint8Array): string[] {
 }
 
 /**
+ * The KTX2 (Basis Universal) loader, created on first use: its transcoder (JS + WASM) comes from our
+ * own origin's decoders/basis/ and transcodes to the best compressed format this GPU samples
+ * (ASTC, BC7, ETC2, ...; uncompressed RGBA only when it has none).
+ */
+export async function ktx2Loader(renderer: WebGLRenderer): Promise<KTX2Loader> {
+  if (!ktx2) {
+    const { KTX2Loader } = await import('three/addons/loaders/KTX2Loader.js');
+    ktx2 = new KTX2Loader().setTranscoderPath(`${decoderBase()}basis/`).detectSupport(renderer);
+  }
+  return ktx2;
+}
+
+/**
  * A GLTFLoader with only the decoders this file needs, loaded on demand (they are large, and most
  * scans need none): Draco and Basis from our own origin's decoders/ folder, meshopt from its module.
  */
@@ -73,11 +86,7 @@ export async function createGltfLoader(extensions: readonly string[], renderer?:
     const { MeshoptDecoder } = await import('three/addons/libs/meshopt_decoder.module.js');
     loader.setMeshoptDecoder(MeshoptDecoder);
   }
-  if (extensions.includes('KHR_texture_basisu') && renderer) {
-    const { KTX2Loader } = await import('three/addons/loaders/KTX2Loader.js');
-    ktx2 ??= new KTX2Loader().setTranscoderPath(`${decoderBase()}basis/`).detectSupport(renderer);
-    loader.setKTX2Loader(ktx2);
-  }
+  if (extensions.includes('KHR_texture_basisu') && renderer) loader.setKTX2Loader(await ktx2Loader(renderer));
   return loader;
 }
 

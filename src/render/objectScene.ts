@@ -5,6 +5,7 @@
 import {
   DataTexture,
   Group,
+  type CompressedTexture,
   Mesh,
   RedFormat,
   Texture,
@@ -18,14 +19,19 @@ import { decodeSegmentationPng, type RegionRule } from '../segmentation';
 import { applyMatrix3ToRgba8 } from './whiteBalancePixels';
 import { loadGltf, configureTexture } from './loaders';
 import { fetchBytes, decodeImage, decodeBitmap, bitmapRgba, toRgba8, imageKind } from './imagePixels';
+import { loadGpuCopy, pickGpuCopy, compressedArrayFromLayers, uploadAndRelease, restorePixels, type GpuFormat, type GpuCopyPreference } from './gpuTextures';
 import {
   FugitiveMaterial,
-  packMockupTextures,
+  packMockupRole,
+  configureMockupArray,
+  mockupRoleIsSrgb,
+  MOCKUP_ROLES,
   bindMockupTextures,
   uvRepeatForPhysicalSize,
   whiteBalanceMatrix,
   type MockupMapImages,
   type MockupTextureArrays,
+  type MockupRole,
   type CaptureIlluminant,
 } from './material';
 import { regionLabStats, type RegionLabStats } from './colourTransfer';
@@ -47,6 +53,9 @@ export interface MockupEntry {
   diffuseStats: RegionLabStats;
 }
 
+/** Where a texture's GPU pixels come from: a GPU copy (ASTC 4x4 or BC7 blocks) or the decoded image. */
+export type TextureSource = GpuFormat | 'image';
+
 export interface ObjectScene {
   id: string;
   title: string;
@@ -59,19 +68,39 @@ export interface ObjectScene {
   compareMaterials: FugitiveMaterial[];
   atlas: Texture;
   atlasSize: { width: number; height: number };
-  labels: { data: Uint8Array; texture: DataTexture; baked: boolean };
+  /** Which copy of the atlas the GPU samples: a block-compressed GPU copy, or the decoded PNG/JPEG/WebP. */
+  atlasSource: TextureSource;
+  /** `data` is null once uploaded, unless the scene is editable (curator). */
+  labels: { data: Uint8Array | null; texture: DataTexture; baked: boolean };
   /** Statistics per label id (index 0 = not fugitive): of the atlas as captured, and white-balanced. */
   capturedStats: RegionLabStats[];
   balancedStats: RegionLabStats[];
   mockups: MockupEntry[];
-  mesh: MeshArrays;
-  /** The atlas's RGBA bytes, only when opened with keepAtlasPixels (curator mode). */
+  /** Which mockup arrays come from GPU copies. */
+  mockupSources: Partial<Record<MockupRole, TextureSource>>;
+  /** The merged mesh arrays (tiling, area statistics, re-segmentation); only when editable. */
+  mesh: MeshArrays | null;
+  /** The atlas's RGBA bytes, only when editable (curator mode). */
   atlasRgba: Uint8Array | null;
+  /** Problems that did not stop the object opening (a GPU copy that failed and was replaced by its image). */
+  warnings: string[];
   /** The capture white balance (linear sRGB, three.js Matrix3 elements). */
   whiteBalance: ArrayLike<number>;
-  /** Replaces the segmentation labels (same size) and re-measures the region statistics. */
+  /** Replaces the segmentation labels (same size) and re-measures the region statistics (editable only). */
   setLabels(labels: Uint8Array): void;
+  /**
+   * After a lost WebGL context: reads again the pixels of every texture that dropped its CPU copy
+   * once uploaded, and uploads them. Resolves when the scene can draw again.
+   */
+  restorePixels(): Promise<void>;
   dispose(): void;
+}
+
+/** The CPU-side arrays of a scene opened with `editable: true` (the curator's); throws otherwise. */
+export function editableParts(scene: ObjectScene): { labels: Uint8Array; mesh: MeshArrays; atlasRgba: Uint8Array } {
+  const { labels, mesh, atlasRgba } = scene;
+  if (!labels.data || !mesh || !atlasRgba) throw new Error(`${scene.id} was opened for viewing, not editing (its CPU copies are dropped)`);
+  return { labels: labels.data, mesh, atlasRgba };
 }
 
 export class AssetError extends Error {
@@ -181,18 +210,77 @@ async function loadMockups(manifest: ObjectManifest, baseUrl: URL): Promise<{ im
   return { images, specs };
 }
 
+/** The GPU format every mockup has a copy of for `role` and this renderer samples, or null. */
+function mockupRoleFormat(specs: readonly MockupSpec[], role: MockupRole, renderer: WebGLRenderer, preference: GpuCopyPreference): GpuFormat | null {
+  const first = pickGpuCopy(specs[0]?.maps[role].gpu, renderer, preference);
+  if (!first || !specs.every((m) => m.maps[role].gpu?.[first.format])) return null;
+  return first.format;
+}
+
+async function loadMockupLayers(specs: readonly MockupSpec[], role: MockupRole, format: GpuFormat, baseUrl: URL): Promise<CompressedTexture[]> {
+  const layers: CompressedTexture[] = [];
+  try {
+    for (const [i, m] of specs.entries()) {
+      const path = m.maps[role].gpu![format]!;
+      layers.push(await guarded(`mockups[${i}].maps.${role}.gpu.${format} (${path})`, () => loadGpuCopy(new URL(path, baseUrl).href, format)));
+    }
+    return layers;
+  } catch (e) {
+    layers.forEach((t) => t.dispose());
+    throw e;
+  }
+}
+
 /**
- * Packs the decoded mockup maps into texture arrays and measures what the materials need from them.
- * Its own function so that no closure of openObjectScene keeps the decoded pixels alive once uploaded.
+ * The GPU copies of one mockup role as one compressed array texture, when every mockup has one this
+ * GPU samples and they load at the images' size; otherwise null and a warning (the role's array is
+ * then packed from the decoded images).
+ */
+async function loadMockupGpuRole(
+  specs: readonly MockupSpec[],
+  role: MockupRole,
+  baseUrl: URL,
+  renderer: WebGLRenderer,
+  imageSize: { width: number; height: number },
+  warnings: string[],
+  preference: GpuCopyPreference,
+): Promise<Texture | null> {
+  const format = specs.length ? mockupRoleFormat(specs, role, renderer, preference) : null;
+  if (!format) return null;
+  let layers: CompressedTexture[] = [];
+  try {
+    layers = await loadMockupLayers(specs, role, format, baseUrl);
+    layers.forEach((t, i) => {
+      if (t.image.width !== imageSize.width || t.image.height !== imageSize.height) {
+        throw new AssetError(`mockups[${i}].maps.${role}.gpu.${format}`, `is ${t.image.width} x ${t.image.height} px but the mockup images are ${imageSize.width} x ${imageSize.height}`);
+      }
+    });
+    const array = compressedArrayFromLayers(layers);
+    configureMockupArray(array, mockupRoleIsSrgb(role, specs[0].maps.specular.colourSpace));
+    return array;
+  } catch (e) {
+    warnings.push(`${(e as Error).message}; the ${role} maps' images are used instead`);
+    return null;
+  } finally {
+    layers.forEach((t) => t.dispose());
+  }
+}
+
+/**
+ * Packs the decoded mockup maps into texture arrays (or takes the KTX2 arrays given) and measures
+ * what the materials need from them. Its own function so that no closure of openObjectScene keeps
+ * the decoded pixels alive once uploaded.
  */
 function buildMockups(
   data: { images: MockupMapImages[]; specs: MockupSpec[] },
+  compressed: Partial<Record<MockupRole, Texture>>,
   mesh: MeshArrays,
   metresPerUnit: number,
 ): { arrays: MockupTextureArrays | null; mockups: MockupEntry[]; fibre: ReturnType<typeof fibreDefaultsFrom> } {
   if (!data.images.length) return { arrays: null, mockups: [], fibre: null };
-  const arrays = packMockupTextures(data.images);
-  for (const [role, t] of Object.entries(arrays)) t.name = `mockups ${role} (${data.specs.length} layers)`;
+  const pick = (role: MockupRole): Texture => compressed[role] ?? packMockupRole(data.images, role);
+  const arrays: MockupTextureArrays = { diffuse: pick('diffuse'), normal: pick('normal'), specular: pick('specular'), roughness: pick('roughness') };
+  for (const [role, t] of Object.entries(arrays)) t.name = `mockups ${role} (${data.specs.length} layers${compressed[role as MockupRole] ? ', GPU copy' : ''})`;
   const mockups = data.specs.map((spec, layer): MockupEntry => {
     const img = data.images[layer].diffuse;
     const stats = regionLabStats(toRgba8(img), new Uint8Array(img.width * img.height).fill(1), 1)[1];
@@ -206,10 +294,58 @@ function buildMockups(
   return { arrays, mockups, fibre: fibreDefaultsFrom(data.specs, data.images) };
 }
 
+/** Re-reads what an uploaded-and-released scene dropped: the atlas, baked labels and mockup arrays. */
+async function reloadPixels(
+  manifest: ObjectManifest,
+  baseUrl: URL,
+  renderer: WebGLRenderer,
+  atlas: { texture: Texture; source: TextureSource },
+  labels: DataTexture | null,
+  arrays: MockupTextureArrays | null,
+  sources: Partial<Record<MockupRole, TextureSource>>,
+  alive: () => boolean,
+): Promise<void> {
+  // A scene closed while its pixels were being read must not upload anything again.
+  const put = (texture: Texture, from: Parameters<typeof restorePixels>[1]): void => {
+    if (alive()) restorePixels(texture, from, renderer);
+    else if ((from as ImageBitmap).close) (from as ImageBitmap).close();
+  };
+  const atlasPath = manifest.model.atlas.path;
+  if (atlas.source !== 'image') {
+    const fresh = await loadGpuCopy(new URL(manifest.model.atlas.gpu![atlas.source]!, baseUrl).href, atlas.source);
+    put(atlas.texture, fresh);
+  } else {
+    const bytes = await fetchBytes(new URL(atlasPath, baseUrl).href);
+    put(atlas.texture, await decodeBitmap(bytes, `image/${imageKind(bytes, atlasPath)}`));
+  }
+  if (labels) put(labels, decodeSegmentationPng(await fetchBytes(new URL(manifest.segmentation!.path, baseUrl).href)).labels);
+  if (arrays) {
+    const specs = manifest.mockups ?? [];
+    const needImages = MOCKUP_ROLES.some((r) => sources[r] === 'image');
+    const data = needImages ? await loadMockups(manifest, baseUrl) : null;
+    for (const role of MOCKUP_ROLES) {
+      const source = sources[role]!;
+      if (source !== 'image') {
+        const layers = await loadMockupLayers(specs, role, source, baseUrl);
+        put(arrays[role], compressedArrayFromLayers(layers));
+        layers.forEach((t) => t.dispose());
+      } else {
+        put(arrays[role], packMockupRole(data!.images, role));
+      }
+    }
+  }
+}
+
 export interface OpenOptions {
   onProgress?: (fraction: number, stage?: string) => void;
-  /** Keep the atlas's RGBA bytes (the curator re-segments and re-measures); otherwise dropped. */
-  keepAtlasPixels?: boolean;
+  /**
+   * Keep what editing needs (curator mode): the atlas's RGBA bytes, the labels, the mesh arrays and
+   * every texture's CPU copy. Otherwise each texture is uploaded at once and its pixels dropped
+   * (restorePixels() reads them again after a lost context), and the arrays are not kept.
+   */
+  editable?: boolean;
+  /** Which GPU copies (block-compressed KTX2s) to sample; default the best this GPU supports. */
+  gpuCopies?: GpuCopyPreference;
 }
 
 export async function openObjectScene(
@@ -220,8 +356,12 @@ export async function openObjectScene(
 ): Promise<ObjectScene> {
   const modelPath = manifest.model.gltf;
   const atlasPath = manifest.model.atlas.path;
+  const gpuCopies = options.gpuCopies ?? 'auto';
+  const atlasCopy = pickGpuCopy(manifest.model.atlas.gpu, renderer, gpuCopies);
+  const atlasCopyField = atlasCopy ? `model.atlas.gpu.${atlasCopy.format} (${atlasCopy.path})` : '';
   const segPath = manifest.segmentation?.path;
-  const [gltf, atlasBitmap, segBytes, mockupData] = await Promise.all([
+  const warnings: string[] = [];
+  const [gltf, atlasBitmap, atlasGpu, segBytes, mockupData] = await Promise.all([
     guarded(modelPath, () => loadGltf(new URL(modelPath, baseUrl).href, renderer)),
     guarded(atlasPath, async () => {
       const bytes = await fetchBytes(new URL(atlasPath, baseUrl).href);
@@ -229,6 +369,12 @@ export async function openObjectScene(
       if (kind === 'exr' || kind === 'hdr') throw new Error('an atlas must be an 8-bit sRGB image (PNG, JPEG or WebP), not a float image');
       return decodeBitmap(bytes, `image/${kind}`);
     }),
+    atlasCopy
+      ? guarded(atlasCopyField, () => loadGpuCopy(new URL(atlasCopy.path, baseUrl).href, atlasCopy.format)).catch((e: Error) => {
+          warnings.push(`${e.message}; the atlas image ${atlasPath} is used instead`);
+          return null;
+        })
+      : Promise.resolve(null),
     segPath ? guarded(segPath, () => fetchBytes(new URL(segPath, baseUrl).href)) : Promise.resolve(null),
     loadMockups(manifest, baseUrl),
   ]);
@@ -237,12 +383,18 @@ export async function openObjectScene(
     created.push(x);
     return x;
   };
+  let gpuAtlas: CompressedTexture | null = atlasGpu;
   try {
     const width = atlasBitmap.width;
     const height = atlasBitmap.height;
     const { widthPx, heightPx } = manifest.model.atlas;
     if ((widthPx && width !== widthPx) || (heightPx && height !== heightPx)) {
       throw new AssetError(atlasPath, `is ${width} x ${height} px but object.json says ${widthPx} x ${heightPx}`);
+    }
+    if (gpuAtlas && (gpuAtlas.image.width !== width || gpuAtlas.image.height !== height)) {
+      warnings.push(`${atlasCopyField}: is ${gpuAtlas.image.width} x ${gpuAtlas.image.height} px but the atlas ${atlasPath} is ${width} x ${height}; the atlas image is used instead`);
+      gpuAtlas.dispose();
+      gpuAtlas = null;
     }
     const meshes: Mesh[] = [];
     gltf.scene.traverse((o) => {
@@ -277,14 +429,34 @@ export async function openObjectScene(
     const capturedStats = regionLabStats(rgba, labels, regionCount);
     const balancedStats = regionLabStats(applyMatrix3ToRgba8(rgba, wb.elements), labels, regionCount);
 
-    const atlas = keep(new Texture(atlasBitmap));
-    atlas.name = `atlas ${atlasPath}`;
-    configureTexture(atlas, { role: 'baseColour' });
+    let atlas: Texture;
+    if (gpuAtlas) {
+      atlas = keep(gpuAtlas);
+      atlas.name = `atlas ${atlasCopy!.path} (${atlasCopy!.format})`;
+      configureTexture(atlas, { role: 'baseColour' });
+      atlas.generateMipmaps = false; // the file carries its mip chain; compressed levels cannot be generated
+      atlasBitmap.close(); // read once for the statistics; the GPU samples the compressed copy
+    } else {
+      atlas = keep(new Texture(atlasBitmap));
+      atlas.name = `atlas ${atlasPath}`;
+      configureTexture(atlas, { role: 'baseColour' });
+    }
+    const atlasSource: TextureSource = gpuAtlas ? atlasCopy!.format : 'image';
     const labelTex = keep(labelTexture(labels, width, height));
     labelTex.name = `segmentation ${segPath ?? '(segmented on load)'}`;
 
-    const { arrays, mockups, fibre } = buildMockups(mockupData, mesh, manifest.model.metresPerUnit ?? 1);
+    const compressed: Partial<Record<MockupRole, Texture>> = {};
+    const firstDiffuse = mockupData.images[0]?.diffuse;
+    if (firstDiffuse) {
+      for (const role of MOCKUP_ROLES) {
+        const t = await loadMockupGpuRole(mockupData.specs, role, baseUrl, renderer, firstDiffuse, warnings, gpuCopies);
+        if (t) compressed[role] = t;
+      }
+    }
+    const { arrays, mockups, fibre } = buildMockups(mockupData, compressed, mesh, manifest.model.metresPerUnit ?? 1);
     if (arrays) for (const t of Object.values(arrays)) keep(t);
+    const mockupSources: Partial<Record<MockupRole, TextureSource>> = {};
+    if (arrays) for (const role of MOCKUP_ROLES) mockupSources[role] = compressed[role] ? mockupRoleFormat(mockupData.specs, role, renderer, gpuCopies)! : 'image';
     const materials: FugitiveMaterial[] = [];
     const compareMaterials: FugitiveMaterial[] = [];
     for (const m of meshes) {
@@ -311,9 +483,20 @@ export async function openObjectScene(
       compareMaterials.push(make());
     }
 
+    // Visitor and kiosk: every texture goes to the GPU now and its CPU copy is dropped (the labels
+    // only when they can be read again from the baked file).
+    const editable = options.editable ?? false;
+    const releasedLabels = !editable && baked;
+    if (!editable) {
+      uploadAndRelease(atlas, renderer);
+      if (releasedLabels) uploadAndRelease(labelTex, renderer);
+      if (arrays) for (const t of Object.values(arrays)) uploadAndRelease(t, renderer);
+    }
+
     const root = new Group();
     root.name = `object:${manifest.id}`;
     let scene: ObjectScene;
+    let disposed = false;
     gltf.scene.scale.setScalar(manifest.model.metresPerUnit ?? 1);
     root.add(gltf.scene);
     scene = {
@@ -327,30 +510,39 @@ export async function openObjectScene(
       compareMaterials,
       atlas,
       atlasSize: { width, height },
-      labels: { data: labels, texture: labelTex, baked },
+      atlasSource,
+      labels: { data: releasedLabels ? null : labels, texture: labelTex, baked },
       capturedStats,
       balancedStats,
       mockups,
-      mesh,
-      atlasRgba: options.keepAtlasPixels ? rgba : null,
+      mockupSources,
+      mesh: editable ? mesh : null,
+      atlasRgba: editable ? rgba : null,
+      warnings,
       whiteBalance: wb.elements,
       setLabels: (next: Uint8Array) => {
         if (next.length !== width * height) throw new RangeError(`labels: ${next.length} texels for a ${width} x ${height} atlas`);
-        if (!scene.atlasRgba) throw new Error('setLabels needs the atlas pixels (open with keepAtlasPixels)');
+        if (!scene.atlasRgba || !scene.labels.data) throw new Error('setLabels needs an editable scene (open with editable: true)');
         scene.labels.data.set(next);
         scene.labels.texture.needsUpdate = true;
         scene.capturedStats = regionLabStats(scene.atlasRgba, next, regionCount);
         scene.balancedStats = regionLabStats(applyMatrix3ToRgba8(scene.atlasRgba, wb.elements), next, regionCount);
       },
+      restorePixels: () =>
+        editable
+          ? Promise.resolve()
+          : reloadPixels(manifest, baseUrl, renderer, { texture: atlas, source: atlasSource }, releasedLabels ? labelTex : null, arrays, mockupSources, () => !disposed),
       dispose: () => {
+        disposed = true;
         created.forEach((c) => c.dispose());
-        atlasBitmap.close();
+        if (!gpuAtlas) (atlas.image as ImageBitmap | null)?.close?.();
       },
     };
     return scene;
   } catch (e) {
     created.forEach((c) => c.dispose());
     atlasBitmap.close();
+    gpuAtlas?.dispose();
     throw e;
   }
 }

@@ -6,15 +6,27 @@ import type { RenderStats } from '../app/api';
 
 const BYTES_PER_TEXEL_RGBA8 = 4;
 
+/**
+ * Estimated GPU bytes of a texture: every layer, with its mip chain. A compressed texture counts its
+ * blocks as stored; an uncompressed one its texels at the bytes its data holds (images count as
+ * RGBA8). A texture whose CPU pixels were dropped after upload keeps its figure in userData.gpuBytes.
+ */
 export function textureBytes(texture: Texture): number {
-  const image = texture.image as { width?: number; height?: number; data?: ArrayBufferView } | undefined;
+  const kept = texture.userData?.gpuBytes;
+  if (texture.userData?.released && typeof kept === 'number') return kept;
+  const mipmaps = (texture.mipmaps ?? []) as { data?: ArrayBufferView }[];
+  if ((texture as Texture & { isCompressedTexture?: boolean }).isCompressedTexture) {
+    return mipmaps.reduce((sum, m) => sum + (m?.data?.byteLength ?? 0), 0);
+  }
+  const image = texture.image as { width?: number; height?: number; depth?: number; data?: ArrayBufferView | null } | undefined;
   const w = image?.width ?? 0;
   const h = image?.height ?? 0;
   if (!w || !h) return 0;
+  // data holds every layer of an array texture, so its bytes per (w x h) texel include the depth.
   const bpp = image?.data ? Math.max(1, image.data.byteLength / (w * h)) : BYTES_PER_TEXEL_RGBA8;
   const base = w * h * bpp;
   // A full mip chain adds one third.
-  return texture.generateMipmaps || (texture.mipmaps?.length ?? 0) > 1 ? Math.ceil((base * 4) / 3) : base;
+  return texture.generateMipmaps || mipmaps.length > 1 ? Math.ceil((base * 4) / 3) : base;
 }
 
 export function geometryBytes(geometry: BufferGeometry): number {

@@ -39,9 +39,16 @@ export class Viewer {
   /** Milliseconds the last frame's render() call took on the CPU side (SwiftShader: CPU time). */
   lastFrameMs = 0;
   frameCount = 0;
-  /** WebGL context losses survived (the renderer, textures and programs are restored by three.js). */
+  /** WebGL context losses seen, and restores completed (programs rebuilt, every texture uploaded again). */
   contextLosses = 0;
+  contextRestores = 0;
   contextLost = false;
+  /**
+   * Called when a lost context comes back, before anything is drawn: puts back the pixels of textures
+   * that dropped their CPU copy after upload (three.js re-uploads the rest itself). Drawing resumes
+   * when it resolves (or fails).
+   */
+  onContextRestore: (() => Promise<void>) | null = null;
   private readonly maxPixelRatio: number;
   private readonly resizeObserver: ResizeObserver;
   private frameRequested = false;
@@ -59,7 +66,8 @@ export class Viewer {
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.requestRender());
     // A lost context (GPU reset, driver update, too many tabs) comes back: three.js re-creates its
-    // programs and re-uploads every texture whose image it still holds, so we only draw again.
+    // programs and re-uploads every texture whose image it still holds; onContextRestore puts back
+    // the pixels the object's textures dropped after upload, then we draw again.
     canvas.addEventListener('webglcontextlost', this.onContextLost, false);
     canvas.addEventListener('webglcontextrestored', this.onContextRestored, false);
     this.resizeObserver = new ResizeObserver(() => this.resize());
@@ -75,11 +83,18 @@ export class Viewer {
     this.contextLosses++;
   };
   private readonly onContextRestored = (): void => {
-    this.contextLost = false;
-    // three.js rebuilds its GL state on restore, but its clear colour starts again from black.
-    this.renderer.setClearColor(this.background, 1);
-    this.resize();
-    this.requestRender();
+    const restore = this.onContextRestore ? this.onContextRestore() : Promise.resolve();
+    void restore
+      .catch((e: unknown) => console.error('fadeatlas: restoring the textures after a lost WebGL context failed:', e))
+      .then(() => {
+        if (this.disposed) return;
+        this.contextLost = false;
+        this.contextRestores++;
+        // three.js rebuilds its GL state on restore, but its clear colour starts again from black.
+        this.renderer.setClearColor(this.background, 1);
+        this.resize();
+        this.requestRender();
+      });
   };
 
   resize(): void {

@@ -14,6 +14,8 @@ export const STRINGS = {
   dropHint: 'Drop an object folder (or its object.json with its files) to open it',
   keptPrevious: 'The object that was open before is still shown.',
   spectralUnavailable: 'The spectral modes are not available for this object:',
+  gpuCopyReplaced: 'A compressed texture of this object could not be used; its image is shown instead (the colours are the same, it only takes more memory):',
+  restoreFailed: 'The display was reset and the object could not be read again. Reload the page to see it.',
   webglMissing: 'This browser cannot draw 3D graphics (WebGL 2 is not available).',
   summaryReady: (title: string) => `${title}, shown as it looks today.`,
   summaryLoading: (title: string) => `Loading ${title}…`,

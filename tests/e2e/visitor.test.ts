@@ -321,6 +321,8 @@ describe('kiosk', () => {
 
   it('recovers from WebGL context loss and draws again', async () => {
     const page = await open('object=kimono');
+    // Mockup mode samples every texture: the atlas, the labels and the four mockup arrays.
+    await page.evaluate(() => window.fadeatlas.setMode('mockup'));
     const before = await shot(page);
     await page.evaluate(async () => {
       const gl = (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext();
@@ -330,10 +332,13 @@ describe('kiosk', () => {
       ext.restoreContext();
     });
     await page.waitForFunction(() => window.fadeatlas.debug().contextLosses === 1);
-    await page.waitForTimeout(500);
+    // The textures dropped their CPU copies after upload: the object reads them again, then draws.
+    await page.waitForFunction(() => window.fadeatlas.debug().contextRestores === 1, undefined, { timeout: 20_000 });
     const after = await shot(page, 'kimono-after-context-loss');
     const diff = count(changed(before, after, 12));
     expect(diff, 'the restored frame matches the one before the loss').toBeLessThan(0.01 * VIEW.width * VIEW.height);
+    const gpu = await page.evaluate(() => window.fadeatlas.stats().gpuBytesEstimate);
+    expect(gpu, 'the released textures keep their GPU size estimate').toBeGreaterThan(10e6);
     await page.context().close();
   });
 });

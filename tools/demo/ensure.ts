@@ -10,16 +10,17 @@ import { DEFAULT_SEED, generateDemo, writeDatasetIndex } from './generateDemo';
 import { writeFileMkdir } from './pngFile';
 import { bake, DEFAULT_BAKE_OPTIONS } from '../cli';
 
-const ENTRY = 'tools/demo/generateDemo.ts';
+/** The generator, and the bake it runs on its output (segmentation, unmixing, KTX2 copies). */
+const ENTRIES = ['tools/demo/generateDemo.ts', 'tools/cli.ts'];
 
 /**
- * The generator's source files: the transitive closure of relative imports from its entry, so the
+ * The generator's and bake's source files: the transitive closure of relative imports from their entries, so the
  * files of src/colour, src/spectral and src/demo-data it really uses count, and their neighbours
  * being edited does not force a regeneration.
  */
 export function generatorSources(root: string): string[] {
   const seen = new Set<string>();
-  const stack = [join(root, ENTRY)];
+  const stack = ENTRIES.map((e) => join(root, e));
   const importRe = /(?:from|import)\s*\(?\s*['"](\.{1,2}\/[^'"]+)['"]/g;
   while (stack.length > 0) {
     const file = stack.pop() as string;
@@ -48,8 +49,10 @@ export function demoInputHash(root: string, scale: DemoScaleName, seed: number):
       h.update('\0');
     }
   }
-  const pngPkg = join(root, 'node_modules/fast-png/package.json');
-  if (existsSync(pngPkg)) h.update(`fast-png@${(JSON.parse(readFileSync(pngPkg, 'utf8')) as { version: string }).version}`);
+  for (const pkg of ['fast-png', 'ktx2-encoder']) {
+    const file = join(root, `node_modules/${pkg}/package.json`);
+    if (existsSync(file)) h.update(`${pkg}@${(JSON.parse(readFileSync(file, 'utf8')) as { version: string }).version}`);
+  }
   return h.digest('hex');
 }
 

@@ -1,6 +1,6 @@
 // Generates the demo objects into a datasets folder and refreshes its index.json, which lists every
 // folder holding an object.json (so a museum's own objects dropped beside the demos are listed too).
-import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import type { DemoScale } from './demoScale';
 import { dressGarment } from './dressGarment';
@@ -21,6 +21,9 @@ export interface GenerateDemoOptions {
 export function generateDemo(o: GenerateDemoOptions): Array<{ id: string; triangles: number; files: number; ms: number }> {
   const garments = [kimonoGarment(o.seed), dressGarment(o.seed + 1)].filter((g) => !o.only || g.id === o.only);
   const results = garments.map((g) => {
+    // A demo's folder is wholly generated (and baked): start it empty, so no file of an older
+    // generator or bake lingers (and gets served).
+    rmSync(join(o.outDir, g.id), { recursive: true, force: true });
     const r = generateObject(g, o.scale, o.seed, o.outDir, o.truthDir);
     return { id: g.id, triangles: r.triangles, files: r.files.length, ms: r.ms };
   });

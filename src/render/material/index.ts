@@ -5,7 +5,18 @@ export { createFugitiveUniforms, FIBRE_DEFAULTS, MAX_LIGHTS, MAX_REGIONS, type F
 export { setLights } from './lights';
 export { spotPreset, LIGHT_MIN_KELVIN, LIGHT_MAX_KELVIN, type LightParams, type SpotLightParams, type DirectionalLightParams, type PointLightParams, type AmbientLightParams, type HemisphereLightParams } from './lightParams';
 export { setRegion, clearRegion, clearRegions, type RegionSlotParams } from './regions';
-export { packMockupTextures, bindMockupTextures, type DecodedImage, type MockupMapImages, type MockupTextureArrays } from './mockupTextures';
+export {
+  packMockupTextures,
+  packMockupRole,
+  configureMockupArray,
+  mockupRoleIsSrgb,
+  bindMockupTextures,
+  MOCKUP_ROLES,
+  type MockupRole,
+  type DecodedImage,
+  type MockupMapImages,
+  type MockupTextureArrays,
+} from './mockupTextures';
 export { whiteBalanceMatrix, whiteBalanceLinearSrgb, captureWhiteXyz, type CaptureIlluminant } from './whiteBalance';
 export { uvRepeatForPhysicalSize } from './tiling';
 export { resolveIncludes } from './includeResolver';

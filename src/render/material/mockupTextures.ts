@@ -10,6 +10,7 @@ import {
   RGBAFormat,
   SRGBColorSpace,
   UnsignedByteType,
+  type Texture,
 } from 'three';
 
 /** A decoded image: `channels` interleaved samples per pixel, 8- or 16-bit. */
@@ -29,11 +30,15 @@ export interface MockupMapImages {
   specularColourSpace?: 'srgb' | 'linear';
 }
 
+export type MockupRole = 'diffuse' | 'normal' | 'specular' | 'roughness';
+export const MOCKUP_ROLES: readonly MockupRole[] = ['diffuse', 'normal', 'specular', 'roughness'];
+
+/** One array texture per map role (a DataArrayTexture, or a CompressedArrayTexture from KTX2 layers). */
 export interface MockupTextureArrays {
-  diffuse: DataArrayTexture;
-  normal: DataArrayTexture;
-  specular: DataArrayTexture;
-  roughness: DataArrayTexture;
+  diffuse: Texture;
+  normal: Texture;
+  specular: Texture;
+  roughness: Texture;
 }
 
 /**
@@ -68,39 +73,55 @@ function arrayTexture(data: Uint8Array, width: number, height: number, layers: n
   const t = new DataArrayTexture(data, width, height, layers);
   t.format = RGBAFormat;
   t.type = UnsignedByteType;
+  t.generateMipmaps = true;
+  t.unpackAlignment = 1;
+  configureMockupArray(t, srgb);
+  return t;
+}
+
+/** Whether a role's array is sampled as sRGB: diffuse always, specular unless declared linear. */
+export function mockupRoleIsSrgb(role: MockupRole, specularColourSpace: 'srgb' | 'linear' | undefined): boolean {
+  return role === 'diffuse' || (role === 'specular' && (specularColourSpace ?? 'srgb') === 'srgb');
+}
+
+/** Sampler state every mockup array shares, whatever its storage: tiled, trilinear, colour space by role. */
+export function configureMockupArray(t: Texture, srgb: boolean): void {
   t.colorSpace = srgb ? SRGBColorSpace : NoColorSpace;
   t.wrapS = RepeatWrapping;
   t.wrapT = RepeatWrapping;
   t.magFilter = LinearFilter;
   t.minFilter = LinearMipmapLinearFilter;
-  t.generateMipmaps = true;
-  t.unpackAlignment = 1;
   t.needsUpdate = true;
-  return t;
 }
 
 /**
- * Layer k of every array is mockups[k]; all layers take the size of mockups[0]'s diffuse map.
- * Colour spaces: diffuse sRGB; normal and roughness linear; specular as declared (default sRGB).
- * Images keep their stored row order (no flip), as glTF UVs (v down) expect.
+ * The array of one map role: layer k is mockups[k]; every layer takes the size of mockups[0]'s
+ * diffuse map. Colour spaces: diffuse sRGB; normal and roughness linear; specular as declared
+ * (default sRGB). Images keep their stored row order (no flip), as glTF UVs (v down) expect.
  */
-export function packMockupTextures(mockups: readonly MockupMapImages[]): MockupTextureArrays {
+export function packMockupRole(mockups: readonly MockupMapImages[], role: MockupRole): DataArrayTexture {
   if (mockups.length === 0) throw new RangeError('packMockupTextures: no mockups');
   const specSrgb = mockups[0].specularColourSpace ?? 'srgb';
-  if (mockups.some((m) => (m.specularColourSpace ?? 'srgb') !== specSrgb)) {
+  if (role === 'specular' && mockups.some((m) => (m.specularColourSpace ?? 'srgb') !== specSrgb)) {
     throw new RangeError('packMockupTextures: all specular maps in one array must share a colour space');
   }
   const width = mockups[0].diffuse.width, height = mockups[0].diffuse.height, layers = mockups.length;
-  const make = (pick: (m: MockupMapImages) => DecodedImage, srgb: boolean): DataArrayTexture => {
-    const data = new Uint8Array(width * height * 4 * layers);
-    mockups.forEach((m, k) => writeLayer(pick(m), data, width, height, k));
-    return arrayTexture(data, width, height, layers, srgb);
-  };
+  const data = new Uint8Array(width * height * 4 * layers);
+  mockups.forEach((m, k) => writeLayer(m[role], data, width, height, k));
+  return arrayTexture(data, width, height, layers, mockupRoleIsSrgb(role, specSrgb));
+}
+
+/** All four arrays from decoded maps (see packMockupRole). */
+export function packMockupTextures(mockups: readonly MockupMapImages[]): Record<MockupRole, DataArrayTexture> {
+  if (mockups.length === 0) throw new RangeError('packMockupTextures: no mockups');
+  if (mockups.some((m) => (m.specularColourSpace ?? 'srgb') !== (mockups[0].specularColourSpace ?? 'srgb'))) {
+    throw new RangeError('packMockupTextures: all specular maps in one array must share a colour space');
+  }
   return {
-    diffuse: make((m) => m.diffuse, true),
-    normal: make((m) => m.normal, false),
-    specular: make((m) => m.specular, specSrgb === 'srgb'),
-    roughness: make((m) => m.roughness, false),
+    diffuse: packMockupRole(mockups, 'diffuse'),
+    normal: packMockupRole(mockups, 'normal'),
+    specular: packMockupRole(mockups, 'specular'),
+    roughness: packMockupRole(mockups, 'roughness'),
   };
 }
 

@@ -9,7 +9,7 @@ import { regionSlots } from '../../render/appearance';
 import { SegmentationPreview, MAX_PREVIEW_REGIONS } from '../../render/segmentationPreview';
 import { JobCancelledError, type RunningJob } from '../../workers/client';
 import type { SegmentationJobResult } from '../../workers/segmentation.worker';
-import { segmentInWorker } from '../../render/objectScene';
+import { segmentInWorker, editableParts } from '../../render/objectScene';
 import { editableRegions, manifestWithRules, regionRules, type EditableRegion } from './rulesModel';
 import { boxAroundHsv, DEFAULT_TOLERANCE, texelHsv, uvToTexel, type HsvTolerance } from './pickBox';
 import { createProgressRow } from './progressRow';
@@ -348,7 +348,8 @@ export function mountCurator(host: CuratorHost): void {
   const refreshRegionStats = (): void => {
     if (!scene) return;
     const { width, height } = scene.atlasSize;
-    const stats = regionAreaStats(scene.labels.data, width, height, regions.length, scene.mesh);
+    const { labels, mesh } = editableParts(scene);
+    const stats = regionAreaStats(labels, width, height, regions.length, mesh);
     regionStats.replaceChildren();
     stats.forEach((s, i) => {
       const row = document.createElement('div');
@@ -367,7 +368,7 @@ export function mountCurator(host: CuratorHost): void {
     const rgba = s?.atlasRgba;
     if (!s || !rgba || applyJob) return;
     const { width, height } = s.atlasSize;
-    const job = segmentInWorker(rgba.slice(), width, height, regionRules(regions), s.mesh, (f, stage) => progress.update(f, stage));
+    const job = segmentInWorker(rgba.slice(), width, height, regionRules(regions), editableParts(s).mesh, (f, stage) => progress.update(f, stage));
     applyJob = job;
     progress.start('Segmenting (eq. 1, clean-up, gutter)', () => job.cancel());
     applyPromise = job.promise.then(
@@ -528,7 +529,7 @@ export function mountCurator(host: CuratorHost): void {
       if (!hit) return null;
       const t = uvToTexel(hit.u, hit.v, scene.atlasSize.width, scene.atlasSize.height);
       const hsv = scene.atlasRgba ? texelHsv(scene.atlasRgba, scene.atlasSize.width, t.x, t.y) : ([0, 0, 0] as [number, number, number]);
-      return { ...hit, ...t, label: scene.labels.data[t.y * scene.atlasSize.width + t.x], hsv };
+      return { ...hit, ...t, label: editableParts(scene).labels[t.y * scene.atlasSize.width + t.x], hsv };
     },
     labelsDigest: () => {
       const l = scene?.labels.data ?? new Uint8Array(0);

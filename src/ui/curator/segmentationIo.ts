@@ -3,7 +3,7 @@
 import type GUI from 'lil-gui';
 import type { CuratorHost } from '../../app/curatorHost';
 import { formatProblem, serializeObject, validateObject } from '../../dataset';
-import type { ObjectScene } from '../../render/objectScene';
+import { editableParts, type ObjectScene } from '../../render/objectScene';
 import { decodeSegmentationPng, encodeSegmentationPng } from '../../segmentation';
 import { chooseFile, downloadBytes, fileSafe } from './download';
 import { editableRegions, manifestWithRules, type EditableRegion } from './rulesModel';
@@ -25,7 +25,7 @@ export function mountSegmentationIo(gui: GUI, host: CuratorHost, ctx: Segmentati
       const s = ctx.scene();
       if (!s) return;
       const { width, height } = s.atlasSize;
-      downloadBytes(`${fileSafe(s.id)}-segmentation.png`, encodeSegmentationPng(s.labels.data, width, height), 'image/png');
+      downloadBytes(`${fileSafe(s.id)}-segmentation.png`, encodeSegmentationPng(editableParts(s).labels, width, height), 'image/png');
       status.textContent = `Exported the segmentation atlas (${width} x ${height}, label ids 0..${ctx.regions().length}).`;
     },
     exportJson: () => {
