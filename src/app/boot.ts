@@ -42,7 +42,7 @@ import type { AppStateSnapshot, FadeatlasApi, LightSetting, ModeName, PageState,
 import type { TargetProvider } from '../render/appearance';
 import { collectStats, gpuBreakdown } from '../render/stats';
 import { decodeImage, fetchBytes, toRgba8 } from '../render/imagePixels';
-import type { GpuCopyPreference } from '../render/gpuTextures';
+import { supportedGpuFormat, type GpuCopyPreference } from '../render/gpuTextures';
 import type { CuratorHost } from './curatorHost';
 
 interface OpenObject {
@@ -803,7 +803,7 @@ export async function boot(): Promise<void> {
     const v = viewer;
     const opts = kioskOptionsFromUrl(params);
     const startObject = current?.scene.id ?? null;
-    void import('./offline').then((m) => m.startOffline({ objects: kioskObjects(params, index.map((e) => e.id)) })).catch((e) => {
+    void import('./offline').then((m) => m.startOffline({ objects: kioskObjects(params, index.map((e) => e.id)), gpuFormat: supportedGpuFormat(v.renderer, gpuCopyPreference) })).catch((e) => {
       console.warn('offline precache failed', e);
     });
     kiosk = startKiosk(opts, {

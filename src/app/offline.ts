@@ -8,6 +8,8 @@ import type { PrecacheReply, PrecacheRequest } from '../sw/serviceWorker';
 export interface OfflineOptions {
   /** Index ids of the objects to keep available offline. */
   objects: string[];
+  /** The GPU-copy format this kiosk's GPU samples (the others are not cached); null: none. */
+  gpuFormat: 'astc4x4' | 'bc7' | null;
 }
 
 export type OfflineStatus = 'off' | 'registering' | 'caching' | 'ready' | 'error';
@@ -28,8 +30,11 @@ async function gltfDependencies(gltfUrl: URL): Promise<URL[]> {
     .map((u) => new URL(u, gltfUrl));
 }
 
-async function objectUrls(manifest: ObjectManifest, baseUrl: URL): Promise<URL[]> {
-  const files = assetPaths(manifest).map((a) => new URL(a.path, baseUrl));
+async function objectUrls(manifest: ObjectManifest, baseUrl: URL, gpuFormat: OfflineOptions['gpuFormat']): Promise<URL[]> {
+  // Of the GPU copies only the ones this GPU samples: the others would never be read here.
+  const files = assetPaths(manifest)
+    .filter((a) => !/\.gpu\.[^.]+$/.test(a.field) || a.field.endsWith(`.gpu.${gpuFormat}`))
+    .map((a) => new URL(a.path, baseUrl));
   return [...files, ...(await gltfDependencies(new URL(manifest.model.gltf, baseUrl)))];
 }
 
@@ -64,7 +69,7 @@ export async function startOffline(options: OfflineOptions): Promise<void> {
       if (!entry) throw new Error(`kioskObjects names "${id}", which is not in datasets/index.json`);
       const { manifest, baseUrl } = await fetchManifest(entry);
       refresh.push(new URL(entry.path, new URL('datasets/', scope)));
-      urls.push(...(await objectUrls(manifest, baseUrl)));
+      urls.push(...(await objectUrls(manifest, baseUrl, options.gpuFormat)));
     }
     const outside = [...urls, ...refresh].find((u) => u.origin !== location.origin || !u.href.startsWith(scope.href));
     if (outside) throw new Error(`${outside.href} is outside the app's folder and cannot be kept offline`);

@@ -44,6 +44,11 @@ export function pickGpuCopy(copies: GpuCopies | undefined, renderer: WebGLRender
   return null;
 }
 
+/** The GPU-copy format this renderer samples first under `preference`, or null (then images are sampled). */
+export function supportedGpuFormat(renderer: WebGLRenderer, preference: GpuCopyPreference = 'auto'): GpuFormat | null {
+  return pickGpuCopy({ astc4x4: 'x.ktx2', bc7: 'x.ktx2' }, renderer, preference)?.format ?? null;
+}
+
 async function inflate(data: Uint8Array): Promise<Uint8Array> {
   const stream = new Blob([data as BlobPart]).stream().pipeThrough(new DecompressionStream('deflate'));
   return new Uint8Array(await new Response(stream).arrayBuffer());

@@ -183,7 +183,8 @@ describe('atlas size and asset list', () => {
 
   it('lists every file the example names', () => {
     const list = assetPaths(exampleManifest());
-    expect(list).toHaveLength(2 + 1 + 2 * 4 + 3 + 2 + 1);
+    expect(list).toHaveLength(2 + 2 + 1 + 2 * 4 + 3 + 2 + 1);
+    expect(list).toContainEqual({ field: 'model.atlas.gpu.bc7', path: 'atlas.bc7.ktx2' });
     expect(list).toContainEqual({ field: 'mockups[1].maps.roughness.path', path: 'mockups/silk-green-aged-259h/roughness.png' });
     expect(list).toContainEqual({ field: 'hyperspectral[0].data', path: 'hsi/detail.raw' });
   });
