@@ -492,6 +492,10 @@ export async function boot(): Promise<void> {
       updateSplit();
       for (const fn of objectListeners) fn(scene);
       await v.nextFrame();
+      // What the first frame did not sample goes to the GPU once that frame is on screen, so no
+      // later mode change stalls and the decoded pixels are dropped before the visitor does anything.
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      if (generation === loadGeneration) scene.uploadRest();
       setState('ready');
     } catch (e) {
       const reason = e instanceof ObjectLoadError ? e.lines : [String((e as Error)?.message ?? e)];

@@ -137,11 +137,13 @@ export function compressedArrayFromLayers(layers: readonly CompressedTexture[]):
 }
 
 /**
- * Uploads `texture` now and then drops its CPU-side pixels (a DataTexture's data, a compressed
- * texture's mip data, an ImageBitmap), keeping its estimated GPU size in userData.gpuBytes. The
- * texture must not be re-uploaded until its pixels are put back (see restorePixels).
+ * Uploads `texture` now (or, with `now` false, at its first use or the next uploadAndRelease) and
+ * then drops its CPU-side pixels (a DataTexture's data, a compressed texture's mip data, an
+ * ImageBitmap), keeping its estimated GPU size in userData.gpuBytes. The texture must not be
+ * re-uploaded until its pixels are put back (see restorePixels).
  */
-export function uploadAndRelease(texture: Texture, renderer: WebGLRenderer): void {
+export function uploadAndRelease(texture: Texture, renderer: WebGLRenderer, now = true): void {
+  if (texture.userData.released) return;
   const bytes = textureBytes(texture);
   texture.onUpdate = () => {
     texture.userData.gpuBytes = bytes;
@@ -155,7 +157,7 @@ export function uploadAndRelease(texture: Texture, renderer: WebGLRenderer): voi
     }
     texture.userData.released = true;
   };
-  renderer.initTexture(texture);
+  if (now) renderer.initTexture(texture);
 }
 
 /** Puts pixels back into a released texture (after a lost WebGL context) and uploads it again. */

@@ -88,6 +88,8 @@ export interface ObjectScene {
   whiteBalance: ArrayLike<number>;
   /** Replaces the segmentation labels (same size) and re-measures the region statistics (editable only). */
   setLabels(labels: Uint8Array): void;
+  /** Uploads (and, unless editable, drops the CPU pixels of) every texture the first frame did not need. */
+  uploadRest(): void;
   /**
    * After a lost WebGL context: reads again the pixels of every texture that dropped its CPU copy
    * once uploaded, and uploads them. Resolves when the scene can draw again.
@@ -487,10 +489,12 @@ export async function openObjectScene(
     // only when they can be read again from the baked file).
     const editable = options.editable ?? false;
     const releasedLabels = !editable && baked;
+    // The atlas now (the first frame samples it); the labels and mockup arrays on first use or when
+    // uploadRest() runs, right after the first frame, so the object appears sooner.
+    const rest: Texture[] = [...(releasedLabels ? [labelTex] : []), ...(arrays ? Object.values(arrays) : [])];
     if (!editable) {
       uploadAndRelease(atlas, renderer);
-      if (releasedLabels) uploadAndRelease(labelTex, renderer);
-      if (arrays) for (const t of Object.values(arrays)) uploadAndRelease(t, renderer);
+      for (const t of rest) uploadAndRelease(t, renderer, false);
     }
 
     const root = new Group();
@@ -527,6 +531,9 @@ export async function openObjectScene(
         scene.labels.texture.needsUpdate = true;
         scene.capturedStats = regionLabStats(scene.atlasRgba, next, regionCount);
         scene.balancedStats = regionLabStats(applyMatrix3ToRgba8(scene.atlasRgba, wb.elements), next, regionCount);
+      },
+      uploadRest: () => {
+        if (!editable && !disposed) for (const t of rest) if (!t.userData.released) renderer.initTexture(t);
       },
       restorePixels: () =>
         editable

@@ -76,8 +76,8 @@ describe('memory after load', () => {
   it.each(['kimono', 'dress'])('the %s keeps none of its large buffers in the JS heap in the visitor view', async (id) => {
     const { page, log } = await openPage(browser, `${baseUrl}?object=${id}`, { width: 480, height: 320 });
     await waitForReady(page);
-    await page.evaluate(() => window.fadeatlas.setMode('mockup'));
-    await page.evaluate(() => window.fadeatlas.frame());
+    // Still in the opening mode, which samples neither labels nor mockups: they were uploaded (and
+    // their pixels dropped) right after the first frame all the same.
     const sizes = new Set(await bufferSizes(page));
     const inputs = largeInputs(id);
     console.log(`${id}: looked for ${Object.entries(inputs).map(([k, v]) => `${k} (${v} B)`).join(', ')}`);
