@@ -269,7 +269,7 @@ async function loadMockupGpuRole(
 }
 
 /**
- * Packs the decoded mockup maps into texture arrays (or takes the KTX2 arrays given) and measures
+ * Packs the decoded mockup maps into texture arrays (or takes the compressed arrays given) and measures
  * what the materials need from them. Its own function so that no closure of openObjectScene keeps
  * the decoded pixels alive once uploaded.
  */
@@ -342,8 +342,9 @@ export interface OpenOptions {
   onProgress?: (fraction: number, stage?: string) => void;
   /**
    * Keep what editing needs (curator mode): the atlas's RGBA bytes, the labels, the mesh arrays and
-   * every texture's CPU copy. Otherwise each texture is uploaded at once and its pixels dropped
-   * (restorePixels() reads them again after a lost context), and the arrays are not kept.
+   * every texture's CPU copy. Otherwise each texture's pixels are dropped once it is uploaded (the
+   * atlas at once, the rest on first use or uploadRest()); restorePixels() reads them again after a
+   * lost context; the arrays are not kept.
    */
   editable?: boolean;
   /** Which GPU copies (block-compressed KTX2s) to sample; default the best this GPU supports. */
