@@ -3,12 +3,13 @@
 // pure modules it uses, the PNG encoder's version, seed and scale) differs, or a listed file is gone.
 import { createHash } from 'node:crypto';
 import { existsSync, readFileSync, statSync } from 'node:fs';
-import { dirname, join, relative, resolve } from 'node:path';
+import { basename, dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { DEMO_SCALES, isDemoScaleName, type DemoScaleName } from './demoScale';
 import { DEFAULT_SEED, generateDemo, writeDatasetIndex } from './generateDemo';
 import { writeFileMkdir } from './pngFile';
-import { bake, DEFAULT_BAKE_OPTIONS } from '../cli';
+import { spawn } from 'node:child_process';
+import { createInterface } from 'node:readline';
 
 /** The generator, and the bake it runs on its output (segmentation, unmixing, KTX2 copies). */
 const ENTRIES = ['tools/demo/generateDemo.ts', 'tools/cli.ts'];
@@ -84,6 +85,19 @@ export function staleReason(root: string, outDir: string, truthDir: string, stam
   return null;
 }
 
+/** `fadeatlas bake <objectJson>` in its own process, its lines prefixed with the object's folder; rejects on failure. */
+function bakeInChild(root: string, objectJson: string): Promise<void> {
+  const label = `[${basename(dirname(objectJson))}] `;
+  return new Promise((resolvePromise, reject) => {
+    const child = spawn(process.execPath, [join(root, 'node_modules/tsx/dist/cli.mjs'), join(root, 'tools/cli.ts'), 'bake', objectJson], { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
+    for (const stream of [child.stdout, child.stderr]) {
+      createInterface({ input: stream }).on('line', (line) => process.stderr.write(label + line + '\n'));
+    }
+    child.on('error', reject);
+    child.on('close', (code) => (code === 0 ? resolvePromise() : reject(new Error(`demo: baking ${relative(root, objectJson)} failed (exit ${code})`))));
+  });
+}
+
 export async function ensureDemo(root: string, scale: DemoScaleName, seed: number, force: boolean): Promise<void> {
   const outDir = join(root, 'public/datasets');
   const truthDir = join(root, 'generated/truth');
@@ -101,9 +115,10 @@ export async function ensureDemo(root: string, scale: DemoScaleName, seed: numbe
   console.log(`demo: generating ${scale} datasets (seed ${seed}): ${reason}`);
   const results = generateDemo({ scale: DEMO_SCALES[scale], seed, outDir, truthDir });
   for (const r of results) console.log(`demo:   ${r.id}: ${r.triangles} triangles, ${r.files} files, ${(r.ms / 1000).toFixed(1)} s`);
-  // The demo objects ship baked, as a museum's would: the segmentation atlas and abundance maps
-  // come from the same `fadeatlas bake` a curator runs on their own object.
-  for (const r of results) await bake(join(outDir, r.id, 'object.json'), DEFAULT_BAKE_OPTIONS);
+  // The demo objects ship baked, as a museum's would: the segmentation atlas, abundance maps and
+  // GPU copies come from the same `fadeatlas bake` a curator runs on their own object. The bakes
+  // (mostly single-threaded UASTC encoding) run side by side, one process per object.
+  await Promise.all(results.map((r) => bakeInChild(root, join(outDir, r.id, 'object.json'))));
   const stamp: Stamp = { hash, scale, seed, objects: results.map((r) => r.id) };
   writeFileMkdir(stampPath, JSON.stringify(stamp, null, 2) + '\n');
   console.log(`demo: done in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
