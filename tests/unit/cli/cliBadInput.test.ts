@@ -3,7 +3,7 @@
 // as a user would run it; the folders are written to a temporary directory.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFile } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -81,6 +81,11 @@ describe('fadeatlas CLI on bad folders', () => {
     expect(v.stderr).toContain('object.json is valid');
     expect(b, b.stderr).toMatchObject({ code: 0 });
     expect(existsSync(join(folderOf('good'), 'segmentation.png'))).toBe(true);
+    // ... and the GPU copies of the atlas, named in object.json and on disk.
+    const baked = JSON.parse(readFileSync(join(folderOf('good'), 'object.json'), 'utf8')) as { model: { atlas: { gpu?: Record<string, string> } } };
+    expect(Object.keys(baked.model.atlas.gpu ?? {}).sort()).toEqual(['astc4x4', 'bc7']);
+    for (const f of Object.values(baked.model.atlas.gpu!)) expect(existsSync(join(folderOf('good'), f)), f).toBe(true);
+    expect(b.stderr).toMatch(/atlas: .*ΔE00 mean/);
     expect(s, s.stderr).toMatchObject({ code: 0 });
     expect(s.stderr).toContain('unmixed into 2 endmembers'); // the spectral control really unmixes
     expect(existsSync(join(folderOf('good-spectral'), 'bake/detail/abundances.f32'))).toBe(true);
@@ -96,10 +101,11 @@ describe('fadeatlas CLI on bad folders', () => {
   });
 
   it('names the folder when it does not exist or has no object.json, and refuses bad options', async () => {
-    const [missing, empty, option] = await Promise.all([
+    const [missing, empty, option, level] = await Promise.all([
       cli(['validate', join(root, 'no-such-folder')]),
       cli(['validate', join(root, 'empty-folder')]),
       cli(['bake', folderOf('good'), '--open', '-1']),
+      cli(['bake', folderOf('good'), '--ktx2-level', '7']),
     ]);
     expect(missing.code).not.toBe(0);
     expect(missing.stderr).toContain('no-such-folder does not exist');
@@ -107,5 +113,7 @@ describe('fadeatlas CLI on bad folders', () => {
     expect(empty.stderr).toContain('has no object.json');
     expect(option.code).not.toBe(0);
     expect(option.stderr).toContain('--open needs a whole number >= 0');
+    expect(level.code).not.toBe(0);
+    expect(level.stderr).toContain('--ktx2-level is 0 .. 4, got 7');
   });
 });
