@@ -7,14 +7,15 @@
 import { readFile, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { decode } from 'fast-png';
-import type { MockupSpec, ObjectManifest } from '../src/dataset';
+import type { GpuCopies, MockupSpec, ObjectManifest } from '../src/dataset';
 import { deltaE2000, srgb8ToLab } from '../src/colour';
 import { encodeKtx2, gpuKtx2FromUastc, transcodeKtx2, GPU_FORMATS } from './ktx2';
-import type { GpuCopies } from '../src/dataset';
 
 export interface Ktx2Quality {
-  /** Colour images: CIEDE2000 between the PNG and the transcoded level 0. */
+  /** Colour images: CIEDE2000 between the PNG and the transcoded level 0 ... */
   deltaE?: { mean: number; p99: number; max: number };
+  /** ... and the largest alpha difference (0..255; the specular map's F0 lives there). */
+  maxAlpha?: number;
   /** Normal maps: angle between the decoded normals, degrees. */
   angleDeg?: { mean: number; p99: number; max: number };
   /** Largest per-channel difference (0..255) of a data map's channels. */
@@ -39,8 +40,10 @@ export function compareRgba(a: Uint8Array, b: Uint8Array, kind: 'colour' | 'norm
     return { maxChannel: max };
   }
   const out = new Float32Array(count);
+  let maxAlpha = 0;
   for (let k = 0, i = 0; i < n; i += step, k++) {
     const o = i * 4;
+    maxAlpha = Math.max(maxAlpha, Math.abs(a[o + 3] - b[o + 3]));
     if (kind === 'colour') {
       out[k] = deltaE2000(srgb8ToLab([a[o], a[o + 1], a[o + 2]]), srgb8ToLab([b[o], b[o + 1], b[o + 2]]));
     } else {
@@ -51,7 +54,7 @@ export function compareRgba(a: Uint8Array, b: Uint8Array, kind: 'colour' | 'norm
       out[k] = (Math.acos(Math.max(-1, Math.min(1, dot / len))) * 180) / Math.PI;
     }
   }
-  return kind === 'colour' ? { deltaE: percentiles(out) } : { angleDeg: percentiles(out) };
+  return kind === 'colour' ? { deltaE: percentiles(out), maxAlpha } : { angleDeg: percentiles(out) };
 }
 
 function rgba8Of(png: ReturnType<typeof decode>): Uint8Array | null {
@@ -78,7 +81,7 @@ function rgba8Of(png: ReturnType<typeof decode>): Uint8Array | null {
 const gpuPathOf = (path: string, format: string): string => `${path.replace(/\.[^./]+$/, '')}.${format}.ktx2`;
 
 function describe(q: Ktx2Quality): string {
-  if (q.deltaE) return `ΔE00 mean ${q.deltaE.mean.toFixed(2)}, p99 ${q.deltaE.p99.toFixed(2)}, max ${q.deltaE.max.toFixed(1)}`;
+  if (q.deltaE) return `ΔE00 mean ${q.deltaE.mean.toFixed(2)}, p99 ${q.deltaE.p99.toFixed(2)}, max ${q.deltaE.max.toFixed(1)}${q.maxAlpha ? `; alpha off by up to ${q.maxAlpha}/255` : ''}`;
   if (q.angleDeg) return `normal angle mean ${q.angleDeg.mean.toFixed(2)}°, p99 ${q.angleDeg.p99.toFixed(2)}°`;
   return `largest channel difference ${q.maxChannel}/255`;
 }

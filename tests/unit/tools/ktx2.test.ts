@@ -98,6 +98,15 @@ describe('KTX2 (UASTC) GPU copies', () => {
     expect(Buffer.from(astc.levels[0]).equals(Buffer.from(bc7.levels[0]))).toBe(false);
   });
 
+  it('compares colour with CIEDE2000 and reports alpha (F0) separately; data maps by channel', () => {
+    const a = new Uint8Array([200, 100, 50, 255, 10, 20, 30, 40]);
+    const b = new Uint8Array([200, 100, 50, 246, 10, 20, 30, 40]);
+    const q = compareRgba(a, b, 'colour');
+    expect(q.deltaE!.max).toBe(0);
+    expect(q.maxAlpha).toBe(9);
+    expect(compareRgba(a, b, 'data').maxChannel).toBe(9);
+  });
+
   it('rejects bytes that are not KTX2', async () => {
     await expect(transcodeKtx2(new Uint8Array(64))).rejects.toThrow(/not a valid KTX2/);
     await expect(encodeKtx2(new Uint8Array(10), 4, 4, { srgb: true })).rejects.toThrow(/10 bytes for 4 x 4/);
