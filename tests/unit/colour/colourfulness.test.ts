@@ -1,5 +1,6 @@
 // Hasler & Suesstrunk colourfulness: images whose statistics can be worked by hand, masks, and a
 // plain two-pass reference on random and nearly flat images (where naive sums would cancel).
+import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
 import { colourfulness } from '../../../src/colour/index';
 
@@ -34,16 +35,6 @@ function twoPass(rgba: ArrayLike<number>, n: number, mask?: ArrayLike<number>): 
   return Math.sqrt(vRg / count + vYb / count) + 0.3 * Math.sqrt(mRg * mRg + mYb * mYb);
 }
 
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 describe('colourfulness', () => {
   it('is 0 for a flat grey image', () => {

@@ -1,5 +1,6 @@
 // CIELAB, sRGB (matrix and transfer curve) and Bradford adaptation against values worked by hand
 // from the standards' definitions and against published figures (IEC 61966-2-1, Lindbloom).
+import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
 import {
   adaptBradford,
@@ -20,16 +21,6 @@ import {
   xyzToXy,
 } from '../../../src/colour/index';
 
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function expectClose(got: ArrayLike<number>, want: ArrayLike<number>, tol: number): void {
   expect(got.length).toBe(want.length);

@@ -1,19 +1,9 @@
 // RGB ↔ HSV: reference colours worked by hand, hue wrap, grey and black, random round trips, and
 // the allocation-free variant agreeing bit for bit with the allocating one.
+import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
 import { hsvToRgb, hsvToRgbInto, rgbToHsv, rgbToHsvInto } from '../../../src/colour/index';
 
-// Small deterministic PRNG (mulberry32) so failures reproduce.
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 describe('rgbToHsv', () => {
   it.each([

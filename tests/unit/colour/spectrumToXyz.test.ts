@@ -1,5 +1,6 @@
 // Reflectance → XYZ: white points of the CIE illuminants from their spectra (CIE 015 figures), the
 // perfect reflector, and a plain independent re-summation of the method for random spectra.
+import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
 import {
   CMF_1931_2,
@@ -15,16 +16,6 @@ import {
   type IlluminantOption,
 } from '../../../src/colour/index';
 
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // Plain restatement of the documented method, sharing no code with the module.
 function lerpHeld(xs: ArrayLike<number>, ys: ArrayLike<number>, x: number): number {

@@ -4,17 +4,7 @@
 
 import type { Json } from './manifestFixtures';
 
-/** mulberry32: small, fast, good enough to spread mutations; fixed seed for reproducibility. */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { mulberry32 } from '../../support/prng';
 
 /** Deep copy that tolerates the non-JSON garbage (functions, symbols, bigint) the fuzz inserts. */
 function copy(value: Json): Json {

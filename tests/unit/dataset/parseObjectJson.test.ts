@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { findJsonSyntaxError, formatProblems, parseObjectJson } from '../../../src/dataset';
-import { mulberry32 } from './fuzzCases';
+import { mulberry32 } from '../../support/prng';
 import { readFixture } from './manifestFixtures';
 
 /** Line and column of `offset` in `text`, counted by splitting lines. */

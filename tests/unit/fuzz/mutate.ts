@@ -2,18 +2,8 @@
 // code under test) and edits that mimic real damage — truncation, lost or doubled lines, swapped
 // cells, stray characters, out-of-range numbers — so every run replays the same cases.
 
-export type Rng = () => number;
-
-export function mulberry32(seed: number): Rng {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+export { mulberry32, type Rng } from '../../support/prng';
+import type { Rng } from '../../support/prng';
 
 export const pick = <T>(rng: Rng, items: readonly T[]): T => items[Math.floor(rng() * items.length)];
 export const intBelow = (rng: Rng, n: number): number => Math.floor(rng() * n);

@@ -1,5 +1,6 @@
 // Properties the paper's BRDF (eqs. 2-7) must have, checked on the CPU reference the shader is
 // compared against: reciprocity, a normalised GGX distribution, Smith masking in [0, 1], Fresnel limits.
+import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
 import {
   dGgxAnisotropic,
@@ -12,17 +13,6 @@ import {
   type Vec3,
 } from '../../../src/render/brdfReference';
 
-// Deterministic PRNG (mulberry32) so a failure is reproducible.
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function randomUpperHemisphere(r: () => number): Vec3 {
   const z = 0.02 + 0.98 * r();

@@ -1,17 +1,8 @@
+import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
 import { labToSrgb8, srgb8ToLab } from '../../../src/colour';
 import { regionLabStats, transferLab } from '../../../src/render/colourTransfer';
 
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // A 64 x 64 "weave": region 1 a faded turquoise with a stripe pattern, region 2 a brown, 0 the rest.
 function synthetic() {
