@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { decode } from 'fast-png';
+import { drawnFraction } from './pixels';
 import { launchChromium, openPage, waitForReady } from './chromium';
 import { COMPRESSION_EXTENSION, compressGlb, type GlbCompression } from './fixtures/compressGlb';
 
@@ -59,16 +60,6 @@ async function canvasShot(page: Page, name: string): Promise<{ data: Uint8Array;
 
 type Shot = Awaited<ReturnType<typeof canvasShot>>;
 
-/** Share of pixels that differ from the top-left (background) pixel. */
-function drawnShare(img: Shot): number {
-  const d = img.data;
-  let n = 0;
-  for (let k = 0; k < img.width * img.height * img.channels; k += img.channels) {
-    if (Math.abs(d[k] - d[0]) + Math.abs(d[k + 1] - d[1]) + Math.abs(d[k + 2] - d[2]) > 12) n++;
-  }
-  return n / (img.width * img.height);
-}
-
 /** Mean absolute difference per RGB channel (0..255), and the share of pixels off by more than 32 in any channel. */
 function difference(a: Shot, b: Shot): { meanAbs: number; farShare: number } {
   expect([b.width, b.height]).toEqual([a.width, a.height]);
@@ -117,7 +108,7 @@ describe('compressed glTF', () => {
     expect(after.state.timeYears).toBe(reference.state.timeYears);
     const shot = await canvasShot(page, method);
 
-    expect(drawnShare(shot)).toBeGreaterThan(0.05);
+    expect(drawnFraction(shot)).toBeGreaterThan(0.05);
     expect(after.stats.triangles).toBe(reference.stats.triangles);
     const diff = difference(referenceShot, shot);
     console.log(

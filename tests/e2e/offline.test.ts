@@ -3,11 +3,11 @@
 // it; an object that was not chosen fails with a message and the dress stays; nothing leaves the origin.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { decode } from 'fast-png';
 import type { Browser } from 'playwright-core';
 import { mkdtempSync, rmSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { drawnFraction } from './pixels';
 import { launchChromium, waitForReady } from './chromium';
 import { startStaticServer } from '../../tools/staticServer';
 
@@ -20,20 +20,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await browser?.close();
 });
-
-/** Fraction of pixels that differ from the corner (background) colour by more than a few levels. */
-function drawnFraction(png: Uint8Array): number {
-  const img = decode(png);
-  const ch = img.channels;
-  const d = img.data as Uint8Array;
-  const [r0, g0, b0] = [d[0], d[1], d[2]];
-  let drawn = 0;
-  for (let i = 0; i < img.width * img.height; i++) {
-    const k = i * ch;
-    if (Math.abs(d[k] - r0) + Math.abs(d[k + 1] - g0) + Math.abs(d[k + 2] - b0) > 12) drawn++;
-  }
-  return drawn / (img.width * img.height);
-}
 
 describe('kiosk offline', () => {
   it('reloads and draws the chosen object with the network off; an unchosen one fails and the dress stays', async () => {

@@ -2,8 +2,8 @@
 // automation API, and every request stays on our own origin.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
-import { decode } from 'fast-png';
 import type { Browser } from 'playwright-core';
+import { drawnFraction } from './pixels';
 import { launchChromium, openPage, waitForReady } from './chromium';
 
 const baseUrl = inject('baseUrl');
@@ -15,20 +15,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await browser?.close();
 });
-
-/** Fraction of pixels that differ from the clear colour by more than a few levels. */
-function drawnFraction(png: Uint8Array): number {
-  const img = decode(png);
-  const ch = img.channels;
-  const d = img.data as Uint8Array;
-  const [r0, g0, b0] = [d[0], d[1], d[2]]; // a corner pixel is background
-  let drawn = 0;
-  for (let i = 0; i < img.width * img.height; i++) {
-    const k = i * ch;
-    if (Math.abs(d[k] - r0) + Math.abs(d[k + 1] - g0) + Math.abs(d[k + 2] - b0) > 12) drawn++;
-  }
-  return drawn / (img.width * img.height);
-}
 
 describe('app shell', () => {
   it('reaches ready, draws the default object and exposes window.fadeatlas', async () => {
