@@ -13,14 +13,7 @@ import type { Browser, Page } from 'playwright-core';
 import { startStaticServer, type StaticServer } from '../tools/staticServer';
 import { launchChromium } from '../tests/e2e/chromium';
 import { demoInputHash } from '../tools/demo/ensure';
-
-export interface BenchRow {
-  name: string;
-  median: number;
-  unit: string;
-  runs: number;
-  note?: string;
-}
+import { type BenchRow, median } from './row';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist');
@@ -39,13 +32,6 @@ const MODES = [
   { name: 'future', mode: 'future', diffuseOnly: false },
   { name: 'diffuse-only', mode: 'original', diffuseOnly: true },
 ] as const;
-
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  const n = s.length;
-  if (!n) return NaN;
-  return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
-}
 
 const mb = (bytes: number): number => bytes / 1e6;
 

@@ -3,14 +3,7 @@
 import { cpus, totalmem, platform, release } from 'node:os';
 import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
-
-export interface BenchRow {
-  name: string;
-  median: number;
-  unit: string;
-  runs: number;
-  note?: string;
-}
+import { type BenchRow } from './row';
 
 type BenchModule = Record<string, unknown>;
 

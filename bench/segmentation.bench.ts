@@ -7,14 +7,7 @@ import {
   segmentRegions,
 } from '../src/segmentation';
 import type { RegionRule } from '../src/segmentation';
-
-export interface BenchResult {
-  name: string;
-  median: number;
-  unit: string;
-  runs: number;
-  note?: string;
-}
+import { type BenchRow, median } from './row';
 
 const SIZE = 4096;
 const RUNS = 5;
@@ -89,12 +82,6 @@ const RULES: RegionRule[] = [
   { id: 'yellow', priority: 2, boxes: [{ h: [35, 70], s: [0.4, 1], v: [0.4, 1] }, { h: [30, 35], s: [0.6, 1], v: [0.6, 1] }] },
 ];
 
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-}
-
 let lastCpuMs = 0;
 /** Wall time of fn in ms; its CPU time (user + system, this process) is left in lastCpuMs. */
 function time(fn: () => void): number {
@@ -107,7 +94,7 @@ function time(fn: () => void): number {
   return wall;
 }
 
-export async function runSegmentationBench(): Promise<BenchResult[]> {
+export async function runSegmentationBench(): Promise<BenchRow[]> {
   const { rgba, uvs, indices } = syntheticAtlas(SIZE);
   const w = SIZE, h = SIZE;
   const coverage = rasteriseUvCoverage(uvs, indices, w, h);

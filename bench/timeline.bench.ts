@@ -15,14 +15,7 @@ import {
   yearsSinceMade,
   type SpectralModel,
 } from '../src/spectral/timeline';
-
-export interface Row {
-  name: string;
-  median: number;
-  unit: string;
-  runs: number;
-  note?: string;
-}
+import { type BenchRow, median } from './row';
 
 const BANDS = 128;
 const wavelengths = Float64Array.from({ length: BANDS }, (_, b) => 400 + (600 * b) / (BANDS - 1));
@@ -72,11 +65,6 @@ function kimonoLike(width: number, height: number): SpectralModel {
   });
 }
 
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)];
-}
-
 /** Median microseconds per call over `runs` runs of `calls` calls each. */
 function time(runs: number, calls: number, fn: (i: number) => void): number {
   for (let i = 0; i < calls; i++) fn(i); // warm-up
@@ -89,8 +77,8 @@ function time(runs: number, calls: number, fn: (i: number) => void): number {
   return median(perCall);
 }
 
-export async function runTimelineBench(): Promise<Row[]> {
-  const rows: Row[] = [];
+export async function runTimelineBench(): Promise<BenchRow[]> {
+  const rows: BenchRow[] = [];
   const RUNS = 7;
   const env = `Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`;
   for (const [w, h] of [[104, 136], [208, 272]] as const) {

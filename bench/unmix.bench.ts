@@ -7,14 +7,7 @@ import { cpus, loadavg } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import type { HyperCube } from '../src/spectral/hyperCube';
 import { unmix, type UnmixMethod } from '../src/spectral/unmix';
-
-export interface Row {
-  name: string;
-  median: number;
-  unit: string;
-  runs: number;
-  note?: string;
-}
+import { type BenchRow, median } from './row';
 
 const WIDTH = 520;
 const HEIGHT = 680;
@@ -55,13 +48,8 @@ function syntheticCube(K: number): { cube: HyperCube; endmembers: Float64Array[]
   return { cube: { width: WIDTH, height: HEIGHT, bands: BANDS, wavelengths, data }, endmembers };
 }
 
-function median(values: number[]): number {
-  const sorted = [...values].sort((x, y) => x - y);
-  return sorted[Math.floor(sorted.length / 2)];
-}
-
-export async function runUnmixBench(): Promise<Row[]> {
-  const rows: Row[] = [];
+export async function runUnmixBench(): Promise<BenchRow[]> {
+  const rows: BenchRow[] = [];
   for (const [method, K] of [['fcls', 3], ['nnls', 3], ['ucls', 3], ['fcls', 6]] as [UnmixMethod, number][]) {
     const { cube, endmembers } = syntheticCube(K);
     const pixels = cube.width * cube.height;

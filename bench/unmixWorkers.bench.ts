@@ -6,6 +6,7 @@ import { Worker, isMainThread, parentPort, workerData } from 'node:worker_thread
 import { cpus } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import { unmix } from '../src/spectral/unmix';
+import { type BenchRow, median } from './row';
 
 const WIDTH = 520;
 const HEIGHT = 680;
@@ -68,9 +69,8 @@ async function timeWith(workers: Worker[], data: SharedArrayBuffer, endmembers: 
   return performance.now() - t0;
 }
 
-const median = (v: number[]): number => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 
-export async function runUnmixWorkersBench(): Promise<{ name: string; median: number; unit: string; runs: number; note?: string }[]> {
+export async function runUnmixWorkersBench(): Promise<BenchRow[]> {
   const { data, endmembers } = syntheticCube();
   // A worker cannot load .ts by itself: a one-line bootstrap registers tsx, then imports this file.
   const bootstrap = `import('tsx/esm/api').then(({ register }) => { register(); return import(${JSON.stringify(import.meta.url)}); });`;
