@@ -10,6 +10,7 @@ import { decode } from 'fast-png';
 import type { GpuCopies, MockupSpec, ObjectManifest } from '../src/dataset';
 import { deltaE2000, srgb8ToLab } from '../src/colour';
 import { encodeKtx2, gpuKtx2FromUastc, transcodeKtx2, GPU_FORMATS } from './ktx2';
+import { rgba8OfPng } from './pngRgba';
 
 export interface Ktx2Quality {
   /** Colour images: CIEDE2000 between the PNG and the transcoded level 0 ... */
@@ -55,27 +56,6 @@ export function compareRgba(a: Uint8Array, b: Uint8Array, kind: 'colour' | 'norm
     }
   }
   return kind === 'colour' ? { deltaE: percentiles(out), maxAlpha } : { angleDeg: percentiles(out) };
-}
-
-function rgba8Of(png: ReturnType<typeof decode>): Uint8Array | null {
-  if (png.depth !== 8) return null;
-  const n = png.width * png.height;
-  const src = png.data as Uint8Array;
-  if (png.channels === 4) return src;
-  const out = new Uint8Array(n * 4);
-  for (let i = 0; i < n; i++) {
-    const s = i * png.channels;
-    if (png.channels >= 3) {
-      out[i * 4] = src[s];
-      out[i * 4 + 1] = src[s + 1];
-      out[i * 4 + 2] = src[s + 2];
-      out[i * 4 + 3] = png.channels === 4 ? src[s + 3] : 255;
-    } else {
-      out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = src[s];
-      out[i * 4 + 3] = png.channels === 2 ? src[s + 1] : 255;
-    }
-  }
-  return out;
 }
 
 const gpuPathOf = (path: string, format: string): string => `${path.replace(/\.[^./]+$/, '')}.${format}.ktx2`;
@@ -142,7 +122,7 @@ export async function bakeGpuTextures(folder: string, manifest: ObjectManifest, 
       const path = m.maps[role].path;
       if (!/\.png$/i.test(path)) break;
       const png = decode(await readFile(join(folder, path)));
-      const rgba = rgba8Of(png);
+      const rgba = rgba8OfPng(png);
       if (!rgba) break;
       decoded.push({ rgba, width: png.width, height: png.height });
     }

@@ -16,6 +16,7 @@ import {
 import { readMeshData } from './glbMesh';
 import { bakeUnmixing } from './bakeUnmixing';
 import { bakeGpuTextures } from './bakeGpuTextures';
+import { rgba8OfPng } from './pngRgba';
 
 export class CliError extends Error {
   constructor(message: string) {
@@ -81,24 +82,11 @@ function progressPrinter(label: string): (fraction: number, stage?: string) => v
   };
 }
 
-/** RGBA bytes of a decoded PNG, whatever its channel count (the atlas may be RGB). */
+/** RGBA bytes of a decoded 8-bit PNG atlas, whatever its channel count (the atlas may be RGB). */
 export function toRgba8(png: ReturnType<typeof decode>): Uint8Array {
-  if (png.depth !== 8) throw new CliError(`the atlas is a ${png.depth}-bit PNG; an 8-bit sRGB atlas is needed`);
-  const n = png.width * png.height;
-  const src = png.data as Uint8Array;
-  if (png.channels === 4) return src;
-  const out = new Uint8Array(n * 4);
-  for (let i = 0; i < n; i++) {
-    if (png.channels >= 3) {
-      out[i * 4] = src[i * png.channels];
-      out[i * 4 + 1] = src[i * png.channels + 1];
-      out[i * 4 + 2] = src[i * png.channels + 2];
-    } else {
-      out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = src[i * png.channels];
-    }
-    out[i * 4 + 3] = 255;
-  }
-  return out;
+  const rgba = rgba8OfPng(png);
+  if (!rgba) throw new CliError(`the atlas is a ${png.depth}-bit PNG; an 8-bit sRGB atlas is needed`);
+  return rgba;
 }
 
 export async function readAtlasRgba(folder: string, manifest: ObjectManifest): Promise<{ rgba: Uint8Array; width: number; height: number }> {

@@ -11,6 +11,7 @@ import { dirname } from 'node:path';
 import { compileFunction } from 'node:vm';
 import { deflateSync } from 'node:zlib';
 import { encodeToKTX2 } from 'ktx2-encoder';
+import type { GpuCopies } from '../src/dataset';
 import {
   createDefaultContainer,
   write,
@@ -94,7 +95,8 @@ const RGBA32 = 13;
 const ASTC_4x4 = 10;
 const BC7 = 6;
 
-export type GpuFormat = 'astc4x4' | 'bc7';
+/** The GPU-copy formats object.json names (`gpu.astc4x4`, `gpu.bc7`). */
+export type GpuFormat = keyof GpuCopies;
 export const GPU_FORMATS: readonly GpuFormat[] = ['astc4x4', 'bc7'];
 
 /**

@@ -34,19 +34,22 @@ const KHR_SUPERCOMPRESSION_ZLIB = 3;
 /** Which GPU copies to use: the best this GPU samples, none, or only one format (tests, diagnosis). */
 export type GpuCopyPreference = 'auto' | 'off' | GpuFormat;
 
-/** The copy this renderer can sample (ASTC first: UASTC maps to it losslessly), or null. */
+/** The GPU-copy formats this renderer samples under `preference`, best first (ASTC: UASTC maps to it losslessly). */
+function usableFormats(renderer: WebGLRenderer, preference: GpuCopyPreference): GpuFormat[] {
+  if (preference === 'off') return [];
+  const wanted: GpuFormat[] = preference === 'auto' ? ['astc4x4', 'bc7'] : [preference];
+  return wanted.filter((f) => renderer.extensions.has(FORMATS[f].extension));
+}
+
+/** The copy this renderer can sample, or null. */
 export function pickGpuCopy(copies: GpuCopies | undefined, renderer: WebGLRenderer, preference: GpuCopyPreference = 'auto'): { format: GpuFormat; path: string } | null {
-  if (!copies || preference === 'off') return null;
-  for (const format of preference === 'auto' ? (['astc4x4', 'bc7'] as const) : [preference]) {
-    const path = copies[format];
-    if (path && renderer.extensions.has(FORMATS[format].extension)) return { format, path };
-  }
-  return null;
+  const format = usableFormats(renderer, preference).find((f) => copies?.[f]);
+  return format ? { format, path: copies![format]! } : null;
 }
 
 /** The GPU-copy format this renderer samples first under `preference`, or null (then images are sampled). */
 export function supportedGpuFormat(renderer: WebGLRenderer, preference: GpuCopyPreference = 'auto'): GpuFormat | null {
-  return pickGpuCopy({ astc4x4: 'x.ktx2', bc7: 'x.ktx2' }, renderer, preference)?.format ?? null;
+  return usableFormats(renderer, preference)[0] ?? null;
 }
 
 async function inflate(data: Uint8Array): Promise<Uint8Array> {

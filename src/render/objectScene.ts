@@ -219,24 +219,26 @@ function mockupRoleFormat(specs: readonly MockupSpec[], role: MockupRole, render
   return first.format;
 }
 
+/** Every mockup's GPU copy of one role, fetched together; on any failure the others are disposed. */
 async function loadMockupLayers(specs: readonly MockupSpec[], role: MockupRole, format: GpuFormat, baseUrl: URL): Promise<CompressedTexture[]> {
-  const layers: CompressedTexture[] = [];
-  try {
-    for (const [i, m] of specs.entries()) {
+  const settled = await Promise.allSettled(
+    specs.map((m, i) => {
       const path = m.maps[role].gpu![format]!;
-      layers.push(await guarded(`mockups[${i}].maps.${role}.gpu.${format} (${path})`, () => loadGpuCopy(new URL(path, baseUrl).href, format)));
-    }
-    return layers;
-  } catch (e) {
-    layers.forEach((t) => t.dispose());
-    throw e;
+      return guarded(`mockups[${i}].maps.${role}.gpu.${format} (${path})`, () => loadGpuCopy(new URL(path, baseUrl).href, format));
+    }),
+  );
+  const failed = settled.find((r): r is PromiseRejectedResult => r.status === 'rejected');
+  if (failed) {
+    for (const r of settled) if (r.status === 'fulfilled') r.value.dispose();
+    throw failed.reason;
   }
+  return settled.map((r) => (r as PromiseFulfilledResult<CompressedTexture>).value);
 }
 
 /**
- * The GPU copies of one mockup role as one compressed array texture, when every mockup has one this
- * GPU samples and they load at the images' size; otherwise null and a warning (the role's array is
- * then packed from the decoded images).
+ * The GPU copies of one mockup role as one compressed array texture (with the format it holds), when
+ * every mockup has one this GPU samples and they load at the images' size; otherwise null and a
+ * warning (the role's array is then packed from the decoded images).
  */
 async function loadMockupGpuRole(
   specs: readonly MockupSpec[],
@@ -246,7 +248,7 @@ async function loadMockupGpuRole(
   imageSize: { width: number; height: number },
   warnings: string[],
   preference: GpuCopyPreference,
-): Promise<Texture | null> {
+): Promise<{ texture: Texture; format: GpuFormat } | null> {
   const format = specs.length ? mockupRoleFormat(specs, role, renderer, preference) : null;
   if (!format) return null;
   let layers: CompressedTexture[] = [];
@@ -259,7 +261,7 @@ async function loadMockupGpuRole(
     });
     const array = compressedArrayFromLayers(layers);
     configureMockupArray(array, mockupRoleIsSrgb(role, specs[0].maps.specular.colourSpace));
-    return array;
+    return { texture: array, format };
   } catch (e) {
     warnings.push(`${(e as Error).message}; the ${role} maps' images are used instead`);
     return null;
@@ -449,17 +451,19 @@ export async function openObjectScene(
     labelTex.name = `segmentation ${segPath ?? '(segmented on load)'}`;
 
     const compressed: Partial<Record<MockupRole, Texture>> = {};
+    const mockupSources: Partial<Record<MockupRole, TextureSource>> = {};
     const firstDiffuse = mockupData.images[0]?.diffuse;
     if (firstDiffuse) {
-      for (const role of MOCKUP_ROLES) {
-        const t = await loadMockupGpuRole(mockupData.specs, role, baseUrl, renderer, firstDiffuse, warnings, gpuCopies);
-        if (t) compressed[role] = t;
-      }
+      const roles = await Promise.all(MOCKUP_ROLES.map((role) => loadMockupGpuRole(mockupData.specs, role, baseUrl, renderer, firstDiffuse, warnings, gpuCopies)));
+      roles.forEach((t, k) => {
+        if (!t) return;
+        compressed[MOCKUP_ROLES[k]] = t.texture;
+        mockupSources[MOCKUP_ROLES[k]] = t.format;
+      });
     }
     const { arrays, mockups, fibre } = buildMockups(mockupData, compressed, mesh, manifest.model.metresPerUnit ?? 1);
     if (arrays) for (const t of Object.values(arrays)) keep(t);
-    const mockupSources: Partial<Record<MockupRole, TextureSource>> = {};
-    if (arrays) for (const role of MOCKUP_ROLES) mockupSources[role] = compressed[role] ? mockupRoleFormat(mockupData.specs, role, renderer, gpuCopies)! : 'image';
+    if (arrays) for (const role of MOCKUP_ROLES) mockupSources[role] ??= 'image';
     const materials: FugitiveMaterial[] = [];
     const compareMaterials: FugitiveMaterial[] = [];
     for (const m of meshes) {
