@@ -60,6 +60,7 @@ export { cctToXy, type CctLocus } from './cctToXy';
 export { lightColourLinearSrgb, LIGHT_COLOUR_MIN_KELVIN, LIGHT_COLOUR_MAX_KELVIN } from './lightColourLinearSrgb';
 
 export { xyToXyz, xyzToXy } from './xyChromaticity';
+export { labCompand } from './labCompand';
 export { xyzToLab } from './xyzToLab';
 export { labToXyz } from './labToXyz';
 export { xyzToLinearSrgb, linearSrgbToXyz, XYZ_TO_SRGB_MATRIX } from './srgbMatrix';

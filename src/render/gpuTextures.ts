@@ -2,7 +2,7 @@
 // tools/ktx2.ts), array textures assembled from one such file per layer, and dropping a texture's
 // CPU-side pixels once they are on the GPU (three.js would otherwise keep every decoded image for
 // as long as the texture lives). The copies are ASTC 4x4 or BC7 blocks the GPU samples as stored:
-// no transcoder, no WASM, no worker; levels are zlib-inflated by the browser's DecompressionStream.
+// no transcoder, no WASM, no worker; levels are zlib-inflated by the browser's DecompressionStream (bounded).
 import {
   CompressedTexture,
   CompressedArrayTexture,
@@ -18,6 +18,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { checkKtx2File, type GpuCopies } from '../dataset';
+import { inflateBounded } from '../segmentation';
 import { activeBudget } from './budgetState';
 import { fetchBytes } from './imagePixels';
 import { textureBytes } from './stats';
@@ -54,33 +55,6 @@ export function supportedGpuFormat(renderer: WebGLRenderer, preference: GpuCopyP
 }
 
 /**
- * Inflates a zlib level, stopping as soon as it passes `limit` bytes: a level's header may claim
- * a small size and inflate to 512 MiB, so the output is bounded while it streams, not after.
- */
-async function inflate(data: Uint8Array, limit: number, what: string): Promise<Uint8Array> {
-  const reader = new Blob([data as BlobPart]).stream().pipeThrough(new DecompressionStream('deflate')).getReader();
-  const chunks: Uint8Array[] = [];
-  let total = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    total += value.byteLength;
-    if (total > limit) {
-      await reader.cancel();
-      throw new Error(`${what} inflates to more than the ${limit} bytes it must hold`);
-    }
-    chunks.push(value);
-  }
-  const out = new Uint8Array(total);
-  let at = 0;
-  for (const c of chunks) {
-    out.set(c, at);
-    at += c.byteLength;
-  }
-  return out;
-}
-
-/**
  * Fetches one GPU copy and makes a CompressedTexture of it: every level, checked against the block
  * size it must have. Rejects with the reason (not a KTX2, another format, a truncated level).
  */
@@ -110,7 +84,7 @@ export async function loadGpuCopy(url: string, format: GpuFormat): Promise<Compr
       const w = Math.max(1, width >> i);
       const h = Math.max(1, height >> i);
       const expected = Math.ceil(w / 4) * Math.ceil(h / 4) * 16;
-      const data = container.supercompressionScheme === KHR_SUPERCOMPRESSION_ZLIB ? await inflate(level.levelData, expected, `level ${i}`) : level.levelData;
+      const data = container.supercompressionScheme === KHR_SUPERCOMPRESSION_ZLIB ? await inflateBounded(level.levelData, expected, `level ${i}`) : level.levelData;
       if (data.byteLength !== expected) throw new Error(`level ${i} holds ${data.byteLength} bytes, a ${w} x ${h} level needs ${expected}`);
       return { data, width: w, height: h };
     }),

@@ -1,6 +1,6 @@
 // Decoding images for the renderer: browser-decoded bitmaps for textures (fast, off the main
-// thread), and exact RGBA bytes (fast-png) where the pixels themselves are data.
-import { decode } from 'fast-png';
+// thread), and exact RGBA bytes (readPng) where the pixels themselves are data.
+import { readPng } from '../segmentation';
 import { runJob } from '../workers/client';
 import { checkImageFile, pngDecodedBytes, checkBudget } from '../dataset';
 import { activeBudget } from './budgetState';
@@ -17,14 +17,17 @@ export async function fetchBytes(url: string): Promise<Uint8Array> {
   return new Uint8Array(await response.arrayBuffer());
 }
 
-/** A decoded PNG as fast-png gives it: 8- or 16-bit, 1-4 channels. Throws a plain reason. */
-export function decodePng(bytes: Uint8Array): DecodedImage {
-  // The header is checked first: fast-png would allocate whatever IHDR declares.
+/**
+ * A decoded PNG: 8- or 16-bit, 1-4 channels, exact. Native bounded inflate (readPng): fast-png's
+ * JavaScript inflate cost about 1 s of every demo object's load for its mockup maps. Throws a plain reason.
+ */
+export async function decodePng(bytes: Uint8Array): Promise<DecodedImage> {
+  // The header is checked first: no decoder allocates whatever IHDR declares.
   checkImageFile(bytes, activeBudget(), 'the PNG');
   checkBudget(activeBudget(), 'maxDecompressedBytes', pngDecodedBytes(bytes), 'the PNG decoded');
   let png;
   try {
-    png = decode(bytes);
+    png = await readPng(bytes);
   } catch (e) {
     throw new Error(`not a readable PNG (${(e as Error).message})`);
   }

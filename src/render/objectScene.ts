@@ -15,8 +15,7 @@ import {
 } from 'three';
 import { regionRulesOf, TexelLedger, checkImageFile, type ObjectManifest } from '../dataset';
 import { activeBudget } from './budgetState';
-import { decodeSegmentationPng, SEGMENTATION_DEFAULTS, type RegionRule } from '../segmentation';
-import { applyMatrix3ToRgba8 } from './whiteBalancePixels';
+import { readSegmentationPng, SEGMENTATION_DEFAULTS, type RegionRule } from '../segmentation';
 import { loadGltf, configureTexture } from './loaders';
 import { fetchBytes, decodeBitmap, bitmapRgba, imageKind } from './imagePixels';
 import { loadGpuCopy, pickGpuCopy, compressedArrayFromLayers, uploadAndRelease, restorePixels, type GpuFormat, type GpuCopyPreference } from './gpuTextures';
@@ -30,8 +29,8 @@ import {
   type MockupRole,
   type CaptureIlluminant,
 } from './material';
-import { regionLabStats, type RegionLabStats } from './colourTransfer';
-import { AssetError, guarded, guardedSync } from './assetError';
+import { regionLabStatsPair, type RegionLabStats } from './colourTransfer';
+import { AssetError, guarded } from './assetError';
 import { buildMockups, inside, loadMockupGpuRole, loadMockupLayers, loadMockups, type MockupEntry } from './objectMockups';
 
 export { AssetError } from './assetError';
@@ -61,7 +60,7 @@ export interface ObjectScene {
   atlasSource: TextureSource;
   /** `data` is null once uploaded, unless the scene is editable (curator). */
   labels: { data: Uint8Array | null; texture: DataTexture; baked: boolean };
-  /** Statistics per label id (index 0 = not fugitive): of the atlas as captured, and white-balanced. */
+  /** Statistics per label id (index 0, outside every region, is not measured: count 0): of the atlas as captured, and white-balanced. */
   capturedStats: RegionLabStats[];
   balancedStats: RegionLabStats[];
   mockups: MockupEntry[];
@@ -152,7 +151,7 @@ async function reloadPixels(
     const bytes = await fetchBytes(inside(baseUrl, atlasPath));
     put(atlas.texture, await decodeBitmap(bytes, `image/${imageKind(bytes, atlasPath)}`));
   }
-  if (labels) put(labels, decodeSegmentationPng(await fetchBytes(inside(baseUrl, manifest.segmentation!.path))).labels);
+  if (labels) put(labels, (await readSegmentationPng(await fetchBytes(inside(baseUrl, manifest.segmentation!.path)))).labels);
   if (arrays) {
     const specs = manifest.mockups ?? [];
     const needImages = MOCKUP_ROLES.some((r) => sources[r] === 'image');
@@ -268,7 +267,7 @@ export async function openObjectScene(
     let labels: Uint8Array;
     const baked = segBytes !== null;
     if (segBytes) {
-      const decoded = guardedSync(segPath!, () => decodeSegmentationPng(segBytes));
+      const decoded = await guarded(segPath!, () => readSegmentationPng(segBytes));
       if (decoded.width !== width || decoded.height !== height) {
         throw new AssetError(segPath!, `is ${decoded.width} x ${decoded.height} px but the atlas ${atlasPath} is ${width} x ${height}: they must share one UV space`);
       }
@@ -280,8 +279,7 @@ export async function openObjectScene(
     const regionCount = manifest.regions?.length ?? 0;
     // No stated capture light: the atlas is taken as already balanced to D65 (identity).
     const wb = whiteBalanceMatrix((manifest.model.captureIlluminant ?? { name: 'D65' }) as CaptureIlluminant);
-    const capturedStats = regionLabStats(rgba, labels, regionCount);
-    const balancedStats = regionLabStats(applyMatrix3ToRgba8(rgba, wb.elements), labels, regionCount);
+    const { captured: capturedStats, balanced: balancedStats } = regionLabStatsPair(rgba, labels, regionCount, wb.elements, 1);
 
     let atlas: Texture;
     if (gpuAtlas) {
@@ -383,8 +381,7 @@ export async function openObjectScene(
         if (!scene.atlasRgba || !scene.labels.data) throw new Error('setLabels needs an editable scene (open with editable: true)');
         scene.labels.data.set(next);
         scene.labels.texture.needsUpdate = true;
-        scene.capturedStats = regionLabStats(scene.atlasRgba, next, regionCount);
-        scene.balancedStats = regionLabStats(applyMatrix3ToRgba8(scene.atlasRgba, wb.elements), next, regionCount);
+        ({ captured: scene.capturedStats, balanced: scene.balancedStats } = regionLabStatsPair(scene.atlasRgba, next, regionCount, wb.elements, 1));
       },
       uploadRest: () => {
         if (!editable && !disposed) for (const t of rest) if (!t.userData.released) renderer.initTexture(t);

@@ -16,7 +16,8 @@ export { rasteriseTriangle, rasteriseUvCoverage, triangleCount, trianglePixels }
 export type { RasterMode, SpanCallback, TriangleIndices } from './uvRaster';
 export { dilateIntoGutter, fillGutterInPlace, gutterPaddingForMipLevel } from './gutterDilation';
 export type { CoverageLike } from './gutterDilation';
-export { decodeSegmentationPng, encodeSegmentationPng, SegmentationPngError } from './segmentationPng';
+export { decodeSegmentationPng, encodeSegmentationPng, readSegmentationPng, SegmentationPngError } from './segmentationPng';
+export { readPng, inflateBounded, type PngImage } from './pngRead';
 export type { SegmentationPngProblem } from './segmentationPng';
 export { regionAreaStats } from './regionAreaStats';
 export type { AreaMesh, RegionArea } from './regionAreaStats';

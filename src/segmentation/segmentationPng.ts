@@ -2,7 +2,8 @@
 // PNG in atlas UV space where texel value 0 = not fugitive and value i (1-based) = regions[i-1].
 // Decoding also accepts RGB(A) or grey+alpha files whose colour channels are equal (editors often
 // save greyscale that way); anything else is refused with a reason.
-import { convertIndexedToRgb, decode, encode, hasPngSignature } from 'fast-png';
+import { convertIndexedToRgb, decode, encode, hasPngSignature, type DecodedPng } from 'fast-png';
+import { readPng, type PngImage } from './pngRead';
 
 export type SegmentationPngProblem = 'not-png' | 'corrupt' | 'bit-depth' | 'channels' | 'not-grey' | 'size';
 
@@ -41,12 +42,31 @@ export function decodeSegmentationPng(bytes: Uint8Array): { labels: Uint8Array; 
   } catch (e) {
     throw new SegmentationPngError('corrupt', `the PNG could not be decoded (${(e as Error).message})`);
   }
+  return labelsOf(png as PngImage);
+}
+
+/**
+ * The same as decodeSegmentationPng, with the platform's native, bounded inflate (readPng): the
+ * app's loader uses it (a 2048² label image inflated in JavaScript cost about 0.4 s of every load).
+ */
+export async function readSegmentationPng(bytes: Uint8Array): Promise<{ labels: Uint8Array; width: number; height: number }> {
+  if (!hasPngSignature(bytes)) throw new SegmentationPngError('not-png', 'the data does not start with the PNG signature');
+  let png;
+  try {
+    png = await readPng(bytes);
+  } catch (e) {
+    throw new SegmentationPngError('corrupt', `the PNG could not be decoded (${(e as Error).message})`);
+  }
+  return labelsOf(png);
+}
+
+function labelsOf(png: PngImage): { labels: Uint8Array; width: number; height: number } {
   const { width, height } = png;
   const n = width * height;
   let data = png.data;
   let channels = png.channels;
   if (png.palette) {
-    data = convertIndexedToRgb(png);
+    data = convertIndexedToRgb({ ...png, text: {} } as DecodedPng);
     channels = n > 0 ? data.length / n : 3;
   } else if (png.depth !== 8) {
     throw new SegmentationPngError('bit-depth', `bit depth ${png.depth}, label ids need 8 bits per channel`);

@@ -1,7 +1,7 @@
 import { mulberry32 as rng } from '../../support/prng';
 import { describe, expect, it } from 'vitest';
-import { labToSrgb8, srgb8ToLab } from '../../../src/colour';
-import { regionLabStats, transferLab } from '../../../src/render/colourTransfer';
+import { labToSrgb8, srgb8ToLab, srgbToLinear, SRGB_TO_XYZ_MATRIX, WHITE_D65_XYZ, xyzToLab } from '../../../src/colour';
+import { regionLabStats, regionLabStatsPair, transferLab } from '../../../src/render/colourTransfer';
 
 
 // A 64 x 64 "weave": region 1 a faded turquoise with a stripe pattern, region 2 a brown, 0 the rest.
@@ -43,6 +43,41 @@ describe('colour-statistics transfer', () => {
         expect(stats[label].sdLab[c]).toBeCloseTo(ref.sd[c], 6);
       }
     }
+  });
+
+  it('regionLabStatsPair: the balanced statistics equal a texel-by-texel balance in linear RGB, the captured ones regionLabStats', () => {
+    const { rgba, labels } = synthetic();
+    // A warm-to-neutral balance as whiteBalanceMatrix gives (column-major), strong enough to clip some texels.
+    const m = [0.82, 0.03, -0.01, 0.05, 1.02, 0.02, 0.01, -0.04, 1.45];
+    const { captured, balanced } = regionLabStatsPair(rgba, labels, 2, m);
+    expect(captured).toEqual(regionLabStats(rgba, labels, 2));
+    const M = SRGB_TO_XYZ_MATRIX;
+    const clamp = (v: number) => Math.min(1, Math.max(0, v));
+    for (const label of [1, 2]) {
+      const labs: number[][] = [];
+      for (let i = 0; i < labels.length; i++) {
+        if (labels[i] !== label) continue;
+        const [r, g, b] = [0, 1, 2].map((c) => srgbToLinear(rgba[i * 4 + c] / 255));
+        const lin = [clamp(m[0] * r + m[3] * g + m[6] * b), clamp(m[1] * r + m[4] * g + m[7] * b), clamp(m[2] * r + m[5] * g + m[8] * b)];
+        const xyz = [0, 1, 2].map((row) => 100 * (M[row * 3] * lin[0] + M[row * 3 + 1] * lin[1] + M[row * 3 + 2] * lin[2]));
+        labs.push(xyzToLab(xyz as [number, number, number], WHITE_D65_XYZ));
+      }
+      for (let c = 0; c < 3; c++) {
+        const mean = labs.reduce((s, v) => s + v[c], 0) / labs.length;
+        const sd = Math.sqrt(labs.reduce((s, v) => s + (v[c] - mean) ** 2, 0) / labs.length);
+        expect(balanced[label].meanLab[c]).toBeCloseTo(mean, 8);
+        expect(balanced[label].sdLab[c]).toBeCloseTo(sd, 6);
+      }
+      // The balance moved the region: the test would not notice a balanced = captured bug otherwise.
+      expect(Math.abs(balanced[label].meanLab[2] - captured[label].meanLab[2])).toBeGreaterThan(2);
+    }
+    const fromOne = regionLabStatsPair(rgba, labels, 2, m, 1);
+    expect(fromOne.captured[0].count).toBe(0);
+    expect(fromOne.balanced[0].count).toBe(0);
+    expect(fromOne.balanced.slice(1)).toEqual(balanced.slice(1));
+    const same = regionLabStatsPair(rgba, labels, 2, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    expect(same.balanced).toEqual(same.captured);
+    expect(same.balanced).not.toBe(same.captured);
   });
 
   it('skips transparent texels and labels above regionCount', () => {
