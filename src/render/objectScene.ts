@@ -30,6 +30,7 @@ import {
   type CaptureIlluminant,
 } from './material';
 import { regionLabStatsPair, type RegionLabStats } from './colourTransfer';
+import { digestOf, recallStats, rememberStats, statsKey } from './statsMemo';
 import { AssetError, guarded } from './assetError';
 import { buildMockups, inside, loadMockupGpuRole, loadMockupLayers, loadMockups, type MockupEntry } from './objectMockups';
 
@@ -199,7 +200,7 @@ export async function openObjectScene(
   const budget = activeBudget();
   const ledger = new TexelLedger(budget);
   const { widthPx, heightPx } = manifest.model.atlas;
-  const [gltf, atlasBitmap, atlasGpu, segBytes, mockupData] = await Promise.all([
+  const [gltf, { bitmap: atlasBitmap, digest: atlasDigest }, atlasGpu, segBytes, mockupData] = await Promise.all([
     guarded(modelPath, () => loadGltf(inside(baseUrl, modelPath), renderer)),
     guarded(atlasPath, async () => {
       const bytes = await fetchBytes(inside(baseUrl, atlasPath));
@@ -210,7 +211,8 @@ export async function openObjectScene(
         throw new Error(`is ${header.width} x ${header.height} px but object.json says ${widthPx} x ${heightPx}`);
       }
       ledger.add(header.width * header.height, 'the atlas');
-      return decodeBitmap(bytes, `image/${kind}`);
+      const [bitmap, digest] = await Promise.all([decodeBitmap(bytes, `image/${kind}`), digestOf(bytes)]);
+      return { bitmap, digest };
     }),
     atlasCopy
       ? guarded(atlasCopyField, () => loadGpuCopy(inside(baseUrl, atlasCopy.path), atlasCopy.format)).catch((e: Error) => {
@@ -262,10 +264,17 @@ export async function openObjectScene(
     }
     const mesh = meshArrays(textured);
 
-    // The atlas pixels are read once, for the segmentation (if needed) and the colour statistics.
-    const rgba = bitmapRgba(atlasBitmap);
-    let labels: Uint8Array;
+    const regionCount = manifest.regions?.length ?? 0;
+    // No stated capture light: the atlas is taken as already balanced to D65 (identity).
+    const wb = whiteBalanceMatrix((manifest.model.captureIlluminant ?? { name: 'D65' }) as CaptureIlluminant);
     const baked = segBytes !== null;
+    const key = statsKey(atlasDigest, baked ? await digestOf(segBytes) : null, wb.elements, regionCount);
+    const recalled = recallStats(key);
+    const editable = options.editable ?? false;
+    // The atlas pixels are read once, for the segmentation (if needed), the colour statistics (unless
+    // these very files were measured before) and the curator's edits.
+    const rgba = recalled && !editable ? null : bitmapRgba(atlasBitmap);
+    let labels: Uint8Array;
     if (segBytes) {
       const decoded = await guarded(segPath!, () => readSegmentationPng(segBytes));
       if (decoded.width !== width || decoded.height !== height) {
@@ -273,13 +282,12 @@ export async function openObjectScene(
       }
       labels = decoded.labels;
     } else {
-      const job = segmentInWorker(rgba.slice(), width, height, regionRulesOf(manifest, { requireSome: false }), mesh, options.onProgress);
+      const job = segmentInWorker(rgba!.slice(), width, height, regionRulesOf(manifest, { requireSome: false }), mesh, options.onProgress);
       labels = (await job.promise).labels;
     }
-    const regionCount = manifest.regions?.length ?? 0;
-    // No stated capture light: the atlas is taken as already balanced to D65 (identity).
-    const wb = whiteBalanceMatrix((manifest.model.captureIlluminant ?? { name: 'D65' }) as CaptureIlluminant);
-    const { captured: capturedStats, balanced: balancedStats } = regionLabStatsPair(rgba, labels, regionCount, wb.elements, 1);
+    const measured = recalled ?? regionLabStatsPair(rgba!, labels, regionCount, wb.elements, 1);
+    if (!recalled) rememberStats(key, measured);
+    const { captured: capturedStats, balanced: balancedStats } = measured;
 
     let atlas: Texture;
     if (gpuAtlas) {
@@ -339,7 +347,6 @@ export async function openObjectScene(
 
     // Visitor and kiosk: every texture goes to the GPU now and its CPU copy is dropped (the labels
     // only when they can be read again from the baked file).
-    const editable = options.editable ?? false;
     const releasedLabels = !editable && baked;
     // The atlas now (the first frame samples it); the labels and mockup arrays on first use or when
     // uploadRest() runs, right after the first frame, so the object appears sooner.
