@@ -68,9 +68,9 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
   RegionRule: { keys: ['boxes'], required: ['boxes'], nested: { boxes: 'HsvBox' } },
   HsvBox: { keys: ['h', 's', 'v'], required: ['h', 's', 'v'] },
   MockupSpec: {
-    keys: ['id', 'label', 'fibre', 'dye', 'ageingHours', 'sizeMm', 'maps'],
+    keys: ['id', 'label', 'fibre', 'dye', 'ageingHours', 'sizeMm', 'maps', 'captureIlluminant'],
     required: ['id', 'ageingHours', 'sizeMm', 'maps'],
-    nested: { maps: 'SvbrdfMaps' },
+    nested: { maps: 'SvbrdfMaps', captureIlluminant: 'IlluminantSpec' },
   },
   SvbrdfMaps: {
     keys: ['diffuse', 'normal', 'specular', 'roughness'],
@@ -107,8 +107,9 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
     required: ['id', 'tiff', 'sizeMm'],
   },
   PhotoSpec: {
-    keys: ['id', 'date', 'side', 'path', 'region', 'greyPatch', 'regionId'],
+    keys: ['id', 'date', 'side', 'path', 'region', 'greyPatch', 'greyCardReflectance', 'captureIlluminant', 'regionId'],
     required: ['id', 'path', 'region'],
+    nested: { captureIlluminant: 'IlluminantSpec' },
   },
   CameraSpec: { keys: ['position', 'target', 'fovDeg'], required: ['position', 'target', 'fovDeg'] },
   LightSpec: {

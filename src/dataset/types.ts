@@ -125,6 +125,11 @@ export interface MockupSpec {
   /** Physical width and height of the swatch, so the maps tile at their real size; > 0. */
   sizeMm: Vec2;
   maps: SvbrdfMaps;
+  /**
+   * The light the diffuse map was captured under (issue 14): the app white-balances the map from it
+   * to D65. Absent: read as D65, with a validation warning.
+   */
+  captureIlluminant?: IlluminantSpec;
 }
 
 /** The 13 SVBRDF channels in 4 images. */
@@ -242,6 +247,10 @@ export interface PhotoSpec {
   region: Polygon;
   /** A neutral patch for white balance, in photo pixels. */
   greyPatch?: Polygon;
+  /** The grey card's known reflectance (0..1], default 0.18: the photo's exposure is normalised so the card reads it. */
+  greyCardReflectance?: number;
+  /** The light the photo was taken under, for a photo without a grey card (white-balanced from it by Bradford). */
+  captureIlluminant?: IlluminantSpec;
   /** Added to the documented format: the id of the object region the photo region shows. */
   regionId?: string;
 }

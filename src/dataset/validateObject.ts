@@ -308,6 +308,10 @@ function validateMockup(sink: Sink, path: string, value: unknown): string | unde
       field(maps, p, kind, (mp, mv) => validateMap(sink, mp, mv, kind));
     }
   });
+  // Issue 14: every capture states its light; without one the maps are read as D65 (a 5000 K capture
+  // read so is 5-13 CIEDE2000 off), so the omission is named, though the object still opens.
+  if (hasOwn(mockup, 'captureIlluminant')) field(mockup, path, 'captureIlluminant', (p, v) => validateIlluminant(sink, p, v));
+  else sink.warn(keyPath(path, 'captureIlluminant'), 'not stated: the maps are read as white-balanced to D65; give the light they were captured under, e.g. { "kelvin": 5000, "locus": "daylight" }');
   return id;
 }
 
@@ -436,6 +440,15 @@ function validatePhoto(sink: Sink, path: string, value: unknown, collected: Coll
   field(photo, path, 'path', (p, v) => expectRelativePath(sink, p, v));
   field(photo, path, 'region', (p, v) => validatePolygon(sink, p, v));
   field(photo, path, 'greyPatch', (p, v) => validatePolygon(sink, p, v));
+  field(photo, path, 'greyCardReflectance', (p, v) => {
+    const r = expectNumber(sink, p, v, { min: 0, minExclusive: true, max: 1 });
+    if (r !== undefined && !hasOwn(photo, 'greyPatch')) sink.error(p, 'a grey card reflectance needs the card: give greyPatch too');
+  });
+  field(photo, path, 'captureIlluminant', (p, v) => validateIlluminant(sink, p, v));
+  // Issue 14: a photo is balanced by its grey card, or else from its stated light.
+  if (!hasOwn(photo, 'greyPatch') && !hasOwn(photo, 'captureIlluminant')) {
+    sink.warn(keyPath(path, 'captureIlluminant'), 'neither a grey card (greyPatch) nor a capture light is stated: the photo is read as white-balanced to D65');
+  }
   field(photo, path, 'regionId', (p, v) => {
     const regionId = expectId(sink, p, v);
     if (regionId !== undefined) collected.references.push({ path: p, id: regionId, target: 'regions' });

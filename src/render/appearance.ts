@@ -17,6 +17,19 @@ export interface TargetProvider {
   reference(photoId: string, regionIndex: number): LabStats | null;
   /** The mockup a region takes at `tYears` (unaged for the past, aged steps for the future). */
   mockupAt(regionIndex: number, tYears: number): MockupEntry | null;
+  /**
+   * Issue 14: row-major 3x3 relighting a region's D65-referred RGB albedo for `light` through its known
+   * spectra (relightMatrix), so albedo x light colour is the spectral product; null: per channel.
+   */
+  relight?(regionIndex: number, light: LightSource): ArrayLike<number> | null;
+}
+
+const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+function mul3(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
+  const out = new Array<number>(9);
+  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) out[r * 3 + c] = a[r * 3] * b[c] + a[r * 3 + 1] * b[3 + c] + a[r * 3 + 2] * b[6 + c];
+  return out;
 }
 
 /** Region slots: fugitive regions first, then the protected ones, up to MAX_REGIONS. */
@@ -130,6 +143,8 @@ export function applyAppearance(
   const fmode = fugitiveModeOf(state);
   const photoId = state.photoId ?? manifest.photos?.[0]?.id ?? null;
   const fixedMockup = state.mockupId ? scene.mockups.find((m) => m.spec.id === state.mockupId) ?? null : null;
+  // The key light's spectrum, as lightsFor gave it to the shader: the light the albedo is relit for.
+  const keySource = lights.find((l) => KEY_LIGHT_TYPES.has(l.type))?.source ?? lightSourceOf(state.light);
   for (const mat of materials) {
     mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping });
     mat.setExposure(state.exposure);
@@ -143,16 +158,24 @@ export function applyAppearance(
       // Without evidence a slot keeps the scan's colour (white-balanced, as outside the regions).
       let target: LabStats = scene.balancedStats[label];
       let mockup: MockupEntry | null = null;
+      // One pipeline (issue 14): a D65-referred RGB albedo (the scan, a balanced mockup or photo) is
+      // relit through the region's spectra; the spectral target is the albedo already.
+      let albedoMatrix: ArrayLike<number> = IDENTITY3;
       if (fugitive && source.count > 0) {
         const kind = MODE_REGISTRY[state.mode].target;
+        const relight = (): ArrayLike<number> => targets.relight?.(ri, keySource) ?? IDENTITY3;
         if (kind === 'mockup') {
           mockup = fixedMockup ?? targets.mockupAt(ri, state.timeYears);
           if (mockup && state.mockupVariant === 'keepPattern') target = mockup.diffuseStats;
+          // Replace: the mockup's own map, balanced from its capture light first.
+          albedoMatrix = mockup && state.mockupVariant !== 'keepPattern' ? mul3(relight(), mockup.whiteBalance) : relight();
         } else if (kind === 'spectral') {
           const spectral = targets.spectral(ri, state.timeYears, state.light);
           if (spectral) target = withSpreadFloor(spectral, source);
+          else albedoMatrix = relight();
         } else if (kind === 'reference' && photoId) {
           target = targets.reference(photoId, ri) ?? target;
+          albedoMatrix = relight();
         }
       }
       const range = mockup?.spec.maps.roughness.rotationRange;
@@ -162,6 +185,7 @@ export function applyAppearance(
         uvRepeat: mockup?.uvRepeat ?? [1, 1],
         rotationRangeDeg: range ? [range[0], range[1]] : [0, 180],
         rotationEncoding: mockup ? roughnessRotationEncoding(mockup.spec.maps.roughness) : 'angle', // issue 14: doubled-angle maps
+        albedoMatrix,
         source,
         target,
       });

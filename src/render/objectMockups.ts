@@ -1,6 +1,7 @@
 // The mockups of an object: their SVBRDF maps read (decoded images, or the GPU copies the GPU
 // samples), packed into one texture array per role, and each mockup's tiling and "keep pattern"
-// colour statistics. Nothing here keeps decoded pixels once the arrays are built.
+// colour statistics, each white-balanced from its own capture light (issue 14). Nothing here keeps
+// decoded pixels once the arrays are built.
 import type { CompressedTexture, Texture, WebGLRenderer } from 'three';
 import { TexelLedger, imageHeader, resolveInsideFolder, type MockupSpec, type ObjectManifest } from '../dataset';
 import { linearColourToSrgbInPlace } from '../colour';
@@ -18,14 +19,33 @@ import {
 import { regionLabStats, type RegionLabStats } from './colourTransfer';
 import { fibreDefaultsFrom } from './fibreDefaults';
 import { AssetError, guarded } from './assetError';
+import { captureWhiteXyz, whiteBalanceLinearSrgb } from './material/whiteBalance';
+import { applyMatrix3ToRgba8 } from './whiteBalancePixels';
 import type { MeshArrays } from './meshArrays';
 
 export interface MockupEntry {
   spec: MockupSpec;
   layer: number;
   uvRepeat: [number, number];
-  /** CIELAB statistics of its diffuse map (the "keep pattern" target). */
+  /** CIELAB statistics of its diffuse map, white-balanced from its capture light (the "keep pattern" target). */
   diffuseStats: RegionLabStats;
+  /**
+   * Row-major linear-sRGB 3x3 from the map's capture light to D65 (Bradford; identity when none is
+   * stated): the shader applies it to the mockup's diffuse through the region's albedo matrix.
+   */
+  whiteBalance: number[];
+}
+
+const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+/** The mockup's white balance (row-major), from its stated capture light. */
+export function mockupWhiteBalance(spec: MockupSpec): number[] {
+  return spec.captureIlluminant ? whiteBalanceLinearSrgb(captureWhiteXyz(spec.captureIlluminant)) : IDENTITY.slice();
+}
+
+/** Column-major (three.js Matrix3.elements order) of a row-major 3x3. */
+function columnMajor(m: readonly number[]): number[] {
+  return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 }
 
 /** An asset's URL by the path rule, checked again after resolution (it must stay in the folder). */
@@ -133,12 +153,16 @@ export function buildMockups(
   for (const [role, t] of Object.entries(arrays)) t.name = `mockups ${role} (${data.specs.length} layers${compressed[role as MockupRole] ? ', GPU copy' : ''})`;
   const mockups = data.specs.map((spec, layer): MockupEntry => {
     const img = data.images[layer].diffuse;
-    const stats = regionLabStats(toRgba8(img), new Uint8Array(img.width * img.height).fill(1), 1)[1];
+    const whiteBalance = mockupWhiteBalance(spec);
+    // The statistics of the balanced map, as the shader shows it after the same matrix.
+    const rgba = spec.captureIlluminant ? applyMatrix3ToRgba8(toRgba8(img), columnMajor(whiteBalance)) : toRgba8(img);
+    const stats = regionLabStats(rgba, new Uint8Array(img.width * img.height).fill(1), 1)[1];
     return {
       spec,
       layer,
       uvRepeat: uvRepeatForPhysicalSize(mesh.positions, mesh.uvs, mesh.indices, metresPerUnit, spec.sizeMm),
       diffuseStats: stats,
+      whiteBalance,
     };
   });
   return { arrays, mockups, fibre: fibreDefaultsFrom(data.specs, data.images) };

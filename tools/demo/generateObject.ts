@@ -111,6 +111,8 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
         specular: { path: `${dir}/specular.png`, colourSpace: 'srgb', channels: ['r', 'g', 'b', 'f0'] },
         roughness: { path: `${dir}/roughness.png`, colourSpace: 'linear', channels: ['ax', 'ay', 'cos2rotation', 'sin2rotation'] },
       },
+      // The swatches are photographed with the atlas's camera and light (the cast stays in the maps).
+      captureIlluminant: CAPTURE_ILLUMINANT,
     });
   }
 

@@ -1,9 +1,11 @@
 // Reference-photo evidence: dated archive photographs of the object, each white-balanced from its
-// grey patch, give the CIELAB statistics of the region they show.
+// grey patch (exposure normalised from the card's reflectance) or else from its stated capture
+// light, give the CIELAB statistics of the region they show.
 import { resolveInsideFolder } from '../../dataset';
 import type { LabStats } from '../../render/colourTransfer';
 import { photoRegionStats } from '../../render/referencePhoto';
 import { fetchBytes, decodeImage, toRgba8 } from '../../render/imagePixels';
+import { captureWhiteXyz } from '../../render/material/whiteBalance';
 import type { EvidencePlugin } from './types';
 
 export interface PhotoEvidence {
@@ -22,7 +24,10 @@ export const photoEvidence: EvidencePlugin<PhotoEvidence> = {
         try {
           // Archive photos are often JPEG: the same decoder as the mockup maps reads every format.
           const image = await decodeImage(await fetchBytes(resolveInsideFolder(scene.baseUrl, photo.path, `photos[${i}].path`).href), photo.path, true);
-          stats.set(photo.id, photoRegionStats(toRgba8(image), image.width, image.height, photo.region, photo.greyPatch));
+          stats.set(photo.id, photoRegionStats(toRgba8(image), image.width, image.height, photo.region, photo.greyPatch, {
+            greyCardReflectance: photo.greyCardReflectance,
+            captureWhiteXyz: photo.captureIlluminant ? captureWhiteXyz(photo.captureIlluminant) : undefined,
+          }));
         } catch (e) {
           throw new Error(`photos[${i}].path (${photo.path}): ${(e as Error).message}`);
         }

@@ -9,7 +9,8 @@ import type { SpectralModel, Timeline } from '../../spectral/timeline';
 import type { DisplayConditions, HyperCube } from '../../spectral';
 import type { ObjectScene } from '../../render/objectScene';
 import { relativeTarget, type LabStats } from '../../render/colourTransfer';
-import type { LightSetting } from '../../render/modes';
+import { lightSourceOf, type LightSetting } from '../../render/modes';
+import { defaultLocusForKelvin, lightSourceIlluminant, relightMatrix, type LightSource } from '../../colour';
 import { fetchBytes } from '../../render/imagePixels';
 import { STRINGS } from '../../ui/strings';
 import type { EvidencePlugin } from './types';
@@ -17,7 +18,10 @@ import type { EvidencePlugin } from './types';
 export interface SpectralEvidence {
   /** The object's equivalent light dose today, lux-hours. */
   todayDoseLuxHours: number;
-  /** Target statistics of region `regionIndex` at `tYears`, or null where the model has no detail for it. */
+  /**
+   * Target statistics of region `regionIndex` at `tYears`, or null where the model has no detail for it:
+   * the shader's albedo under the light (the unadapted spectral product / the light's RGB, issue 14).
+   */
   statsAt(regionIndex: number, tYears: number, light: LightSetting): LabStats | null;
 }
 
@@ -118,12 +122,13 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
         lastKey = '';
       },
       todayDoseLuxHours: model.todayDoseLuxHours,
-      imageAt: (tYears, kelvin, buffer) => detailImageSrgb(model, tYears, display, { kelvin, locus: 'planckian' }, buffer),
+      // The kelvin on its own locus, as the key light has it (it was Planckian at every kelvin).
+      imageAt: (tYears, kelvin, buffer) => detailImageSrgb(model, tYears, display, { kelvin, locus: defaultLocusForKelvin(kelvin) }, buffer),
       statsAt(ri: number, tYears: number, light: LightSetting) {
         if (ri !== regionIndex) return null;
-        const key = `${tYears}|${light.kelvin}`;
+        const key = `${tYears}|${lightKey(light)}`;
         if (key !== lastKey) {
-          detailColourStats(model, tYears, display, { kelvin: light.kelvin, locus: 'planckian' }, out);
+          detailColourStats(model, tYears, display, lightSourceIlluminant(lightSourceOf(light)), out, { adaptation: 'albedo' });
           lastKey = key;
         }
         return { meanLab: out.meanLab, sdLab: out.sdLab };
@@ -138,26 +143,61 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
     const { evidence, unavailable } = await loadSpectralEvidence(scene);
     return { evidence, notes: unavailable ? [STRINGS.spectralUnavailable, unavailable] : [] };
   },
-  // Relative transfer: the scan's region (white-balanced, as the original mode shows it) moved by
-  // the model's change between today and t, so "today" in the spectral modes is the scan exactly.
+  // Relative transfer: the scan's region (white-balanced to D65, as the original mode shows it) moved
+  // by the model's change from today under D65 to t under the light, in the shader's albedo space
+  // (issue 14): under D65 "today" is the scan exactly; under another light the scan's region takes
+  // the spectral product's change too, so albedo x light colour is the product, not the scan re-tinted.
   target: (evidence, { scene }) => {
-    const todayByKelvin = new Map<number, LabStats>();
+    let todayD65: LabStats | null = null;
     const copy = (s: LabStats): LabStats => ({ meanLab: [...s.meanLab] as [number, number, number], sdLab: [...s.sdLab] as [number, number, number] });
+    const relit = new Map<string, number[]>();
+    const spectra = evidence.model.endmembers.map((e) => e.values);
     return {
       spectral: (regionIndex, tYears, light) => {
         const scan = scene.balancedStats[regionIndex + 1];
         if (!scan || scan.count === 0) return null;
-        let today = todayByKelvin.get(light.kelvin);
-        if (!today) {
-          const s = evidence.statsAt(regionIndex, 0, light);
+        if (!todayD65) {
+          const s = evidence.statsAt(regionIndex, 0, D65_SETTING);
           if (!s) return null;
-          today = copy(s);
-          if (todayByKelvin.size > 64) todayByKelvin.clear(); // a kelvin slider's worth of lights
-          todayByKelvin.set(light.kelvin, today);
+          todayD65 = copy(s);
         }
         const at = evidence.statsAt(regionIndex, tYears, light);
-        return at ? relativeTarget(scan, today, at) : null;
+        return at ? relativeTarget(scan, todayD65, at) : null;
+      },
+      // The RGB maps of the modelled region (mockups, reference photos) relit through its endmember
+      // spectra: any mix of them is relit exactly where the fit is (reflectance is linear in abundance).
+      relight: (regionIndex, light) => {
+        if (regionIndex !== evidence.regionIndex) return null;
+        const key = lightSourceKey(light);
+        let m = relit.get(key);
+        if (!m) {
+          m = relightMatrix(evidence.model.wavelengthsNm, spectra, light);
+          if (relit.size > 64) relit.clear(); // a kelvin slider's worth of lights
+          relit.set(key, m);
+        }
+        return m;
       },
     };
   },
 };
+
+const D65_SETTING: LightSetting = { kelvin: 6504, intensity: 1, type: 'spot', spd: 'D65' };
+
+// Measured SPDs have no name: each distinct array object gets its own number for the cache keys.
+const spdIds = new WeakMap<object, number>();
+let nextSpdId = 0;
+function spdKey(spd: string | object): string {
+  if (typeof spd === 'string') return `name:${spd.toUpperCase()}`;
+  let id = spdIds.get(spd);
+  if (id === undefined) spdIds.set(spd, (id = nextSpdId++));
+  return `measured:${id}`;
+}
+
+function lightKey(light: LightSetting): string {
+  return light.spd !== undefined ? spdKey(light.spd) : `K:${light.kelvin}`;
+}
+
+function lightSourceKey(light: LightSource): string {
+  if ('kelvin' in light) return `K:${light.kelvin}:${light.locus ?? defaultLocusForKelvin(light.kelvin)}`;
+  return spdKey('name' in light ? light.name : light.spd);
+}

@@ -1,11 +1,14 @@
 // Per-light colour tables of a model: the XYZ of every endmember under the light (reflectance is
-// linear in abundance, so a pixel's XYZ is sum_j a_j XYZ_j), adapted to D65 for CIELAB and sRGB.
+// linear in abundance, so a pixel's XYZ is sum_j a_j XYZ_j), adapted to D65, kept with the light's
+// cast, or as the shader's albedo (the product divided per channel by the light's RGB, issue 14).
 // Built once per light and cached on the model; changing the light later costs a table look-up.
 import {
   bradfordMatrix,
   illuminantWhiteXyz,
   mat3MulVec3,
+  renderRgbToXyz,
   spectrumToXyz,
+  xyzToRenderRgb,
   WHITE_D65_XYZ,
   type IlluminantOption,
   type Observer,
@@ -15,9 +18,15 @@ import type { SpectralModel } from './spectralModel';
 /**
  * 'bradford' (default): colours as seen adapted to the light (Bradford to D65), what a visitor's
  * eye does and what the D65 CIELAB colour transfer expects. 'none': the light's cast is kept
- * (XYZ under the light taken as if under D65).
+ * (XYZ under the light taken as if under D65). 'albedo': what the renderer's shader takes so that its
+ * output is the exact spectral product: the unadapted product under the light in linear sRGB, divided
+ * per channel by the light's own RGB (the colour the shader multiplies by), expressed as XYZ against
+ * D65. A perfect white gives D65's white under every light; under D65 it equals 'none'. Linear in the
+ * reflectance, so the per-pixel sums hold. The viewing adaptation ('eye'/'camera') is applied after
+ * shading, never here: adapting here and re-tinting in the shader took the cast out once and put it
+ * back another way (2.4-6.0 CIEDE2000 at 3500 K).
  */
-export type Adaptation = 'bradford' | 'none';
+export type Adaptation = 'bradford' | 'none' | 'albedo';
 
 export interface LightOptions {
   adaptation?: Adaptation;
@@ -44,7 +53,7 @@ function lightKey(light: IlluminantOption, adaptation: Adaptation, observer: Obs
 export function lightTristimulus(model: SpectralModel, light: IlluminantOption = 'D65', options: LightOptions = {}): LightTristimulus {
   const adaptation = options.adaptation ?? 'bradford';
   const observer = options.observer ?? '1931_2';
-  if (adaptation !== 'bradford' && adaptation !== 'none') throw new Error(`adaptation must be 'bradford' or 'none', got ${JSON.stringify(adaptation)}`);
+  if (adaptation !== 'bradford' && adaptation !== 'none' && adaptation !== 'albedo') throw new Error(`adaptation must be 'bradford', 'none' or 'albedo', got ${JSON.stringify(adaptation)}`);
   const key = lightKey(light, adaptation, observer);
   let bySpd: Map<string, LightTristimulus> | undefined;
   if (key === null) {
@@ -61,11 +70,19 @@ export function lightTristimulus(model: SpectralModel, light: IlluminantOption =
   }
 
   const colorimetry = { illuminant: light, observer };
-  const adapt = adaptation === 'bradford' ? bradfordMatrix(illuminantWhiteXyz(colorimetry), WHITE_D65_XYZ) : null;
+  const white = illuminantWhiteXyz(colorimetry);
+  const adapt = adaptation === 'bradford' ? bradfordMatrix(white, WHITE_D65_XYZ) : null;
+  // The light's RGB at Y = 1 (lightLinearSrgb's constant-luminance colour): the shader's multiplier.
+  const lightRgb = adaptation === 'albedo' ? xyzToRenderRgb(white) : null;
+  if (lightRgb && !lightRgb.every((c) => c > 1e-6)) throw new RangeError('lightTristimulus: the light has no red, green or blue to divide by (outside the sRGB gamut)');
   const xyz = new Float64Array(model.k * 3);
   model.endmembers.forEach((e, j) => {
     let v = spectrumToXyz(model.wavelengthsNm, e.values, colorimetry);
     if (adapt) v = mat3MulVec3(adapt, v);
+    if (lightRgb) {
+      const rgb = xyzToRenderRgb(v);
+      v = renderRgbToXyz([rgb[0] / lightRgb[0], rgb[1] / lightRgb[1], rgb[2] / lightRgb[2]]);
+    }
     xyz.set(v, j * 3);
   });
   const table: LightTristimulus = { xyz, whiteXyz: [WHITE_D65_XYZ[0], WHITE_D65_XYZ[1], WHITE_D65_XYZ[2]] };
