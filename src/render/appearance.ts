@@ -20,8 +20,9 @@ export interface TargetProvider {
   /**
    * Issue 14: row-major 3x3 relighting a region's D65-referred RGB albedo for `light` through its known
    * spectra (relightMatrix), so albedo x light colour is the spectral product; null: per channel.
+   * With `mapLight` the map's RGB is as captured under that light (not yet white-balanced).
    */
-  relight?(regionIndex: number, light: LightSource): ArrayLike<number> | null;
+  relight?(regionIndex: number, light: LightSource, mapLight?: LightSource): ArrayLike<number> | null;
 }
 
 const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -167,8 +168,12 @@ export function applyAppearance(
         if (kind === 'mockup') {
           mockup = fixedMockup ?? targets.mockupAt(ri, state.timeYears);
           if (mockup && state.mockupVariant === 'keepPattern') target = mockup.diffuseStats;
-          // Replace: the mockup's own map, balanced from its capture light first.
-          albedoMatrix = mockup && state.mockupVariant !== 'keepPattern' ? mul3(relight(), mockup.whiteBalance) : relight();
+          // Replace: the mockup's own map, from its capture light: through the region's spectra where
+          // they are known (white balance and relighting in one fit), else Bradford then per channel.
+          const capture = mockup?.spec.captureIlluminant;
+          albedoMatrix = mockup && state.mockupVariant !== 'keepPattern'
+            ? (capture ? targets.relight?.(ri, keySource, capture) : null) ?? mul3(relight(), mockup.whiteBalance)
+            : relight();
         } else if (kind === 'spectral') {
           const spectral = targets.spectral(ri, state.timeYears, state.light);
           if (spectral) target = withSpreadFloor(spectral, source);

@@ -166,12 +166,14 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
       },
       // The RGB maps of the modelled region (mockups, reference photos) relit through its endmember
       // spectra: any mix of them is relit exactly where the fit is (reflectance is linear in abundance).
-      relight: (regionIndex, light) => {
+      // mapLight: the light the map was captured under (a mockup's stated light; default D65, a
+      // balanced map): the fit then white-balances and relights at once, exactly for the spectra.
+      relight: (regionIndex, light, mapLight) => {
         if (regionIndex !== evidence.regionIndex) return null;
-        const key = lightSourceKey(light);
+        const key = `${lightSourceKey(light)}|${mapLight ? lightSourceKey(mapLight) : 'D65'}`;
         let m = relit.get(key);
         if (!m) {
-          m = relightMatrix(evidence.model.wavelengthsNm, spectra, light);
+          m = relightMatrix(evidence.model.wavelengthsNm, spectra, light, mapLight ? { mapLight } : {});
           if (relit.size > 64) relit.clear(); // a kelvin slider's worth of lights
           relit.set(key, m);
         }

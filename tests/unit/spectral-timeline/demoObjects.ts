@@ -111,3 +111,8 @@ export function detailExposure(obj: DemoObject): Float64Array {
   if (!(maxError < 1e-5)) throw new Error(`${obj.id}: re-sampled HSI exposure does not reproduce the generator's abundances (max error ${maxError}); the generator's conventions changed`);
   return exposure;
 }
+
+/** The folder of a demo object as loadDemoObject reads it (public/datasets, or the generated copy). */
+export function demoObjectDir(id: DemoId): string {
+  return join(locate().datasets, id);
+}
