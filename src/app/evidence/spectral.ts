@@ -144,11 +144,11 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
     return { evidence, notes: unavailable ? [STRINGS.spectralUnavailable, unavailable] : [] };
   },
   // Relative transfer: the scan's region (white-balanced to D65, as the original mode shows it) moved
-  // by the model's change from today under D65 to t under the light, in the shader's albedo space
-  // (issue 14): under D65 "today" is the scan exactly; under another light the scan's region takes
-  // the spectral product's change too, so albedo x light colour is the product, not the scan re-tinted.
+  // by the model's change between today and t, both in the shader's albedo space under the light
+  // (issue 14: the unadapted product / the light's RGB, not a D65-adapted colour the shader re-tints),
+  // so "today" in the spectral modes is the scan exactly, under every light, as the original mode.
   target: (evidence, { scene }) => {
-    let todayD65: LabStats | null = null;
+    const todayByLight = new Map<string, LabStats>();
     const copy = (s: LabStats): LabStats => ({ meanLab: [...s.meanLab] as [number, number, number], sdLab: [...s.sdLab] as [number, number, number] });
     const relit = new Map<string, number[]>();
     const spectra = evidence.model.endmembers.map((e) => e.values);
@@ -156,13 +156,17 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
       spectral: (regionIndex, tYears, light) => {
         const scan = scene.balancedStats[regionIndex + 1];
         if (!scan || scan.count === 0) return null;
-        if (!todayD65) {
-          const s = evidence.statsAt(regionIndex, 0, D65_SETTING);
+        const key = lightKey(light);
+        let today = todayByLight.get(key);
+        if (!today) {
+          const s = evidence.statsAt(regionIndex, 0, light);
           if (!s) return null;
-          todayD65 = copy(s);
+          today = copy(s);
+          if (todayByLight.size > 64) todayByLight.clear(); // a kelvin slider's worth of lights
+          todayByLight.set(key, today);
         }
         const at = evidence.statsAt(regionIndex, tYears, light);
-        return at ? relativeTarget(scan, todayD65, at) : null;
+        return at ? relativeTarget(scan, today, at) : null;
       },
       // The RGB maps of the modelled region (mockups, reference photos) relit through its endmember
       // spectra: any mix of them is relit exactly where the fit is (reflectance is linear in abundance).
@@ -183,7 +187,6 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
   },
 };
 
-const D65_SETTING: LightSetting = { kelvin: 6504, intensity: 1, type: 'spot', spd: 'D65' };
 
 // Measured SPDs have no name: each distinct array object gets its own number for the cache keys.
 const spdIds = new WeakMap<object, number>();
