@@ -15,6 +15,8 @@ export interface DyeAmountFit {
   predict(dose: number): number;
   /** Percentile band of the amount at a dose (seeded residual bootstrap). */
   band(dose: number, level?: number): { lower: number; upper: number };
+  /** The bootstrap replicates' amounts at a dose (the same replicates at every dose, in one order). */
+  samples(dose: number): Float64Array;
   /** The dose at which the fitted amount falls to a given fraction of its value at dose 0. */
   doseAtFraction(fraction: number): number;
 }
@@ -41,6 +43,7 @@ export function fitDyeAmounts(
       const { lower, upper } = fit.band(dose, level);
       return { lower: lower[0], upper: upper[0] };
     },
+    samples: (dose) => Float64Array.from(fit.samples(dose), (s) => s[0]),
     doseAtFraction: (fraction) => {
       if (!(fraction > 0 && fraction <= 1)) throw new RangeError(`doseAtFraction: fraction (${fraction}) must be within (0, 1]`);
       if (fit.model.kinetics === 'power') {
