@@ -1,6 +1,7 @@
 // What the visitor controls offer for an open object: its timeline (from the spectral model when it
 // has one, else from its date) and its mode buttons (from the mode registry and its evidence).
 import { yearsFromDose, type DisplayConditions } from '../spectral';
+import type { MadeFrom } from '../spectral/timeline';
 import type { ObjectManifest } from '../dataset';
 import { MODE_NAMES } from '../render/modes';
 import { MODE_REGISTRY, type EvidenceSummary } from '../render/modeRegistry';
@@ -15,7 +16,10 @@ export function timelineFor(manifest: ObjectManifest, spectral: LoadedSpectralEv
   const madeLabel = Number.isFinite(madeYear) ? STRINGS.timeMade(String(madeYear)) : STRINGS.timeMade('?');
   const tl = spectral?.timeline;
   if (tl) {
+    const s = tl.samples;
     return {
+      curve: { years: s.map((x) => x.years), deltaE00: s.map((x) => x.deltaE00), lower: s.map((x) => x.deltaE00Lower), upper: s.map((x) => x.deltaE00Upper), level: tl.bandLevel },
+      madeFrom: spectral ? madeFromText(spectral.model.madeFrom) : undefined,
       pastYears: Math.round(tl.pastYears * 10) / 10,
       futureYears: Math.round(tl.futureYears * 10) / 10,
       madeLabel,
@@ -34,6 +38,27 @@ export function timelineFor(manifest: ObjectManifest, spectral: LoadedSpectralEv
     noticeableAtYears: null,
     displayLux: display.illuminanceLux,
   };
+}
+
+/** How "made" was placed, in the visitor's words. */
+export function madeFromText(made: MadeFrom): string {
+  if (made.kind === 'protected') return STRINGS.madeFromProtected(made.evidence);
+  return made.kind === 'kinetics' ? STRINGS.madeFromKinetics : STRINGS.madeFromDetail;
+}
+
+const lightName = (l: { kelvin: number; locus: string } | { cie: string }): string => ('cie' in l ? `CIE ${l.cie}` : `${l.kelvin} K ${l.locus}`);
+
+/** The "about the model" paragraphs: reciprocity always; kinetics, band and "made" where a spectral model exists. */
+export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectralEvidence | null): string[] {
+  const notes = [STRINGS.modelReciprocity];
+  const w = manifest.ageing?.spectralWeighting;
+  notes.push(w ? STRINGS.modelWeighting(lightName(w.lamp), lightName(w.display), w.bPerNm, w.source ?? '') : STRINGS.modelUnweighted);
+  if (spectral) {
+    notes.push(STRINGS.modelKinetics(spectral.model.dyes.map((c) => `${c.dyeId}: ${c.kineticsName}`).join(', ')));
+    notes.push(STRINGS.modelBand(spectral.timeline.bandLevel));
+    notes.push(madeFromText(spectral.model.madeFrom));
+  }
+  return notes;
 }
 
 /** One button per available mode (reference: one per photo), in MODE_NAMES order. */

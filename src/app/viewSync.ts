@@ -10,6 +10,7 @@ import { STRINGS } from '../ui/strings';
 import type { VisitorPanel } from '../ui/visitorPanel';
 import type { DetailPanel } from '../ui/detailPanel';
 import type { AboutPanel } from '../ui/aboutPanel';
+import { modelNotesFor } from './timeline';
 import { compareAppearance, type AppState, type OpenObject } from './appState';
 import type { CompareWipe } from './compareWipe';
 import type { ObjectPicker } from './objectPicker';
@@ -56,7 +57,7 @@ export function createViewSync(v: ViewParts): (state: AppState, previous: AppSta
       if (o.scene !== p?.object?.scene) {
         page.meta.textContent = [m.date, m.accession].filter(Boolean).join(' · ');
         page.meta.title = m.credits ?? '';
-        about.show(m);
+        about.show(m, modelNotesFor(m, o.evidence.spectral));
         const hsi = m.hyperspectral?.find((h) => h.id === m.regions?.[o.evidence.spectral?.regionIndex ?? -1]?.hyperspectral);
         detail.show(o.evidence.spectral, hsi?.sizeMm ?? null);
       }

@@ -89,25 +89,31 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
   SpectraSeriesSpec: { keys: ['column', 'ageingHours'], required: ['column', 'ageingHours'] },
   DyeSpectrumSpec: { keys: ['id', 'path'], required: ['id', 'path'] },
   AgeingSpec: {
-    keys: ['illuminanceLux', 'hours', 'equivalence', 'display'],
+    keys: ['illuminanceLux', 'hours', 'equivalence', 'display', 'spectralWeighting'],
     required: [],
-    nested: { equivalence: 'AgeingEquivalence', display: 'DisplayConditions' },
+    nested: { equivalence: 'AgeingEquivalence', display: 'DisplayConditions', spectralWeighting: 'SpectralWeightingSpec' },
   },
+  SpectralWeightingSpec: {
+    keys: ['lamp', 'display', 'bPerNm', 'source'],
+    required: ['lamp', 'display', 'bPerNm'],
+    nested: { lamp: 'DoseLightSpec', display: 'DoseLightSpec' },
+  },
+  CieDoseLight: { keys: ['cie'], required: ['cie'] },
   AgeingEquivalence: { keys: ['hours', 'displayYears'], required: ['hours', 'displayYears'] },
   DisplayConditions: {
     keys: ['illuminanceLux', 'hoursPerDay', 'daysPerYear'],
     required: ['illuminanceLux', 'hoursPerDay', 'daysPerYear'],
   },
   EnviHyperspectral: {
-    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect'],
+    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect', 'protected'],
     required: ['id', 'header', 'data', 'sizeMm'],
   },
   TiffHyperspectral: {
-    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect'],
+    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect', 'protected'],
     required: ['id', 'tiff', 'sizeMm'],
   },
   PhotoSpec: {
-    keys: ['id', 'date', 'side', 'path', 'region', 'greyPatch', 'regionId'],
+    keys: ['id', 'date', 'side', 'path', 'region', 'greyPatch', 'regionId', 'protected'],
     required: ['id', 'path', 'region'],
   },
   CameraSpec: { keys: ['position', 'target', 'fovDeg'], required: ['position', 'target', 'fovDeg'] },
@@ -124,6 +130,10 @@ export const UNIONS: Readonly<Record<string, { readonly oneOf: readonly string[]
   IlluminantSpec: {
     oneOf: ['CctIlluminant', 'NamedIlluminant'],
     pick: (value) => (Object.prototype.hasOwnProperty.call(value, 'name') ? 'NamedIlluminant' : 'CctIlluminant'),
+  },
+  DoseLightSpec: {
+    oneOf: ['CctIlluminant', 'CieDoseLight'],
+    pick: (value) => (Object.prototype.hasOwnProperty.call(value, 'cie') ? 'CieDoseLight' : 'CctIlluminant'),
   },
   HyperspectralSpec: {
     oneOf: ['EnviHyperspectral', 'TiffHyperspectral'],

@@ -198,6 +198,27 @@ export interface AgeingSpec {
   equivalence?: AgeingEquivalence;
   /** Default display conditions. */
   display?: DisplayConditions;
+  /**
+   * Optional CIE 157:2004 spectral weighting: the ageing doses are converted into the display
+   * light's lux hours that do the same damage (src/spectral/effectiveDose.ts), instead of plain
+   * reciprocity in lux hours.
+   */
+  spectralWeighting?: SpectralWeightingSpec;
+}
+/** A light for the spectral weighting of doses: a CCT on its locus, or a CIE illuminant src/colour tabulates (D65, A, FL1-12, LED-B1...). */
+export type DoseLightSpec = CctIlluminant | CieDoseLight;
+export interface CieDoseLight {
+  cie: string;
+}
+export interface SpectralWeightingSpec {
+  /** The accelerated-ageing lamp. */
+  lamp: DoseLightSpec;
+  /** The display light the timeline's years are counted under. */
+  display: DoseLightSpec;
+  /** CIE 157:2004's b for the object's material class, per nm (an input: the project ships no table). */
+  bPerNm: number;
+  /** Where b comes from (plain text). */
+  source?: string;
 }
 export interface AgeingEquivalence {
   hours: number;
@@ -219,6 +240,12 @@ interface HyperspectralCommon {
   region?: string;
   /** [u0, v0, du, dv] in atlas UV (0..1) where the patch lies. */
   atlasRect?: [number, number, number, number];
+  /**
+   * The detail includes light-protected fabric (under an overlap, an inner fold): its best-kept part
+   * is taken as the object's "made" state. Without it, "made" is the unaged mockup, reached by
+   * running the fitted kinetics back from today.
+   */
+  protected?: boolean;
 }
 export interface EnviHyperspectral extends HyperspectralCommon {
   header: RelativePath;
@@ -244,6 +271,8 @@ export interface PhotoSpec {
   greyPatch?: Polygon;
   /** Added to the documented format: the id of the object region the photo region shows. */
   regionId?: string;
+  /** The photo shows light-protected fabric (a reverse side, an inner fold): evidence of "made". */
+  protected?: boolean;
 }
 
 export interface CameraSpec {

@@ -13,6 +13,7 @@ import {
   SIDES, SPECTRA_QUANTITIES, SUPPORTED_OBJECT_FORMATS, shapeFor,
 } from './shapes';
 import type { ObjectManifest, ObjectValidationResult } from './types';
+import { ILLUMINANT_NAMES as CIE_ILLUMINANT_NAMES, isIlluminantName } from '../colour';
 
 type Rec = Record<string, unknown>;
 
@@ -379,6 +380,28 @@ function validateAgeing(sink: Sink, path: string, value: unknown): void {
     field(display, p, 'hoursPerDay', (hp, hv) => expectNumber(sink, hp, hv, { min: 0, max: 24 }));
     field(display, p, 'daysPerYear', (dp, dv) => expectNumber(sink, dp, dv, { min: 0, max: 366 }));
   });
+  field(ageing, path, 'spectralWeighting', (p, v) => {
+    const weighting = expectShape(sink, p, v, 'SpectralWeightingSpec');
+    if (!weighting) return;
+    for (const key of ['lamp', 'display']) field(weighting, p, key, (lp, lv) => validateDoseLight(sink, lp, lv));
+    // CIE 157:2004 gives b of about 0.004-0.013 per nm; 0.1 would make light above 350 nm harmless.
+    field(weighting, p, 'bPerNm', (bp, bv) => expectNumber(sink, bp, bv, { min: 0, max: 0.1 }));
+    validateText(sink, weighting, p, 'source');
+  });
+}
+
+function validateDoseLight(sink: Sink, path: string, value: unknown): void {
+  const kind = typeof value === 'object' && value !== null && !Array.isArray(value) ? shapeFor('DoseLightSpec', value as Rec) : 'CctIlluminant';
+  const light = expectShape(sink, path, value, kind);
+  if (!light) return;
+  if (kind === 'CieDoseLight') {
+    field(light, path, 'cie', (p, v) => {
+      const name = expectString(sink, p, v);
+      if (name !== undefined && !isIlluminantName(name)) sink.error(p, `unknown CIE illuminant ${quote(name)}; known: ${CIE_ILLUMINANT_NAMES.join(', ')}`);
+    });
+    return;
+  }
+  validateKelvinWithLocus(sink, path, light);
 }
 
 function validateHyperspectral(sink: Sink, path: string, value: unknown, collected: Collected): string | undefined {
@@ -408,6 +431,7 @@ function validateHyperspectral(sink: Sink, path: string, value: unknown, collect
     if (u0 + du > 1) sink.error(p, `u0 + du must be at most 1 (the rect leaves the atlas), got ${u0 + du}`);
     if (v0 + dv > 1) sink.error(p, `v0 + dv must be at most 1 (the rect leaves the atlas), got ${v0 + dv}`);
   });
+  field(cube, path, 'protected', (p, v) => expectBoolean(sink, p, v));
   return id;
 }
 
@@ -440,6 +464,7 @@ function validatePhoto(sink: Sink, path: string, value: unknown, collected: Coll
     const regionId = expectId(sink, p, v);
     if (regionId !== undefined) collected.references.push({ path: p, id: regionId, target: 'regions' });
   });
+  field(photo, path, 'protected', (p, v) => expectBoolean(sink, p, v));
   return id;
 }
 

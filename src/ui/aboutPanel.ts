@@ -4,7 +4,8 @@ import type { ObjectManifest } from '../dataset';
 import { STRINGS } from './strings';
 
 export interface AboutPanel {
-  show(manifest: ObjectManifest): void;
+  /** modelNotes: "about the model" paragraphs (reciprocity, kinetics, band, made), shown after the object's. */
+  show(manifest: ObjectManifest, modelNotes?: readonly string[]): void;
 }
 
 export function createAboutPanel(host: HTMLElement): AboutPanel {
@@ -16,7 +17,7 @@ export function createAboutPanel(host: HTMLElement): AboutPanel {
   details.append(summary, body);
   host.prepend(details);
   return {
-    show(m) {
+    show(m, modelNotes = []) {
       const rows: [string, string | undefined][] = [
         ['', m.description],
         [STRINGS.credits, m.credits],
@@ -37,6 +38,16 @@ export function createAboutPanel(host: HTMLElement): AboutPanel {
             return p;
           }),
       );
+      if (modelNotes.length > 0) {
+        const h = document.createElement('h3');
+        h.textContent = STRINGS.aboutModel;
+        body.append(h, ...modelNotes.map((t) => {
+          const p = document.createElement('p');
+          p.className = 'model-note';
+          p.textContent = t;
+          return p;
+        }));
+      }
     },
   };
 }

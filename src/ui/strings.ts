@@ -39,6 +39,24 @@ export const STRINGS = {
   timeYearsAgo: (n: number) => `${n.toFixed(n < 10 ? 1 : 0)} years ago`,
   timeYearsAhead: (n: number, lux: number) => `+${n.toFixed(n < 10 ? 1 : 0)} years at ${lux} lux`,
   extrapolated: 'beyond the measured ageing (model)',
+  extrapolatedShort: 'extrapolated',
+  /** A predicted CIEDE2000 against today with its band, e.g. "ΔE00 3.2 ± 0.4 vs today (95 %: 2.9–3.7)". */
+  predictedChange: (mid: number, lo: number, hi: number, level: number) =>
+    `ΔE00 ${mid.toFixed(1)} ± ${(Math.max(hi - mid, mid - lo)).toFixed(1)} vs today (${Math.round(level * 100)} %: ${lo.toFixed(1)}–${hi.toFixed(1)})`,
+  curveLabel: (level: number) => `predicted colour change against today, with its ${Math.round(level * 100)} % band`,
+  madeFromProtected: (what: string) => `"Made" from light-protected evidence: ${what}.`,
+  madeFromKinetics: 'No light-protected evidence: "made" is the unaged mockup, reached by running the fitted kinetics back from today (an estimate).',
+  madeFromDetail: '"Made" is the best-kept part of the hyperspectral detail (not marked light-protected: an assumption).',
+  aboutModel: 'About the model',
+  modelReciprocity:
+    'Dose is counted in lux hours by reciprocity: 50 lux for 1000 hours is taken to fade as much as 500 lux for 100 hours. ' +
+    'Accelerated ageing relies on it; it can fail at low light and with intermittent display, so the years shown are an estimate for display, not a measurement.',
+  modelWeighting: (lamp: string, display: string, b: number, source: string) =>
+    `Doses are weighted by spectrum (CIE 157:2004, b = ${b} per nm${source ? `, ${source}` : ''}): lux hours under the ageing lamp (${lamp}) are converted into those under the display light (${display}) that do the same damage.`,
+  modelUnweighted: 'Doses are plain lux hours: the ageing lamp and the display light are taken to do the same damage per lux hour (no spectral weighting given).',
+  modelKinetics: (parts: string) => `Each dye follows the kinetics fitted to the mockup's ageing series (chosen by AICc): ${parts}. Beyond the last aged mockup the curve is that law extrapolated (hatched on the timeline).`,
+  modelBand: (level: number) =>
+    `The band and the ± on each predicted ΔE00 are the ${Math.round(level * 100)} % range the measurement noise of the ageing series allows (bootstrap); they leave out the choice of law, reciprocity failure, humidity, temperature and pollutants.`,
   justNoticeable: 'first noticeable fading',
 
   lightLabel: 'Light',

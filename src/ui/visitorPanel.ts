@@ -21,6 +21,35 @@ export interface TimelineConfig {
   /** Years at which the just-noticeable fade is crossed; null if never within range. */
   noticeableAtYears: number | null;
   displayLux: number;
+  /**
+   * The predicted CIEDE2000 against today over the timeline with its band (from the spectral
+   * model), drawn above the slider; the value label reads it with its +/- at the slider's time.
+   */
+  curve?: TimelineCurve | null;
+  /** How "made" was placed, named beside the timeline (light-protected evidence or the kinetics run back). */
+  madeFrom?: string;
+}
+
+export interface TimelineCurve {
+  years: readonly number[];
+  deltaE00: readonly number[];
+  lower: readonly number[];
+  upper: readonly number[];
+  /** Band coverage, e.g. 0.95. */
+  level: number;
+}
+
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** Linear interpolation of a sampled curve at x (clamped to its ends). */
+function curveAt(xs: readonly number[], ys: readonly number[], x: number): number {
+  const n = xs.length;
+  if (x <= xs[0]) return ys[0];
+  if (x >= xs[n - 1]) return ys[n - 1];
+  let i = 1;
+  while (xs[i] < x) i++;
+  const t = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+  return ys[i - 1] + t * (ys[i] - ys[i - 1]);
 }
 
 export interface VisitorCallbacks {
@@ -90,6 +119,20 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
   const shade = el('div', { className: 'extrapolated', title: STRINGS.extrapolated });
   const todayMark = el('div', { className: 'mark today' });
   const jndMark = el('div', { className: 'mark jnd', title: STRINGS.justNoticeable });
+  // The predicted change (CIEDE2000 against today) and its band, in a strip above the slider.
+  const curveSvg = document.createElementNS(SVG_NS, 'svg');
+  curveSvg.setAttribute('class', 'curve');
+  curveSvg.setAttribute('viewBox', '0 0 100 20');
+  curveSvg.setAttribute('preserveAspectRatio', 'none');
+  curveSvg.setAttribute('aria-hidden', 'true');
+  const bandPath = document.createElementNS(SVG_NS, 'path');
+  bandPath.setAttribute('class', 'band');
+  const linePath = document.createElementNS(SVG_NS, 'path');
+  linePath.setAttribute('class', 'line');
+  curveSvg.append(bandPath, linePath);
+  curveSvg.style.display = 'none';
+  const madeFrom = el('p', { className: 'made-from' });
+  madeFrom.hidden = true;
   timeTrack.append(shade, todayMark, jndMark, time);
   const timeValue = el('output', { className: 'value' });
   timeValue.htmlFor.add(timeId);
@@ -98,7 +141,7 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
   const todayEnd = el('span', {}, STRINGS.timeToday);
   const futureEnd = el('span');
   ends.append(madeEnd, todayEnd, futureEnd);
-  timeGroup.append(timeLabel, timeTrack, ends, timeValue);
+  timeGroup.append(timeLabel, curveSvg, timeTrack, ends, timeValue, madeFrom);
   let timeline: TimelineConfig = { pastYears: 30, futureYears: 30, madeLabel: '', extrapolatedFromYears: null, noticeableAtYears: null, displayLux: 50 };
 
   const labelFor = (years: number): string => {
@@ -106,10 +149,39 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
     if (years <= -timeline.pastYears + 0.05) return timeline.madeLabel;
     return years < 0 ? STRINGS.timeYearsAgo(-years) : STRINGS.timeYearsAhead(years, timeline.displayLux);
   };
+  /** The time's label with the predicted change and its +/-, and "(model)" beyond the measured ageing. */
+  const fullLabel = (y: number): string => {
+    const base = labelFor(y);
+    const c = timeline.curve;
+    if (!c || c.years.length < 2 || Math.abs(y) < 0.05) return base;
+    const mid = curveAt(c.years, c.deltaE00, y);
+    const lo = curveAt(c.years, c.lower, y);
+    const hi = curveAt(c.years, c.upper, y);
+    const extrapolated = timeline.extrapolatedFromYears !== null && y > timeline.extrapolatedFromYears;
+    return `${base}: ${STRINGS.predictedChange(mid, lo, hi, c.level)}${extrapolated ? ` (${STRINGS.extrapolatedShort})` : ''}`;
+  };
   const showTime = (): void => {
     const y = Number(time.value);
-    timeValue.textContent = labelFor(y);
-    time.setAttribute('aria-valuetext', labelFor(y));
+    timeValue.textContent = fullLabel(y);
+    time.setAttribute('aria-valuetext', fullLabel(y));
+  };
+  const drawCurve = (config: TimelineConfig): void => {
+    const c = config.curve;
+    if (!c || c.years.length < 2) {
+      curveSvg.style.display = 'none';
+      return;
+    }
+    curveSvg.style.display = '';
+    const span = config.pastYears + config.futureYears;
+    let top = 1e-9;
+    for (const v of c.upper) if (v > top) top = v;
+    const x = (y: number): string => ((100 * (y + config.pastYears)) / span).toFixed(3);
+    const yOf = (v: number): string => (20 - (19 * v) / top).toFixed(3);
+    const upper = c.years.map((y, i) => `${x(y)},${yOf(c.upper[i])}`);
+    const lower = c.years.map((y, i) => `${x(y)},${yOf(c.lower[i])}`).reverse();
+    bandPath.setAttribute('d', `M${upper.join('L')}L${lower.join('L')}Z`);
+    linePath.setAttribute('d', `M${c.years.map((y, i) => `${x(y)},${yOf(c.deltaE00[i])}`).join('L')}`);
+    curveSvg.setAttribute('aria-label', STRINGS.curveLabel(c.level));
   };
   time.addEventListener('input', () => {
     showTime();
@@ -211,6 +283,9 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
         jndMark.style.left = at(config.noticeableAtYears);
       } else jndMark.hidden = true;
       madeEnd.textContent = config.madeLabel;
+      drawCurve(config);
+      madeFrom.hidden = !config.madeFrom;
+      madeFrom.textContent = config.madeFrom ?? '';
       futureEnd.textContent = STRINGS.timeYearsAhead(config.futureYears, config.displayLux);
       showTime();
     },

@@ -208,6 +208,9 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
         sizeMm: [garment.hsiPatch.widthMm, garment.hsiPatch.heightMm],
         region: 'ground',
         atlasRect: hsi.atlasRect.map((v) => Math.round(v * 1e6) / 1e6) as [number, number, number, number],
+        // The patch straddles a light-protected edge (kimono: under the front overlap; dress: under
+        // a bodice flap), so its best-kept part is evidence of "made".
+        protected: true,
       },
     ],
     photos,

@@ -43,13 +43,16 @@ export class AbundanceStepper {
     this.substrate = model.substrateIndex;
   }
 
-  /** Sets up every group's matrix for the object at this dose (lx h). */
-  prepare(doseLuxHours: number): this {
+  /**
+   * Sets up every group's matrix for the object at this dose (lx h). ratioScale (per dye) multiplies
+   * each dye's survival ratio, for the edges of the kinetics' band (ratioBandFactors).
+   */
+  prepare(doseLuxHours: number, ratioScale?: ArrayLike<number>): this {
     const { dyes, todayDoseLuxHours, transitions } = this.model;
     const shift = doseLuxHours - todayDoseLuxHours;
     const groupDose = this.model.pixelDoses.groupDoseLuxHours;
     const kk = this.k * this.k;
-    this.identity = shift === 0;
+    this.identity = shift === 0 && !ratioScale;
     this.anyRestoring = false;
     for (let g = 0; g < this.groups; g++) {
       const from = groupDose[g];
@@ -58,7 +61,7 @@ export class AbundanceStepper {
       for (let d = 0; d < this.dyeCount; d++) {
         const now = survivalAt(dyes[d], from);
         // A dye gone today cannot be scaled back; it stays gone (q = 1) rather than dividing by 0.
-        const q = now > 1e-9 ? survivalAt(dyes[d], to) / now : 1;
+        const q = (now > 1e-9 ? survivalAt(dyes[d], to) / now : 1) * (ratioScale ? ratioScale[d] : 1);
         this.ratios[d] = q;
         if (q > 1) restoring = 1;
       }

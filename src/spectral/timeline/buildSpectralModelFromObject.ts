@@ -2,6 +2,8 @@
 // endmember CSVs, the HSI cube, the ageing dose of each step and the default display conditions.
 // Which endmember is the substrate and which fibre state holds which dye is not in the format, so
 // it is inferred (documented below) unless the caller says.
+import { daylightSpd, namedIlluminantSpd, planckSpd } from '../../colour';
+import { effectiveDose, type SpdSamples } from '../effectiveDose';
 import { equivalentDose } from '../equivalentDose';
 import type { HyperCube } from '../hyperCube';
 import { readSpectraCsv } from '../readSpectraCsv';
@@ -18,7 +20,9 @@ export interface AgeingSpec {
   hours?: number;
   equivalence?: { hours: number; displayYears: number };
   display?: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number };
+  spectralWeighting?: { lamp: DoseLight; display: DoseLight; bPerNm: number; source?: string };
 }
+export type DoseLight = { kelvin: number; locus: 'planckian' | 'daylight' } | { cie: string };
 export interface SpectraSpec {
   id: string;
   path: string;
@@ -32,12 +36,18 @@ export interface RegionSpec {
   spectra?: string;
   hyperspectral?: string;
 }
+export interface HyperspectralRef {
+  id: string;
+  protected?: boolean;
+}
 export interface ObjectManifest {
   id: string;
   regions?: readonly RegionSpec[];
   mockups?: readonly { id: string; fibre?: string }[];
   spectra?: readonly SpectraSpec[];
   ageing?: AgeingSpec;
+  hyperspectral?: readonly HyperspectralRef[];
+  photos?: readonly { id: string; date?: string; side?: string; protected?: boolean }[];
 }
 
 export interface LoadedSpectralAssets {
@@ -81,9 +91,25 @@ function pickRegion(manifest: ObjectManifest, regionId: string | undefined): Reg
   return r;
 }
 
-/** Dose (lx h) of an accelerated-ageing time, from the object's ageing block. */
+/** A dose light's SPD: a CIE table, or a Planckian / daylight SPD at 1 nm over 300-830 nm. */
+export function doseLightSpd(light: DoseLight): SpdSamples {
+  if ('cie' in light) return namedIlluminantSpd(light.cie);
+  const grid = Float64Array.from({ length: 531 }, (_, i) => 300 + i);
+  return { wavelengthsNm: grid, values: light.locus === 'daylight' ? daylightSpd(light.kelvin, grid) : planckSpd(light.kelvin, grid) };
+}
+
+/**
+ * Dose (lx h) of an accelerated-ageing time, from the object's ageing block. With
+ * spectralWeighting, lux x hours under the lamp become the display light's lux hours that do the
+ * same damage (CIE 157:2004, effectiveDose); a stated equivalence is taken as it is (it already
+ * says what the ageing is worth on display).
+ */
 export function ageingDoseLuxHours(ageing: AgeingSpec | undefined, hours: number): number {
-  if (ageing?.illuminanceLux !== undefined) return equivalentDose({ illuminanceLux: ageing.illuminanceLux }, hours);
+  if (ageing?.illuminanceLux !== undefined) {
+    const plain = equivalentDose({ illuminanceLux: ageing.illuminanceLux }, hours);
+    const w = ageing.spectralWeighting;
+    return w ? effectiveDose(plain, doseLightSpd(w.lamp), doseLightSpd(w.display), w.bPerNm) : plain;
+  }
   if (ageing?.equivalence) {
     const display = ageing.display ?? DEFAULT_DISPLAY;
     return equivalentDose({ hours: ageing.equivalence.hours, displayYears: ageing.equivalence.displayYears, display }, hours);
@@ -164,6 +190,11 @@ export function buildSpectralModelFromObject(
     substrateId = endmembers.reduce((best, e) => (mean(e) > mean(best) ? e : best)).id;
   }
   const dyes = options.dyes ?? inferDyes(loaded.cube, endmembers, substrateId, steps);
+  // "Made": the detail's best-kept part when the detail is marked light-protected, else the unaged
+  // mockup reached by running the kinetics back from today.
+  const hsi = (manifest.hyperspectral ?? []).find((h) => h.id === region.hyperspectral);
+  const isProtected = hsi?.protected === true;
+  const today = { unfaded: isProtected ? ('percentile' as const) : ('mockup' as const), ...options.today };
   for (const e of endmembers) e.dyes = dyes.holds[e.id] ?? [];
 
   return buildSpectralModel({
@@ -174,7 +205,8 @@ export function buildSpectralModelFromObject(
     ageing: { spectra: steps },
     extraEndmembers: options.extraEndmembers,
     regionMask: options.regionMask,
-    today: options.today,
+    today,
     display: manifest.ageing?.display ?? DEFAULT_DISPLAY,
+    protectedEvidence: isProtected && today.unfaded === 'percentile' ? `the hyperspectral detail ${JSON.stringify(hsi!.id)}` : undefined,
   });
 }

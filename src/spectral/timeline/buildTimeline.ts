@@ -4,7 +4,7 @@
 // Labels ("made 1992", "+10 years at 50 lux") are the UI's business.
 import type { IlluminantOption } from '../../colour';
 import { yearsFromDose, type DisplayConditions } from '../displayDose';
-import { createDetailColourStats, detailColourStats } from './detailColourStats';
+import { createDetailColourStats, detailColourBand, detailColourStats } from './detailColourStats';
 import type { SpectralModel } from './spectralModel';
 import { yearsSinceMade } from './timelineDose';
 
@@ -12,6 +12,9 @@ export interface TimelineSample {
   years: number;
   doseLuxHours: number;
   deltaE00: number;
+  /** The band of deltaE00 at bandLevel (detailColourBand): where the mockup series' noise allows it. */
+  deltaE00Lower: number;
+  deltaE00Upper: number;
   extrapolated: boolean;
 }
 
@@ -25,6 +28,10 @@ export interface Timeline {
   noticeableAtYears: number | null;
   todayDoseLuxHours: number;
   jndDeltaE: number;
+  /** Coverage of the samples' deltaE00 bands (default 0.95). */
+  bandLevel: number;
+  /** Per dye, the kinetic family its curve follows past the last ageing step. */
+  kinetics: { dyeId: string; family: string }[];
   display: DisplayConditions;
   samples: TimelineSample[];
 }
@@ -38,6 +45,8 @@ export interface TimelineOptions {
   sampleCount?: number;
   /** Light for the ΔE00 (default D65). */
   light?: IlluminantOption;
+  /** Coverage of the ΔE00 band (default 0.95). */
+  bandLevel?: number;
 }
 
 export function buildTimeline(model: SpectralModel, display: DisplayConditions = model.display, options: TimelineOptions = {}): Timeline {
@@ -49,6 +58,8 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
   const futureYears = options.futureYears ?? Math.max(10, pastYears, extrapolatedFromYears);
   if (!(futureYears >= 0 && Number.isFinite(futureYears))) throw new RangeError(`futureYears must be finite and >= 0, got ${futureYears}`);
   const count = Math.max(3, Math.round(options.sampleCount ?? 101));
+  const bandLevel = options.bandLevel ?? 0.95;
+  if (!(bandLevel > 0 && bandLevel < 1)) throw new RangeError(`bandLevel must be within (0, 1), got ${bandLevel}`);
 
   const stats = createDetailColourStats();
   const deltaAt = (years: number): number => detailColourStats(model, years, display, light, stats).deltaE00VsToday;
@@ -59,7 +70,9 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
   years.sort((a, b) => a - b);
   const samples = years.map((y): TimelineSample => {
     detailColourStats(model, y, display, light, stats);
-    return { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
+    const sample = { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
+    const band = detailColourBand(model, y, display, light, bandLevel);
+    return { ...sample, deltaE00Lower: band.lower, deltaE00Upper: band.upper };
   });
 
   // First future crossing of the JND, refined by bisection between the bracketing samples.
@@ -85,6 +98,8 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
     noticeableAtYears,
     todayDoseLuxHours: model.todayDoseLuxHours,
     jndDeltaE: jnd,
+    bandLevel,
+    kinetics: model.dyes.map((c) => ({ dyeId: c.dyeId, family: c.kineticsName })),
     display: { ...display },
     samples,
   };

@@ -5,6 +5,7 @@
 import { deltaE2000, LAB_EPSILON, LAB_KAPPA, type IlluminantOption } from '../../colour';
 import type { DisplayConditions } from '../displayDose';
 import { AbundanceStepper } from './abundanceStepper';
+import { ratioBandFactors } from './dyeFadingCurve';
 import { lightTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
 import { doseAtYears } from './timelineDose';
@@ -207,3 +208,57 @@ export function detailColourStats(
   out.deltaE00VsToday = deltaE2000(out.meanLab, today.meanLab);
   return out;
 }
+
+export interface DetailColourBand {
+  /** CIEDE2000 of the region's mean colour against today's at the band's two edges, lower first. */
+  lower: number;
+  upper: number;
+  level: number;
+}
+
+/**
+ * The band of detailColourStats' deltaE00VsToday at tYears: every dye's change from today moved to
+ * its bootstrap percentile edge (ratioBandFactors), all dyes to the same side at once (they share
+ * the measurement and the light, so their errors are taken as moving together), and the colour
+ * difference against today recomputed at each edge. It is the spread the mockup series' noise
+ * allows, not the error of the kinetic family (docs/science.md section 5).
+ */
+export function detailColourBand(
+  model: SpectralModel,
+  tYears: number,
+  display: DisplayConditions = model.display,
+  light: IlluminantOption = 'D65',
+  level = 0.95,
+  lightOptions: LightOptions = {},
+): DetailColourBand {
+  const stats = detailColourStats(model, tYears, display, light, bandScratch, lightOptions);
+  const central = stats.deltaE00VsToday;
+  const dose = stats.doseLuxHours;
+  const dyeCount = model.dyes.length;
+  const lowScale = new Float64Array(dyeCount);
+  const highScale = new Float64Array(dyeCount);
+  const f = new Float64Array(2);
+  let any = false;
+  for (let d = 0; d < dyeCount; d++) {
+    ratioBandFactors(model.dyes[d], model.todayDoseLuxHours, dose, level, f);
+    lowScale[d] = f[0];
+    highScale[d] = f[1];
+    if (f[0] !== 1 || f[1] !== 1) any = true;
+  }
+  if (!any) return { lower: central, upper: central, level };
+  const table = lightTristimulus(model, light, lightOptions);
+  const scratch = scratchFor(model);
+  const n = model.regionPixels.length;
+  const edge = (scale: Float64Array): number => {
+    scratch.stepper.prepare(dose, scale);
+    writeStats(regionLabSums(model, table, scratch), n, bandMean, bandSd);
+    return deltaE2000(bandMean, stats.todayMeanLab);
+  };
+  const a = edge(lowScale);
+  const b = edge(highScale);
+  return { lower: Math.min(a, b, central), upper: Math.max(a, b, central), level };
+}
+
+const bandScratch = createDetailColourStats();
+const bandMean = new Float64Array(3);
+const bandSd = new Float64Array(3);

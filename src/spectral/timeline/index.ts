@@ -2,7 +2,8 @@
 // series to what the renderer shows at a time t (abundances, colour statistics, images, cubes) and
 // to the numbers the timeline UI is drawn from. Pure: runs in Node, a Worker and the browser.
 export type { DyeFadingCurve } from './dyeFadingCurve';
-export { buildDyeFadingCurve, survivalAt, doseForSurvival } from './dyeFadingCurve';
+export { buildDyeFadingCurve, survivalAt, doseForSurvival, ratioBandFactors } from './dyeFadingCurve';
+export type { DyeCurveOptions } from './dyeFadingCurve';
 export type { EndmemberInput, Endmember } from './endmemberSet';
 export { spectralAngle } from './endmemberSet';
 export type {
@@ -10,6 +11,7 @@ export type {
   AgeingSpectrumStep,
   BuildSpectralModelInput,
   DyeAmountSeries,
+  MadeFrom,
   SpectralModel,
   UnmixedAgeingStep,
 } from './spectralModel';
@@ -20,8 +22,8 @@ export { doseAtYears, yearsSinceMade, survivalRatios } from './timelineDose';
 export { abundancesAt } from './abundancesAt';
 export type { Adaptation, LightOptions, LightTristimulus } from './lightTristimulus';
 export { lightTristimulus } from './lightTristimulus';
-export type { DetailColourStats } from './detailColourStats';
-export { detailColourStats, createDetailColourStats } from './detailColourStats';
+export type { DetailColourStats, DetailColourBand } from './detailColourStats';
+export { detailColourStats, createDetailColourStats, detailColourBand } from './detailColourStats';
 export { detailImageSrgb } from './detailImageSrgb';
 export { remixCube } from './remixCube';
 export type { Timeline, TimelineOptions, TimelineSample } from './buildTimeline';
@@ -31,4 +33,5 @@ export type {
   SpectralModelFromObjectOptions,
   ObjectManifest as SpectralObjectManifest,
 } from './buildSpectralModelFromObject';
-export { buildSpectralModelFromObject, ageingDoseLuxHours } from './buildSpectralModelFromObject';
+export { buildSpectralModelFromObject, ageingDoseLuxHours, doseLightSpd } from './buildSpectralModelFromObject';
+export type { DoseLight } from './buildSpectralModelFromObject';

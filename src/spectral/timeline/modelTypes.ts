@@ -47,7 +47,18 @@ export interface BuildSpectralModelInput {
   today?: TodayDoseOptions;
   /** Display conditions the timeline uses when a call gives none. Default DEFAULT_DISPLAY. */
   display?: DisplayConditions;
+  /** The light-protected evidence the unfaded amounts come from (named for the UI), if any. */
+  protectedEvidence?: string;
+  /** How each dye's curve extrapolates past the last step (default 'auto': fitted by AICc). */
+  kinetics?: 'auto' | 'first-order' | 'stretched' | 'power';
 }
+
+/**
+ * Where "made" (dose 0 for every pixel) comes from: light-protected evidence named in object.json,
+ * the best-kept part of a detail not marked protected, or the unaged mockup reached by running the
+ * kinetics back from today.
+ */
+export type MadeFrom = { kind: 'protected'; evidence: string } | { kind: 'detail-percentile' } | { kind: 'kinetics' };
 
 /** One ageing step unmixed against the model's endmembers. */
 export interface UnmixedAgeingStep {
@@ -80,6 +91,7 @@ export interface SpectralModel {
   unfadedAmounts: Float64Array;
   today: TodayDoseEstimate;
   todayDoseLuxHours: number;
+  madeFrom: MadeFrom;
   /** Each pixel's own dose today (<= the object's) and its dose group. */
   pixelDoses: PixelDoses;
   /** The last dose the mockup series measured (the smallest over the dyes): beyond it, extrapolated. */

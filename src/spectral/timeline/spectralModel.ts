@@ -12,9 +12,9 @@ import { findExtraEndmembers, prepareEndmembers, type Endmember } from './endmem
 import { estimateTodayDose } from './estimateTodayDose';
 import { computePixelDoses } from './pixelDoses';
 import { buildStateTransitions } from './stateTransition';
-import type { AgeingSpectrumStep, BuildSpectralModelInput, SpectralModel, UnmixedAgeingStep } from './modelTypes';
+import type { AgeingSpectrumStep, BuildSpectralModelInput, MadeFrom, SpectralModel, UnmixedAgeingStep } from './modelTypes';
 
-export type { AgeingEvidence, AgeingSpectrumStep, BuildSpectralModelInput, DyeAmountSeries, SpectralModel, UnmixedAgeingStep } from './modelTypes';
+export type { AgeingEvidence, AgeingSpectrumStep, BuildSpectralModelInput, DyeAmountSeries, MadeFrom, SpectralModel, UnmixedAgeingStep } from './modelTypes';
 export { dyeAmounts } from './dyeAmounts';
 export { DEFAULT_DISPLAY } from '../displayDose';
 
@@ -76,13 +76,13 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
   if ('spectra' in input.ageing) {
     ageingSteps = unmixAgeingSpectra(cube, endmembers, input.ageing.spectra, method);
     const amounts = ageingSteps.map((s) => dyeAmounts(endmembers, dyeCount, s.abundances, 0, new Float64Array(dyeCount)));
-    dyes = dyeIds.map((id, d) => buildDyeFadingCurve(id, ageingSteps.map((s) => s.doseLuxHours), amounts.map((a) => a[d])));
+    dyes = dyeIds.map((id, d) => buildDyeFadingCurve(id, ageingSteps.map((s) => s.doseLuxHours), amounts.map((a) => a[d]), { kinetics: input.kinetics }));
   } else {
     const series = input.ageing.dyeAmounts;
     dyes = dyeIds.map((id) => {
       const s = series.find((x) => x.dyeId === id);
       if (!s) throw new Error(`no ageing series for the dye ${JSON.stringify(id)}`);
-      return buildDyeFadingCurve(id, s.doseLuxHours, s.amounts);
+      return buildDyeFadingCurve(id, s.doseLuxHours, s.amounts, { kinetics: input.kinetics });
     });
   }
 
@@ -143,7 +143,12 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
     lightCacheBySpd: new WeakMap(),
   };
   const today = estimateTodayDose(core, input.today);
-  const placed = { ...core, today, todayDoseLuxHours: today.doseLuxHours, unfadedAmounts: Float64Array.from(today.perDye, (d) => d.unfadedAmount) };
+  const madeFrom: MadeFrom = today.unfaded === 'mockup'
+    ? { kind: 'kinetics' }
+    : input.protectedEvidence
+      ? { kind: 'protected', evidence: input.protectedEvidence }
+      : { kind: 'detail-percentile' };
+  const placed = { ...core, today, madeFrom, todayDoseLuxHours: today.doseLuxHours, unfadedAmounts: Float64Array.from(today.perDye, (d) => d.unfadedAmount) };
   return { ...placed, pixelDoses: computePixelDoses(placed) };
 }
 

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { ageingDoseLuxHours, buildSpectralModelFromObject, withTodayDose, yearsSinceMade, type SpectralObjectManifest } from '../../../src/spectral/timeline';
+import { effectiveDose } from '../../../src/spectral/effectiveDose';
+import { ageingDoseLuxHours, buildSpectralModelFromObject, doseLightSpd, withTodayDose, yearsSinceMade, type SpectralObjectManifest } from '../../../src/spectral/timeline';
 import {
   GRID_5NM,
   K_INDIGO,
@@ -53,6 +54,8 @@ const manifest: SpectralObjectManifest = {
     },
   ],
   ageing: { illuminanceLux: LUX, hours: 200, display: { illuminanceLux: 100, hoursPerDay: 10, daysPerYear: 300 } },
+  // The detail straddles a light-protected edge (half of it kept dark): its best-kept part is "made".
+  hyperspectral: [{ id: 'detail', protected: true }],
 };
 
 // A detail: half kept dark, half at 3 Mlx h, fibre 0.95 green at making.
@@ -92,6 +95,15 @@ describe('buildSpectralModelFromObject', () => {
     expect(Math.max(...moved.pixelDoses.doseLuxHours)).toBeLessThanOrEqual(2e6);
   });
 
+  it('names where "made" comes from: the protected detail, else the unaged mockup by the kinetics run back', () => {
+    const kept = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube });
+    expect(kept.madeFrom).toEqual({ kind: 'protected', evidence: 'the hyperspectral detail "detail"' });
+    const unmarked = buildSpectralModelFromObject({ ...manifest, hyperspectral: [{ id: 'detail' }] }, { spectraCsvTexts: texts, cube });
+    expect(unmarked.madeFrom).toEqual({ kind: 'kinetics' });
+    // Against the unaged mockup (fibre share 1, not the detail's 0.95) the detail reads older.
+    expect(unmarked.todayDoseLuxHours).toBeGreaterThan(kept.todayDoseLuxHours * 1.01);
+  });
+
   it('says what is missing', () => {
     expect(() => buildSpectralModelFromObject(manifest, { spectraCsvTexts: { ...texts, 'spectra/indigo.csv': undefined as unknown as string }, cube })).toThrow(
       /spectra file "spectra\/indigo.csv" was not loaded/,
@@ -108,5 +120,20 @@ describe('ageing doses', () => {
     const display = { illuminanceLux: 200, hoursPerDay: 10, daysPerYear: 363 };
     expect(ageingDoseLuxHours({ equivalence: { hours: 259, displayYears: 2.5 }, display }, 259)).toBeCloseTo(2.5 * 200 * 10 * 363, 6);
     expect(ageingDoseLuxHours({ equivalence: { hours: 259, displayYears: 2.5 }, display }, 100)).toBeCloseTo((2.5 * 100 / 259) * 200 * 10 * 363, 6);
+  });
+
+  it('are weighted by spectrum (CIE 157:2004) when the lamp, the display light and b are given', () => {
+    // Independently: effectiveDose on the same SPDs (docs/science.md: 1 lx h of D65 = 2.93 lx h of A at b = 0.0125).
+    const weighted = ageingDoseLuxHours({ illuminanceLux: 1000, spectralWeighting: { lamp: { cie: 'D65' }, display: { cie: 'A' }, bPerNm: 0.0125 } }, 10);
+    expect(weighted / 1e4).toBeCloseTo(2.93, 2);
+    expect(effectiveDose(1e4, doseLightSpd({ cie: 'D65' }), doseLightSpd({ cie: 'A' }), 0.0125)).toBeCloseTo(weighted, 6);
+    // The same light both sides: no change; a Planckian 2856 K display is close to A.
+    expect(ageingDoseLuxHours({ illuminanceLux: 1000, spectralWeighting: { lamp: { cie: 'A' }, display: { cie: 'A' }, bPerNm: 0.01 } }, 10)).toBeCloseTo(1e4, 6);
+    const planck = ageingDoseLuxHours({ illuminanceLux: 1000, spectralWeighting: { lamp: { cie: 'D65' }, display: { kelvin: 2856, locus: 'planckian' }, bPerNm: 0.0125 } }, 10);
+    expect(planck / weighted).toBeCloseTo(1, 2);
+    // A stated equivalence already says what the ageing is worth on display: not re-weighted.
+    const display = { illuminanceLux: 200, hoursPerDay: 10, daysPerYear: 363 };
+    const eq = { equivalence: { hours: 259, displayYears: 2.5 }, display };
+    expect(ageingDoseLuxHours({ ...eq, spectralWeighting: { lamp: { cie: 'D65' }, display: { cie: 'A' }, bPerNm: 0.0125 } }, 259)).toBe(ageingDoseLuxHours(eq, 259));
   });
 });
