@@ -49,6 +49,27 @@ export interface TimelineOptions {
   bandLevel?: number;
 }
 
+const BAND_STRIDE = 5;
+
+/** Interpolates the band's offsets from deltaE00 (lower and upper) over the samples left NaN. */
+function fillBandGaps(samples: TimelineSample[]): void {
+  let prev = 0;
+  for (let i = 1; i < samples.length; i++) {
+    if (Number.isNaN(samples[i].deltaE00Lower)) continue;
+    const a = samples[prev];
+    const b = samples[i];
+    for (let j = prev + 1; j < i; j++) {
+      const s = samples[j];
+      const t = (s.years - a.years) / (b.years - a.years);
+      const lo = (1 - t) * (a.deltaE00 - a.deltaE00Lower) + t * (b.deltaE00 - b.deltaE00Lower);
+      const hi = (1 - t) * (a.deltaE00Upper - a.deltaE00) + t * (b.deltaE00Upper - b.deltaE00);
+      s.deltaE00Lower = Math.max(0, s.deltaE00 - lo);
+      s.deltaE00Upper = s.deltaE00 + hi;
+    }
+    prev = i;
+  }
+}
+
 export function buildTimeline(model: SpectralModel, display: DisplayConditions = model.display, options: TimelineOptions = {}): Timeline {
   const jnd = options.jndDeltaE ?? 1.6;
   if (!(jnd > 0)) throw new RangeError(`jndDeltaE must be > 0, got ${jnd}`);
@@ -68,12 +89,17 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
   for (let i = 0; i < count; i++) years.push(-pastYears + ((pastYears + futureYears) * i) / (count - 1));
   if (!years.includes(0)) years.push(0);
   years.sort((a, b) => a - b);
-  const samples = years.map((y): TimelineSample => {
+  // The band costs two more passes and a bootstrap percentile per time: it is computed at every
+  // BAND_STRIDE-th sample (and today and the ends) and its offsets from the central ΔE00
+  // interpolated between them (the band is smooth in time).
+  const samples = years.map((y, i): TimelineSample => {
     detailColourStats(model, y, display, light, stats);
     const sample = { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
-    const band = detailColourBand(model, y, display, light, bandLevel);
+    if (i % BAND_STRIDE !== 0 && i !== years.length - 1 && y !== 0) return { ...sample, deltaE00Lower: NaN, deltaE00Upper: NaN };
+    const band = detailColourBand(model, y, display, light, bandLevel, {}, stats);
     return { ...sample, deltaE00Lower: band.lower, deltaE00Upper: band.upper };
   });
+  fillBandGaps(samples);
 
   // First future crossing of the JND, refined by bisection between the bracketing samples.
   let noticeableAtYears: number | null = null;

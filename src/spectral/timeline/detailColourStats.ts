@@ -230,8 +230,10 @@ export function detailColourBand(
   light: IlluminantOption = 'D65',
   level = 0.95,
   lightOptions: LightOptions = {},
+  /** detailColourStats at the same time, light and display, when the caller has it (saves a pass). */
+  given?: DetailColourStats,
 ): DetailColourBand {
-  const stats = detailColourStats(model, tYears, display, light, bandScratch, lightOptions);
+  const stats = given && given.tYears === tYears ? given : detailColourStats(model, tYears, display, light, bandScratch, lightOptions);
   const central = stats.deltaE00VsToday;
   const dose = stats.doseLuxHours;
   const dyeCount = model.dyes.length;

@@ -16,6 +16,7 @@ const TAIL_POINTS = 513;
 export interface DyeCurveOptions {
   /** 'auto' (default): the family with the lowest AICc; 'first-order' keeps the old exponential tail. */
   kinetics?: 'auto' | KineticsName;
+  /** Default 100: half of fitDyeAmounts' 200, enough for a 95 % band, and half the first timeline's cost. */
   bootstrapReplicates?: number;
 }
 
@@ -66,7 +67,7 @@ export function buildDyeFadingCurve(dyeId: string, doses: ArrayLike<number>, amo
   // A first-order request, or too few steps for a fit with a band, keeps the exponential tail.
   const wanted = options.kinetics ?? 'auto';
   const kinetics = n >= MIN_STEPS_FOR_FITTED_KINETICS && wanted !== 'first-order'
-    ? fitDyeAmounts(d, a, { kinetics: wanted, bootstrapReplicates: options.bootstrapReplicates })
+    ? fitDyeAmounts(d, a, { kinetics: wanted, bootstrapReplicates: options.bootstrapReplicates ?? 100 })
     : null;
   // A fitted curve that does not fall past the last step (no fading resolved) is no tail at all.
   const usable = kinetics && kinetics.predict(d[n - 1]) > 0 ? kinetics : null;

@@ -51,7 +51,7 @@ describe('fitted kinetics in the dye curve', () => {
     expect(widths[1]).toBeGreaterThan(widths[0]);
     expect(widths[2]).toBeGreaterThan(widths[1]);
     // Over 20 noisy series, how often the true ratio at 3 Mlx h (1.5x the last step) lies in the
-    // 95 % band. Measured 12 of 20: the residual bootstrap of 7 steps, the family held fixed, is
+    // 95 % band. Measured 13 of 20: the residual bootstrap of 7 steps, the family held fixed, is
     // narrower than its nominal level (docs/science.md section 5); it must still cover it in at
     // least half, and a band of zero width (or the truth far off) would fail.
     let covered = 0;
