@@ -131,6 +131,8 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
   linePath.setAttribute('class', 'line');
   curveSvg.append(bandPath, linePath);
   curveSvg.style.display = 'none';
+  const predictedValue = el('p', { className: 'predicted' });
+  predictedValue.hidden = true;
   const madeFrom = el('p', { className: 'made-from' });
   madeFrom.hidden = true;
   timeTrack.append(shade, todayMark, jndMark, time);
@@ -141,7 +143,7 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
   const todayEnd = el('span', {}, STRINGS.timeToday);
   const futureEnd = el('span');
   ends.append(madeEnd, todayEnd, futureEnd);
-  timeGroup.append(timeLabel, curveSvg, timeTrack, ends, timeValue, madeFrom);
+  timeGroup.append(timeLabel, curveSvg, timeTrack, ends, timeValue, predictedValue, madeFrom);
   let timeline: TimelineConfig = { pastYears: 30, futureYears: 30, madeLabel: '', extrapolatedFromYears: null, noticeableAtYears: null, displayLux: 50 };
 
   const labelFor = (years: number): string => {
@@ -149,21 +151,24 @@ export function createVisitorPanel(host: HTMLElement, cb: VisitorCallbacks): Vis
     if (years <= -timeline.pastYears + 0.05) return timeline.madeLabel;
     return years < 0 ? STRINGS.timeYearsAgo(-years) : STRINGS.timeYearsAhead(years, timeline.displayLux);
   };
-  /** The time's label with the predicted change and its +/-, and "(model)" beyond the measured ageing. */
-  const fullLabel = (y: number): string => {
-    const base = labelFor(y);
+  /** The predicted change at a time with its +/-, and "(extrapolated)" beyond the measured ageing; '' today or without a curve. */
+  const predictedFor = (y: number): string => {
     const c = timeline.curve;
-    if (!c || c.years.length < 2 || Math.abs(y) < 0.05) return base;
+    if (!c || c.years.length < 2 || Math.abs(y) < 0.05) return '';
     const mid = curveAt(c.years, c.deltaE00, y);
     const lo = curveAt(c.years, c.lower, y);
     const hi = curveAt(c.years, c.upper, y);
     const extrapolated = timeline.extrapolatedFromYears !== null && y > timeline.extrapolatedFromYears;
-    return `${base}: ${STRINGS.predictedChange(mid, lo, hi, c.level)}${extrapolated ? ` (${STRINGS.extrapolatedShort})` : ''}`;
+    return `${STRINGS.predictedChange(mid, lo, hi, c.level)}${extrapolated ? ` (${STRINGS.extrapolatedShort})` : ''}`;
   };
+  // The time stays alone in the output (the compare labels repeat it); the change has its own line.
   const showTime = (): void => {
     const y = Number(time.value);
-    timeValue.textContent = fullLabel(y);
-    time.setAttribute('aria-valuetext', fullLabel(y));
+    const predicted = predictedFor(y);
+    timeValue.textContent = labelFor(y);
+    predictedValue.textContent = predicted;
+    predictedValue.hidden = predicted === '';
+    time.setAttribute('aria-valuetext', predicted ? `${labelFor(y)}: ${predicted}` : labelFor(y));
   };
   const drawCurve = (config: TimelineConfig): void => {
     const c = config.curve;

@@ -15,7 +15,10 @@ describe('timeline band (kimono)', () => {
       const label = (years: number): string => {
         slider.value = String(years);
         slider.dispatchEvent(new Event('input', { bubbles: true }));
-        return document.querySelector('.timeline output')!.textContent ?? '';
+        // The output keeps the time alone (the compare labels repeat it); the change is on its own line.
+        const time = document.querySelector('.timeline output')!.textContent ?? '';
+        const predicted = document.querySelector<HTMLElement>('.timeline .predicted')!;
+        return predicted.hidden ? time : `${time}: ${predicted.textContent}`;
       };
       const svg = document.querySelector<SVGSVGElement>('.timeline svg.curve')!;
       const shade = document.querySelector<HTMLElement>('.timeline .extrapolated')!;
