@@ -7,19 +7,14 @@ import {
   Sink, checkUniqueIds, cloneJsonValue, describeType, expectArray, expectBoolean, expectEnum, expectId, expectInteger,
   expectNumber, expectNumberTuple, expectRelativePath, expectShape, expectString, hasOwn, indexPath, keyPath, quote,
 } from './checks';
-import type { Range } from './checks';
 import {
-  COLOUR_SPACES, ILLUMINANT_NAMES, LIGHT_TYPES, LIMITS, LOCI, MAP_CHANNELS, ROUGHNESS_DOUBLED_ANGLE_CHANNELS, NORMAL_ENCODINGS, SEGMENTATION_ENCODINGS,
-  SIDES, SPECTRA_QUANTITIES, SUPPORTED_OBJECT_FORMATS, shapeFor,
+  COLOUR_SPACES, ILLUMINANT_NAMES, LIGHT_TYPES, LIMITS, MAP_CHANNELS, ROUGHNESS_DOUBLED_ANGLE_CHANNELS, NORMAL_ENCODINGS, SEGMENTATION_ENCODINGS,
+  SIDES, SUPPORTED_OBJECT_FORMATS, shapeFor,
 } from './shapes';
 import type { ObjectManifest, ObjectValidationResult } from './types';
-
-type Rec = Record<string, unknown>;
-
-const UNIT: Range = { min: 0, max: 1 };
-const NON_NEGATIVE: Range = { min: 0 };
-const POSITIVE: Range = { min: 0, minExclusive: true };
-const KELVIN: Range = { min: LIMITS.kelvinMin, max: LIMITS.kelvinMax };
+import type { Range } from './checks';
+import { NON_NEGATIVE, POSITIVE, UNIT, field, validateKelvinWithLocus, validateText, type Rec } from './validateCommon';
+import { validateAgeing, validateSpectra } from './validateEvidence';
 
 interface Reference {
   path: string;
@@ -34,15 +29,6 @@ interface Collected {
   /** False when the list itself was malformed, so references into it are not reported twice. */
   usable: Record<Reference['target'], boolean>;
   references: Reference[];
-}
-
-/** Calls `check` with the field's path and value when the key is present. */
-function field(record: Rec, path: string, key: string, check: (path: string, value: unknown) => void): void {
-  if (hasOwn(record, key)) check(keyPath(path, key), record[key]);
-}
-
-function validateText(sink: Sink, record: Rec, path: string, key: string, maxLength: number = LIMITS.shortTextMaxLength): void {
-  field(record, path, key, (p, v) => expectString(sink, p, v, maxLength, true));
 }
 
 export function validateObject(json: unknown): ObjectValidationResult {
@@ -151,18 +137,6 @@ function validateIlluminant(sink: Sink, path: string, value: unknown): void {
     return;
   }
   validateKelvinWithLocus(sink, path, illuminant);
-}
-
-/** kelvin within 1000..25000, and within 4000..25000 on the daylight locus, where CIE daylight is defined. */
-function validateKelvinWithLocus(sink: Sink, path: string, record: Rec): void {
-  let kelvin: number | undefined;
-  field(record, path, 'kelvin', (p, v) => { kelvin = expectNumber(sink, p, v, KELVIN); });
-  field(record, path, 'locus', (p, v) => {
-    const locus = expectEnum(sink, p, v, LOCI);
-    if (locus === 'daylight' && kelvin !== undefined && kelvin < LIMITS.daylightKelvinMin) {
-      sink.error(keyPath(path, 'kelvin'), `must be at least ${LIMITS.daylightKelvinMin} on the daylight locus (CIE daylight is defined from 4000 K), got ${kelvin}`);
-    }
-  });
 }
 
 /** GPU copies of an image: `astc4x4` and/or `bc7`, each a relative path to a `.ktx2` file. */
@@ -315,76 +289,6 @@ function validateMockup(sink: Sink, path: string, value: unknown): string | unde
   return id;
 }
 
-function validateSpectra(sink: Sink, path: string, value: unknown): string | undefined {
-  const spectra = expectShape(sink, path, value, 'SpectraSpec');
-  if (!spectra) return undefined;
-  let id: string | undefined;
-  field(spectra, path, 'id', (p, v) => { id = expectId(sink, p, v); });
-  field(spectra, path, 'path', (p, v) => expectRelativePath(sink, p, v));
-  field(spectra, path, 'quantity', (p, v) => expectEnum(sink, p, v, SPECTRA_QUANTITIES));
-  field(spectra, path, 'series', (p, v) => {
-    const series = expectArray(sink, p, v, 1);
-    const columns = new Map<string, string>();
-    series?.forEach((entryValue, i) => {
-      const entryPath = indexPath(p, i);
-      const entry = expectShape(sink, entryPath, entryValue, 'SpectraSeriesSpec');
-      if (!entry) return;
-      field(entry, entryPath, 'column', (cp, cv) => {
-        const column = expectString(sink, cp, cv, LIMITS.idMaxLength);
-        if (column === undefined) return;
-        if (column === 'wavelength_nm') sink.error(cp, '"wavelength_nm" is the wavelength column, not a series');
-        else if (columns.has(column)) sink.error(cp, `duplicate column ${quote(column)} (first used at ${columns.get(column)})`);
-        else columns.set(column, cp);
-      });
-      field(entry, entryPath, 'ageingHours', (hp, hv) => expectNumber(sink, hp, hv, NON_NEGATIVE));
-    });
-  });
-  field(spectra, path, 'dyes', (p, v) => {
-    const dyes = expectArray(sink, p, v);
-    if (!dyes) return;
-    const ids: { id: string; path: string }[] = [];
-    dyes.forEach((dyeValue, i) => {
-      const dyePath = indexPath(p, i);
-      const dye = expectShape(sink, dyePath, dyeValue, 'DyeSpectrumSpec');
-      if (!dye) return;
-      field(dye, dyePath, 'id', (ip, iv) => {
-        const dyeId = expectId(sink, ip, iv);
-        if (dyeId !== undefined) ids.push({ id: dyeId, path: ip });
-      });
-      field(dye, dyePath, 'path', (pp, pv) => expectRelativePath(sink, pp, pv));
-    });
-    checkUniqueIds(sink, ids, 'dye');
-  });
-  return id;
-}
-
-function validateAgeing(sink: Sink, path: string, value: unknown): void {
-  const ageing = expectShape(sink, path, value, 'AgeingSpec');
-  if (!ageing) return;
-  field(ageing, path, 'illuminanceLux', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
-  field(ageing, path, 'hours', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
-  const hasLux = hasOwn(ageing, 'illuminanceLux');
-  const hasHours = hasOwn(ageing, 'hours');
-  if (hasLux && !hasHours) sink.error(keyPath(path, 'hours'), 'missing: the ageing dose needs both illuminanceLux and hours');
-  if (hasHours && !hasLux) sink.error(keyPath(path, 'illuminanceLux'), 'missing: the ageing dose needs both illuminanceLux and hours');
-  if (!hasLux && !hasHours && !hasOwn(ageing, 'equivalence')) {
-    sink.error(path, 'give the ageing dose (illuminanceLux and hours), an equivalence, or both');
-  }
-  field(ageing, path, 'equivalence', (p, v) => {
-    const equivalence = expectShape(sink, p, v, 'AgeingEquivalence');
-    if (!equivalence) return;
-    field(equivalence, p, 'hours', (hp, hv) => expectNumber(sink, hp, hv, POSITIVE));
-    field(equivalence, p, 'displayYears', (yp, yv) => expectNumber(sink, yp, yv, POSITIVE));
-  });
-  field(ageing, path, 'display', (p, v) => {
-    const display = expectShape(sink, p, v, 'DisplayConditions');
-    if (!display) return;
-    field(display, p, 'illuminanceLux', (lp, lv) => expectNumber(sink, lp, lv, NON_NEGATIVE));
-    field(display, p, 'hoursPerDay', (hp, hv) => expectNumber(sink, hp, hv, { min: 0, max: 24 }));
-    field(display, p, 'daysPerYear', (dp, dv) => expectNumber(sink, dp, dv, { min: 0, max: 366 }));
-  });
-}
-
 function validateHyperspectral(sink: Sink, path: string, value: unknown, collected: Collected): string | undefined {
   if (typeof value === 'object' && value !== null && !Array.isArray(value)) {
     const record = value as Rec;
@@ -412,6 +316,7 @@ function validateHyperspectral(sink: Sink, path: string, value: unknown, collect
     if (u0 + du > 1) sink.error(p, `u0 + du must be at most 1 (the rect leaves the atlas), got ${u0 + du}`);
     if (v0 + dv > 1) sink.error(p, `v0 + dv must be at most 1 (the rect leaves the atlas), got ${v0 + dv}`);
   });
+  field(cube, path, 'protected', (p, v) => expectBoolean(sink, p, v));
   return id;
 }
 
@@ -453,6 +358,7 @@ function validatePhoto(sink: Sink, path: string, value: unknown, collected: Coll
     const regionId = expectId(sink, p, v);
     if (regionId !== undefined) collected.references.push({ path: p, id: regionId, target: 'regions' });
   });
+  field(photo, path, 'protected', (p, v) => expectBoolean(sink, p, v));
   return id;
 }
 

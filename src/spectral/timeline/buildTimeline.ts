@@ -4,7 +4,7 @@
 // Labels ("made 1992", "+10 years at 50 lux") are the UI's business.
 import type { IlluminantOption } from '../../colour';
 import { yearsFromDose, type DisplayConditions } from '../displayDose';
-import { createDetailColourStats, detailColourStats } from './detailColourStats';
+import { createDetailColourStats, detailColourBand, detailColourStats } from './detailColourStats';
 import type { SpectralModel } from './spectralModel';
 import { yearsSinceMade } from './timelineDose';
 
@@ -12,6 +12,9 @@ export interface TimelineSample {
   years: number;
   doseLuxHours: number;
   deltaE00: number;
+  /** The band of deltaE00 at bandLevel (detailColourBand): where the mockup series' noise allows it. */
+  deltaE00Lower: number;
+  deltaE00Upper: number;
   extrapolated: boolean;
 }
 
@@ -25,6 +28,10 @@ export interface Timeline {
   noticeableAtYears: number | null;
   todayDoseLuxHours: number;
   jndDeltaE: number;
+  /** Coverage of the samples' deltaE00 bands (default 0.95). */
+  bandLevel: number;
+  /** Per dye, the kinetic family its curve follows past the last ageing step. */
+  kinetics: { dyeId: string; family: string }[];
   display: DisplayConditions;
   samples: TimelineSample[];
 }
@@ -38,6 +45,29 @@ export interface TimelineOptions {
   sampleCount?: number;
   /** Light for the ΔE00 (default D65). */
   light?: IlluminantOption;
+  /** Coverage of the ΔE00 band (default 0.95). */
+  bandLevel?: number;
+}
+
+const BAND_STRIDE = 5;
+
+/** Interpolates the band's offsets from deltaE00 (lower and upper) over the samples left NaN. */
+function fillBandGaps(samples: TimelineSample[]): void {
+  let prev = 0;
+  for (let i = 1; i < samples.length; i++) {
+    if (Number.isNaN(samples[i].deltaE00Lower)) continue;
+    const a = samples[prev];
+    const b = samples[i];
+    for (let j = prev + 1; j < i; j++) {
+      const s = samples[j];
+      const t = (s.years - a.years) / (b.years - a.years);
+      const lo = (1 - t) * (a.deltaE00 - a.deltaE00Lower) + t * (b.deltaE00 - b.deltaE00Lower);
+      const hi = (1 - t) * (a.deltaE00Upper - a.deltaE00) + t * (b.deltaE00Upper - b.deltaE00);
+      s.deltaE00Lower = Math.max(0, s.deltaE00 - lo);
+      s.deltaE00Upper = s.deltaE00 + hi;
+    }
+    prev = i;
+  }
 }
 
 export function buildTimeline(model: SpectralModel, display: DisplayConditions = model.display, options: TimelineOptions = {}): Timeline {
@@ -49,6 +79,8 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
   const futureYears = options.futureYears ?? Math.max(10, pastYears, extrapolatedFromYears);
   if (!(futureYears >= 0 && Number.isFinite(futureYears))) throw new RangeError(`futureYears must be finite and >= 0, got ${futureYears}`);
   const count = Math.max(3, Math.round(options.sampleCount ?? 101));
+  const bandLevel = options.bandLevel ?? 0.95;
+  if (!(bandLevel > 0 && bandLevel < 1)) throw new RangeError(`bandLevel must be within (0, 1), got ${bandLevel}`);
 
   const stats = createDetailColourStats();
   const deltaAt = (years: number): number => detailColourStats(model, years, display, light, stats).deltaE00VsToday;
@@ -57,10 +89,17 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
   for (let i = 0; i < count; i++) years.push(-pastYears + ((pastYears + futureYears) * i) / (count - 1));
   if (!years.includes(0)) years.push(0);
   years.sort((a, b) => a - b);
-  const samples = years.map((y): TimelineSample => {
+  // The band costs two more passes and a bootstrap percentile per time: it is computed at every
+  // BAND_STRIDE-th sample (and today and the ends) and its offsets from the central ΔE00
+  // interpolated between them (the band is smooth in time).
+  const samples = years.map((y, i): TimelineSample => {
     detailColourStats(model, y, display, light, stats);
-    return { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
+    const sample = { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
+    if (i % BAND_STRIDE !== 0 && i !== years.length - 1 && y !== 0) return { ...sample, deltaE00Lower: NaN, deltaE00Upper: NaN };
+    const band = detailColourBand(model, y, display, light, bandLevel, {}, stats);
+    return { ...sample, deltaE00Lower: band.lower, deltaE00Upper: band.upper };
   });
+  fillBandGaps(samples);
 
   // First future crossing of the JND, refined by bisection between the bracketing samples.
   let noticeableAtYears: number | null = null;
@@ -85,6 +124,8 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
     noticeableAtYears,
     todayDoseLuxHours: model.todayDoseLuxHours,
     jndDeltaE: jnd,
+    bandLevel,
+    kinetics: model.dyes.map((c) => ({ dyeId: c.dyeId, family: c.kineticsName })),
     display: { ...display },
     samples,
   };
