@@ -15,6 +15,8 @@ const suites: { file: string; fn: string }[] = [
   { file: 'unmixKs.bench.ts', fn: 'runKsUnmixBench' },
   { file: 'timeline.bench.ts', fn: 'runTimelineBench' },
   { file: 'browser.bench.ts', fn: 'runBrowserBench' },
+  { file: 'modes.bench.ts', fn: 'runModesBench' },
+  { file: 'peer.bench.ts', fn: 'runPeerBench' },
 ];
 
 function fmt(n: number): string {

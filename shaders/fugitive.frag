@@ -46,6 +46,9 @@ uniform vec3 regionOverlayColour[MAX_REGIONS]; // sRGB-encoded display colours
 
 layout(location = 0) out highp vec4 fragColour;
 
+// Per-light terms go inside the loop beside specularLobe (e.g. a sheen lobe), image-based light
+// beside the ambient term; per-region surface channels are filled in regionSurface / mockupSurface
+// and blended by accumulateSurface / scaledSurface (svbrdf.glsl).
 vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o) {
   vec3 radiance = vec3(0.0);
   vec3 fd = diffuseLobe(s.diffuse);
@@ -61,6 +64,30 @@ vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o) {
   return radiance + ambientIrradianceLambert(s.diffuse, fr.n);
 }
 
+#if FUGITIVE_MODE != 0
+// The first region slot after `after` with weight at this texel, MAX_REGIONS when none is left.
+int nextRegionSlot(vec4 weights, int after) {
+  for (int k = 0; k < MAX_REGIONS; k++) {
+    if (k > after && weights[k] > 0.0) return k;
+  }
+  return MAX_REGIONS;
+}
+
+// Region slot k's surface: its mockup's channels (or the scan's), its colour moved (transfer
+// modes), relit through its spectra.
+Surface regionSurface(Surface scan, vec3 atlasLinear, vec2 uv, vec2 uvDx, vec2 uvDy, int k) {
+  Surface r = scan;
+  if (regionMockupLayer[k] >= 0) r = mockupSurface(uv, uvDx, uvDy, k);
+#if FUGITIVE_MODE == 2
+  // Spectral and reference modes change the colour only: the surface channels stay.
+  r.diffuse = transferRegionColour(atlasLinear, k);
+#endif
+  // RGB albedo relit through the region's known spectra (identity: the per-channel product).
+  r.diffuse = regionAlbedoMatrix[k] * r.diffuse;
+  return r;
+}
+#endif
+
 // uvDx, uvDy: UV derivatives taken in uniform control flow, so mockup lookups inside the region
 // branches still pick the right mip level.
 Surface surfaceAt(vec2 uv, vec2 uvDx, vec2 uvDy, out vec4 weights) {
@@ -71,21 +98,19 @@ Surface surfaceAt(vec2 uv, vec2 uvDx, vec2 uvDy, out vec4 weights) {
   weights = regionWeights(uv);
 #endif
 #if FUGITIVE_MODE != 0
-  float wSum = weights.x + weights.y + weights.z + weights.w;
-  if (wSum > 0.0) {
-    Surface acc = scaledSurface(s, 1.0 - wSum);
-    for (int k = 0; k < MAX_REGIONS; k++) {
-      float w = weights[k];
-      if (w <= 0.0) continue;
-      Surface r = s;
-      if (regionMockupLayer[k] >= 0) r = mockupSurface(uv, uvDx, uvDy, k);
-#if FUGITIVE_MODE == 2
-      // Spectral and reference modes change the colour only: the surface channels stay.
-      r.diffuse = transferRegionColour(atlasLinear, k);
-#endif
-      // RGB albedo relit through the region's known spectra (identity: the per-channel product).
-      r.diffuse = regionAlbedoMatrix[k] * r.diffuse;
-      accumulateSurface(acc, r, w);
+  // Branch on the label texels (issue 16): the loop runs once per region slot among the 2x2 label
+  // texels around the sample: never outside the fugitive regions, once inside one, twice or more
+  // only where regions meet. So the texture-array lookups and the colour transfer cost only the
+  // fugitive texels, and only their own region. Labels are coherent across a region, so the GPU's
+  // threads in a warp (SwiftShader's pixels in a quad) take the same trip count. Measured on
+  // SwiftShader (kimono, mockup mode): this loop costs about half of one `if` per slot with constant
+  // indices, and less than the former loop over every slot with `continue` (README, Performance).
+  int k = nextRegionSlot(weights, -1);
+  if (k < MAX_REGIONS) {
+    Surface acc = scaledSurface(s, 1.0 - (weights.x + weights.y + weights.z + weights.w));
+    while (k < MAX_REGIONS) {
+      accumulateSurface(acc, regionSurface(s, atlasLinear, uv, uvDx, uvDy, k), weights[k]);
+      k = nextRegionSlot(weights, k);
     }
     s = acc;
   }
@@ -127,7 +152,7 @@ void main() {
 #ifdef DIFFUSE_ONLY
   vec3 colour = srgbEncode(saturate(s.diffuse));
 #else
-  ShadingFrame fr = shadingFrame(tbn, s.normalTangent, rotationFromDoubled(s.rotation2));
+  ShadingFrame fr = shadingFrame(tbn, s.normalTangent, axisFromDoubled(s.rotation2));
   vec3 o = normalizeOr(cameraPosition - vPositionWorld, fr.n);
   vec3 radiance = viewAdaptation * shade(s, fr, vPositionWorld, o);
 #if DEBUG_OUTPUT == 5

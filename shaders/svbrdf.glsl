@@ -42,10 +42,18 @@ vec2 doubledAngle(float rotationRad) {
   return vec2(cos(2.0 * rotationRad), sin(2.0 * rotationRad));
 }
 
-// The axis angle back from a (blended) doubled-angle vector; a vector of (almost) zero length means
-// no preferred axis, and any angle will do.
-float rotationFromDoubled(vec2 v) {
-  return dot(v, v) < 1e-12 ? 0.0 : 0.5 * atan(v.y, v.x);
+// The axis back from a (blended) doubled-angle vector, as (cos, sin) of its angle (rotationFromDoubled
+// in brdfReference.ts), by the half-angle formulas instead of atan, cos and sin; a vector of (almost)
+// zero length means no preferred axis, and any angle will do:
+// theta = atan(v.y, v.x) / 2 lies in [-90, 90] degrees, so cos theta >= 0 and sin theta has the sign
+// of v.y. sin theta = sin 2theta / (2 cos theta) where cos theta is large keeps small angles exact.
+vec2 axisFromDoubled(vec2 v) {
+  float l2 = dot(v, v);
+  if (l2 < 1e-12) return vec2(1.0, 0.0);
+  vec2 u = v * inversesqrt(l2);
+  float c = sqrt(max(0.5 + 0.5 * u.x, 0.0));
+  float s = c > 0.5 ? 0.5 * u.y / c : (u.y < 0.0 ? -1.0 : 1.0) * sqrt(max(0.5 - 0.5 * u.x, 0.0));
+  return vec2(c, s);
 }
 
 // Toksvig 2005, "Mipmapping Normal Maps": a filtered normal of length r < 1 widens a Blinn-Phong

@@ -1,6 +1,8 @@
 // The surface frame: the UV tangent frame (T, B, N) from mesh tangents or screen derivatives, then
 // the shading frame (normal map applied, anisotropy axis turned by the rotation channel).
-// shadingFrame mirrors shadingFrame() in src/render/brdfReference.ts line for line.
+// shadingFrame mirrors shadingFrame() in src/render/brdfReference.ts line for line, except that it takes
+// the axis as (cos, sin) of its angle (axisFromDoubled in svbrdf.glsl) instead of the angle: the same
+// frame without an atan, a cos and a sin per fragment.
 #include <common>
 
 #ifdef USE_TANGENT
@@ -40,16 +42,16 @@ struct ShadingFrame {
   vec3 b;
 };
 
-// normalTangent: decoded tangent-space normal (2 c - 1); rotationRad: the anisotropy axis angle from T towards B.
-ShadingFrame shadingFrame(mat3 tbn, vec3 normalTangent, float rotationRad) {
+// normalTangent: decoded tangent-space normal (2 c - 1); axis: (cos, sin) of the anisotropy axis angle from T towards B.
+ShadingFrame shadingFrame(mat3 tbn, vec3 normalTangent, vec2 axis) {
   vec3 T = tbn[0];
   vec3 B = tbn[1];
   vec3 Ng = normalizeOr(tbn[2], vec3(0.0, 0.0, 1.0));
   vec3 n = normalizeOr(T * normalTangent.x + B * normalTangent.y + Ng * normalTangent.z, Ng);
   vec3 t0 = normalizeOr(T - dot(n, T) * n, anyPerpendicular(n));
   vec3 b0 = normalizeOr(B - dot(n, B) * n - dot(t0, B) * t0, cross(n, t0));
-  float c = cos(rotationRad);
-  float s = sin(rotationRad);
+  float c = axis.x;
+  float s = axis.y;
   ShadingFrame f;
   f.n = n;
   f.t = c * t0 + s * b0;

@@ -1,0 +1,134 @@
+// `npm run bench -- modes`: frame cost of every mode as a ratio to the original mode, and
+// FugitiveMaterial against MeshPhysicalMaterial with anisotropy, both objects at 1280 x 720.
+// Modes are interleaved round by round in one page, so a load change on the shared machine moves
+// every mode alike and the ratios (taken within each round, then the median) stay comparable.
+import { build } from 'vite';
+import { cpus, loadavg } from 'node:os';
+import { resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import type { Browser, Page } from 'playwright-core';
+import { startStaticServer } from '../tools/staticServer';
+import { launchChromium } from '../tests/e2e/chromium';
+import { type BenchRow, median } from './row';
+
+const root = resolve(import.meta.dirname, '..');
+const outDir = resolve(root, 'bench-results/dist-modes');
+const OBJECTS = (process.env.FADEATLAS_BENCH_OBJECTS ?? 'kimono,dress').split(',');
+const ROUNDS = Number(process.env.FADEATLAS_BENCH_ROUNDS ?? 5);
+const FRAMES_PER_ROUND = 5;
+const WIDTH = 1280;
+const HEIGHT = 720;
+
+export const MODE_CASES = [
+  { name: 'original', mode: 'original', diffuseOnly: false },
+  { name: 'mockup', mode: 'mockup', diffuseOnly: false },
+  { name: 'spectral', mode: 'spectral', diffuseOnly: false },
+  { name: 'reference', mode: 'reference', diffuseOnly: false },
+  { name: 'future', mode: 'future', diffuseOnly: false },
+  { name: 'diffuse-only', mode: 'original', diffuseOnly: true },
+] as const;
+
+type Case = { name: string; apply: (page: Page) => Promise<void> };
+
+export async function buildApp(dir: string): Promise<void> {
+  process.env.FADEATLAS_OUT_DIR = dir;
+  try {
+    await build({ root, configFile: resolve(root, 'vite.config.ts'), logLevel: 'warn' });
+  } finally {
+    delete process.env.FADEATLAS_OUT_DIR;
+  }
+}
+
+/**
+ * Median time of `frames` frames: `frame()` then a 1-pixel readPixels, which waits for the GPU
+ * (SwiftShader) to finish. Two unmeasured frames first: a mode switch recompiles once.
+ */
+export async function medianFrameMs(page: Page, frames: number): Promise<number> {
+  const ms = await page.evaluate(async (frames) => {
+    const gl = (document.getElementById('canvas') as HTMLCanvasElement).getContext('webgl2')!;
+    const px = new Uint8Array(4);
+    const out: number[] = [];
+    for (let i = 0; i < frames + 2; i++) {
+      const t0 = performance.now();
+      await window.fadeatlas.frame();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      if (i >= 2) out.push(performance.now() - t0);
+    }
+    return out;
+  }, frames);
+  return median(ms);
+}
+
+/** Runs every case once per round, in order; returns per case the per-round medians. */
+async function interleaved(page: Page, cases: Case[], rounds: number): Promise<Map<string, number[]>> {
+  const out = new Map<string, number[]>(cases.map((c) => [c.name, []]));
+  for (let r = 0; r < rounds; r++) {
+    for (const c of cases) {
+      await c.apply(page);
+      out.get(c.name)!.push(await medianFrameMs(page, FRAMES_PER_ROUND));
+    }
+  }
+  return out;
+}
+
+const ratioRow = (name: string, num: number[], den: number[], note: string): BenchRow => {
+  const ratios = num.map((n, i) => n / den[i]);
+  return { name, median: median(ratios), unit: 'ratio', runs: ratios.length, note: `${note}; per round ${ratios.map((r) => r.toFixed(2)).join(' ')}` };
+};
+
+async function modeRows(browser: Browser, url: string, id: string): Promise<BenchRow[]> {
+  const context = await browser.newContext({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  try {
+    // quality=full: adaptive quality must not lower the resolution of slow (SwiftShader) frames.
+    await page.goto(`${url}?object=${id}&quality=full`);
+    await page.evaluate(() => window.fadeatlas.ready);
+    const setMode = (mode: string, diffuseOnly: boolean) => async (p: Page) => {
+      await p.evaluate(async ({ mode, diffuseOnly }) => {
+        const d = (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug;
+        await d.useReferenceMaterial(false);
+        window.fadeatlas.setMode(mode as never, { diffuseOnly });
+      }, { mode, diffuseOnly });
+    };
+    const cases: Case[] = MODE_CASES.map((m) => ({ name: m.name, apply: setMode(m.mode, m.diffuseOnly) }));
+    cases.push({
+      name: 'MeshPhysicalMaterial',
+      apply: async (p) => {
+        await setMode('original', false)(p);
+        await p.evaluate(() => (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug.useReferenceMaterial(true));
+      },
+    });
+    const t = await interleaved(page, cases, ROUNDS);
+    const original = t.get('original')!;
+    const rows: BenchRow[] = [
+      { name: `frame ${id} original (${WIDTH}x${HEIGHT})`, median: median(original), unit: 'ms', runs: ROUNDS, note: `median of ${ROUNDS} rounds x ${FRAMES_PER_ROUND} frames` },
+    ];
+    for (const m of MODE_CASES.slice(1)) {
+      rows.push(ratioRow(`frame ${id} ${m.name} / original`, t.get(m.name)!, original, m.name === 'diffuse-only' ? 'goal < 1' : 'goal <= 1.3'));
+    }
+    rows.push(ratioRow(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
+    return rows;
+  } finally {
+    await context.close();
+  }
+}
+
+export async function runModesBench(): Promise<BenchRow[]> {
+  await buildApp(outDir);
+  const server = await startStaticServer(outDir);
+  const browser = await launchChromium();
+  const rows: BenchRow[] = [];
+  try {
+    const before = loadavg()[0];
+    for (const id of OBJECTS) rows.push(...(await modeRows(browser, server.url, id)));
+    rows.push({ name: 'modes bench machine load (1-min load average, before / after)', median: loadavg()[0], unit: 'load', runs: 1, note: `${before.toFixed(2)} before; ${cpus().length} cores` });
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  return rows;
+}
+
+if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
+  for (const r of await runModesBench()) console.log(`${r.name.padEnd(72)} ${Number.isFinite(r.median) ? r.median.toFixed(2) : 'n/a'} ${r.unit} (${r.runs}) ${r.note ?? ''}`);
+}
