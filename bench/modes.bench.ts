@@ -10,12 +10,13 @@ import type { Browser, Page } from 'playwright-core';
 import { startStaticServer } from '../tools/staticServer';
 import { launchChromium } from '../tests/e2e/chromium';
 import { type BenchRow, median } from './row';
+import { cpuMs, gpuPids } from './gpuProcess';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist-modes');
 const OBJECTS = (process.env.FADEATLAS_BENCH_OBJECTS ?? 'kimono,dress').split(',');
 const ROUNDS = Number(process.env.FADEATLAS_BENCH_ROUNDS ?? 5);
-const FRAMES_PER_ROUND = 5;
+const FRAMES_PER_ROUND = Math.max(3, Number(process.env.FADEATLAS_BENCH_FRAMES ?? 5));
 const WIDTH = 1280;
 const HEIGHT = 720;
 
@@ -29,6 +30,7 @@ export const MODE_CASES = [
 ] as const;
 
 type Case = { name: string; apply: (page: Page) => Promise<void> };
+type Timing = { wall: number[]; gpu: number[] };
 
 export async function buildApp(dir: string): Promise<void> {
   process.env.FADEATLAS_OUT_DIR = dir;
@@ -59,13 +61,20 @@ export async function medianFrameMs(page: Page, frames: number): Promise<number>
   return median(ms);
 }
 
-/** Runs every case once per round, in order; returns per case the per-round medians. */
-async function interleaved(page: Page, cases: Case[], rounds: number): Promise<Map<string, number[]>> {
-  const out = new Map<string, number[]>(cases.map((c) => [c.name, []]));
+/**
+ * Runs every case once per round, in order; per case and round the median wall time of a frame
+ * and the GPU process's CPU time per frame (SwiftShader renders there; NaN without /proc).
+ */
+async function interleaved(page: Page, cases: Case[], rounds: number, gpuPid: number | undefined): Promise<Map<string, Timing>> {
+  const out = new Map<string, Timing>(cases.map((c) => [c.name, { wall: [], gpu: [] }]));
   for (let r = 0; r < rounds; r++) {
     for (const c of cases) {
       await c.apply(page);
-      out.get(c.name)!.push(await medianFrameMs(page, FRAMES_PER_ROUND));
+      await medianFrameMs(page, 0); // two warm-up frames: a mode switch recompiles once
+      const c0 = gpuPid ? cpuMs(gpuPid) : Number.NaN;
+      const wall = await medianFrameMs(page, FRAMES_PER_ROUND - 2); // FRAMES_PER_ROUND frames in all
+      out.get(c.name)!.wall.push(wall);
+      out.get(c.name)!.gpu.push(((gpuPid ? cpuMs(gpuPid) : Number.NaN) - c0) / FRAMES_PER_ROUND);
     }
   }
   return out;
@@ -76,13 +85,14 @@ const ratioRow = (name: string, num: number[], den: number[], note: string): Ben
   return { name, median: median(ratios), unit: 'ratio', runs: ratios.length, note: `${note}; per round ${ratios.map((r) => r.toFixed(2)).join(' ')}` };
 };
 
-async function modeRows(browser: Browser, url: string, id: string): Promise<BenchRow[]> {
+async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Set<number>): Promise<BenchRow[]> {
   const context = await browser.newContext({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
   const page = await context.newPage();
   try {
     // quality=full: adaptive quality must not lower the resolution of slow (SwiftShader) frames.
     await page.goto(`${url}?object=${id}&quality=full`);
     await page.evaluate(() => window.fadeatlas.ready);
+    const gpuPid = gpuPids().find((p) => !gpuBefore.has(p));
     const setMode = (mode: string, diffuseOnly: boolean) => async (p: Page) => {
       await p.evaluate(async ({ mode, diffuseOnly }) => {
         const d = (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug;
@@ -98,15 +108,18 @@ async function modeRows(browser: Browser, url: string, id: string): Promise<Benc
         await p.evaluate(() => (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug.useReferenceMaterial(true));
       },
     });
-    const t = await interleaved(page, cases, ROUNDS);
+    const t = await interleaved(page, cases, ROUNDS, gpuPid);
     const original = t.get('original')!;
     const rows: BenchRow[] = [
-      { name: `frame ${id} original (${WIDTH}x${HEIGHT})`, median: median(original), unit: 'ms', runs: ROUNDS, note: `median of ${ROUNDS} rounds x ${FRAMES_PER_ROUND} frames` },
+      { name: `frame ${id} original (${WIDTH}x${HEIGHT}), wall`, median: median(original.wall), unit: 'ms', runs: ROUNDS, note: `median of ${ROUNDS} rounds x ${FRAMES_PER_ROUND} frames` },
+      { name: `frame ${id} original, GPU-process CPU`, median: median(original.gpu), unit: 'ms', runs: ROUNDS, note: 'SwiftShader: CPU ms per frame, all its threads' },
     ];
-    for (const m of MODE_CASES.slice(1)) {
-      rows.push(ratioRow(`frame ${id} ${m.name} / original`, t.get(m.name)!, original, m.name === 'diffuse-only' ? 'goal < 1' : 'goal <= 1.3'));
-    }
-    rows.push(ratioRow(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
+    const both = (name: string, num: Timing, den: Timing, goal: string): BenchRow[] => [
+      ratioRow(`${name}, GPU-process CPU`, num.gpu, den.gpu, goal),
+      ratioRow(`${name}, wall`, num.wall, den.wall, goal),
+    ];
+    for (const m of MODE_CASES.slice(1)) rows.push(...both(`frame ${id} ${m.name} / original`, t.get(m.name)!, original, m.name === 'diffuse-only' ? 'goal < 1' : 'goal <= 1.3'));
+    rows.push(...both(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
     return rows;
   } finally {
     await context.close();
@@ -116,11 +129,12 @@ async function modeRows(browser: Browser, url: string, id: string): Promise<Benc
 export async function runModesBench(): Promise<BenchRow[]> {
   await buildApp(outDir);
   const server = await startStaticServer(outDir);
+  const gpuBefore = new Set(gpuPids());
   const browser = await launchChromium();
   const rows: BenchRow[] = [];
   try {
     const before = loadavg()[0];
-    for (const id of OBJECTS) rows.push(...(await modeRows(browser, server.url, id)));
+    for (const id of OBJECTS) rows.push(...(await modeRows(browser, server.url, id, gpuBefore)));
     rows.push({ name: 'modes bench machine load (1-min load average, before / after)', median: loadavg()[0], unit: 'load', runs: 1, note: `${before.toFixed(2)} before; ${cpus().length} cores` });
   } finally {
     await browser.close();
