@@ -2,7 +2,7 @@
 // light: per channel mean and standard deviation (the target of the region's colour transfer),
 // today's statistics under the same light, and the CIEDE2000 of the mean colour against today.
 // One pass over the region's pixels per call; the per-light XYZ tables are cached on the model.
-import { deltaE2000, LAB_EPSILON, LAB_KAPPA, type IlluminantOption } from '../../colour';
+import { deltaE2000, labCompand, type IlluminantOption } from '../../colour';
 import type { DisplayConditions } from '../displayDose';
 import { AbundanceStepper } from './abundanceStepper';
 import { ratioBandFactors } from './dyeFadingCurve';
@@ -74,12 +74,9 @@ function scratchFor(model: SpectralModel): Scratch {
 
 // Imported bindings copied to module constants: under tsx (CommonJS interop) an imported binding
 // can be a getter, which the per-pixel loop would call three times a pixel (measured 8x slower).
-const EPSILON = LAB_EPSILON;
-const KAPPA = LAB_KAPPA;
-
-function labF(t: number): number {
-  return t > EPSILON ? Math.cbrt(t) : (KAPPA * t + 16) / 116;
-}
+// CIELAB's f(t) by table and one Newton step (colour/labCompand: equal to the cube root to 1e-12,
+// 2-3x faster), bound once for the same reason.
+const labF = labCompand;
 
 /** sums = [ΣL, Σa, Σb, ΣL², Σa², Σb², ΣC] over the region at the stepper's prepared dose. */
 function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: Scratch): Float64Array {
