@@ -13,6 +13,12 @@ export { readEnvi, assertCubeWithinLimit, DEFAULT_MAX_CUBE_BYTES } from './readE
 export type { WriteEnviOptions, EnviFiles } from './writeEnvi';
 export { writeEnvi } from './writeEnvi';
 export { findEnviDataFile, enviDataFileCandidates } from './findEnviDataFile';
+export type { ByteSource } from './stream/byteSource';
+export { blobSource, bytesSource } from './stream/byteSource';
+export type { CubeTile, CubeWindow, EnviBlock, EnviStream, StreamOptions } from './stream/streamEnvi';
+export { openEnvi, decodeEnviBlock, checkEnviDataSize, collectTiles, DEFAULT_BLOCK_BYTES } from './stream/streamEnvi';
+export type { StreamTiffOptions, TiffStream } from './stream/streamTiff';
+export { openTiff } from './stream/streamTiff';
 export type { ReadTiffCubeOptions } from './readTiffCube';
 export { readTiffCube } from './readTiffCube';
 export type { SpectraTable, SpectraSeries } from './readSpectraCsv';

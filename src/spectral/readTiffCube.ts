@@ -1,6 +1,7 @@
 // Reads a multi-band TIFF (one sample per band, as GDAL writes hyperspectral GeoTIFFs) into a
 // HyperCube through geotiff.js, loaded on first use so the app does not ship it otherwise.
 // Wavelengths come from the options or from GDAL band metadata ('wavelength', 'wavelength_units').
+import type { GeoTIFFImage } from 'geotiff';
 import { CubeFormatError } from './cubeFormatError';
 import type { HyperCube } from './hyperCube';
 import { DEFAULT_MAX_CUBE_BYTES, assertCubeWithinLimit } from './readEnvi';
@@ -26,15 +27,9 @@ function findItem(metadata: Record<string, unknown> | null, name: string): strin
   return undefined;
 }
 
-export async function readTiffCube(arrayBuffer: ArrayBuffer, options: ReadTiffCubeOptions = {}): Promise<HyperCube> {
-  const { fromArrayBuffer } = await import('geotiff');
-  const tiff = await fromArrayBuffer(arrayBuffer);
-  const image = await tiff.getImage(options.imageIndex ?? 0);
-  const width = image.getWidth();
-  const height = image.getHeight();
-  const bands = image.getSamplesPerPixel();
-  assertCubeWithinLimit(width, height, bands, options.maxBytes ?? DEFAULT_MAX_CUBE_BYTES);
-
+/** Band centres in nm of a TIFF image: from the options, else from GDAL band metadata (checked increasing). */
+export async function tiffWavelengths(image: GeoTIFFImage, bands: number, given: ArrayLike<number> | undefined): Promise<Float64Array> {
+  const options = { wavelengthsNm: given };
   let wavelengths: Float64Array;
   if (options.wavelengthsNm !== undefined) {
     wavelengths = Float64Array.from(options.wavelengthsNm);
@@ -71,6 +66,19 @@ export async function readTiffCube(arrayBuffer: ArrayBuffer, options: ReadTiffCu
     wavelengths = factor === 1 ? values : values.map((w) => w * factor);
   }
   assertWavelengthsIncreasing(wavelengths, 'wavelength', 'band');
+  return wavelengths;
+}
+
+export async function readTiffCube(arrayBuffer: ArrayBuffer, options: ReadTiffCubeOptions = {}): Promise<HyperCube> {
+  const { fromArrayBuffer } = await import('geotiff');
+  const tiff = await fromArrayBuffer(arrayBuffer);
+  const image = await tiff.getImage(options.imageIndex ?? 0);
+  const width = image.getWidth();
+  const height = image.getHeight();
+  const bands = image.getSamplesPerPixel();
+  assertCubeWithinLimit(width, height, bands, options.maxBytes ?? DEFAULT_MAX_CUBE_BYTES);
+
+  const wavelengths = await tiffWavelengths(image, bands, options.wavelengthsNm);
 
   const raster = await image.readRasters({ interleave: true });
   const count = width * height * bands;
