@@ -1,11 +1,23 @@
 // The unmixing step of `fadeatlas bake`: each hyperspectral detail is unmixed (FCLS) against the
-// endmember spectra its region names (spectra[].dyes), and the abundance maps are written for
-// viewing (8-bit PNG per endmember) and for the app (float32, pixel-major), with the per-pixel RMSE,
-// under bake/<detail-id>/ beside a small JSON that says what each file holds.
-import { encode } from 'fast-png';
-import { DEFAULT_BUDGET, loadHyperspectral, type ObjectManifest, type ResourceBudget } from '../src/dataset';
-import { readSpectraCsv, resampleSpectrum, unmix } from '../src/spectral';
+// endmember spectra its region names (spectra[].dyes), streamed in blocks of lines over one worker
+// thread per core (tools/stream/), so a cube of any size bakes in bounded memory. The results go to
+// bake/<detail-id>/: abundances.f32 and rmse.f32, a PNG tile pyramid of every map and unmixing.json
+// (what each file holds, the tile index and the statistics the app needs).
+import { DEFAULT_BUDGET, type ObjectManifest, type ResourceBudget } from '../src/dataset';
+import { readSpectraCsv, resampleSpectrum } from '../src/spectral';
 import { ObjectFolder } from './objectFolder';
+import { openBakeCube } from './stream/cubeJobs';
+import { streamUnmix } from './stream/streamBake';
+
+export interface BakeUnmixingOptions {
+  /** Worker threads (default: one per core). */
+  workers?: number;
+  /** Float32 bytes of one block of lines (default 8 MiB). */
+  blockBytes?: number;
+}
+
+/** Default block: 8 MiB of Float32 (e.g. 8 lines of 2048 x 128); 2 per thread in flight. */
+export const DEFAULT_BAKE_BLOCK_BYTES = 8 * 1024 * 1024;
 
 export async function bakeUnmixing(
   folder: string,
@@ -13,71 +25,43 @@ export async function bakeUnmixing(
   progress: (fraction: number, stage?: string) => void,
   log: (line: string) => void,
   budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
+  options: BakeUnmixingOptions = {},
 ): Promise<ObjectManifest> {
   // Every read and write stays inside the object's folder (no symlink out, no device).
   const access = await ObjectFolder.open(folder, Math.max(budget.maxCubeBytes, budget.maxDecompressedBytes));
-  const fsFetch = access.fetcher();
-  for (const detail of manifest.hyperspectral ?? []) {
+  for (const [index, detail] of (manifest.hyperspectral ?? []).entries()) {
     const region = (manifest.regions ?? []).find((r) => r.hyperspectral === detail.id);
     const spectra = manifest.spectra?.find((s) => s.id === region?.spectra);
     if (!region || !spectra?.dyes?.length) {
       log(`  ${detail.id}: no region names endmember spectra for it (regions[].spectra → spectra[].dyes); not unmixed`);
       continue;
     }
-    const cube = await loadHyperspectral(fsFetch, folder + '/', manifest, detail.id);
-    const si = (manifest.spectra ?? []).indexOf(spectra);
-    const endmembers = await Promise.all(
-      spectra.dyes.map(async (d, di) => {
-        const field = `spectra[${si}].dyes[${di}].path (${d.path})`;
-        try {
-          const table = readSpectraCsv(new TextDecoder().decode(await access.read(d.path, field)), { maxCells: budget.maxCsvCells });
-          if (!table.series.length) throw new Error('has no spectrum column');
-          return resampleSpectrum(table.wavelengthsNm, table.series[0].values, cube.wavelengths);
-        } catch (e) {
-          throw new Error(`${field}: ${(e as Error).message}`);
-        }
-      }),
-    );
-    const k = endmembers.length;
-    const t0 = performance.now();
-    const { abundances, rmse } = unmix(cube, endmembers, { method: 'fcls', onProgress: (f) => progress(f, detail.id) });
-    progress(1, detail.id);
-    const seconds = (performance.now() - t0) / 1000;
-    const outDir = `bake/${detail.id}`;
-    const pixels = cube.width * cube.height;
-    const files: Record<string, string> = {};
-    for (let j = 0; j < k; j++) {
-      const grey = new Uint8Array(pixels);
-      for (let p = 0; p < pixels; p++) grey[p] = Math.round(255 * Math.min(1, Math.max(0, abundances[p * k + j])));
-      const name = `abundance-${spectra.dyes[j].id}.png`;
-      await access.write(`${outDir}/${name}`, encode({ width: cube.width, height: cube.height, data: grey, channels: 1, depth: 8 }), 'bake');
-      files[spectra.dyes[j].id] = name;
+    const cube = await openBakeCube(access, manifest, index, budget, options.blockBytes ?? DEFAULT_BAKE_BLOCK_BYTES);
+    try {
+      const si = (manifest.spectra ?? []).indexOf(spectra);
+      const endmembers = await Promise.all(
+        spectra.dyes.map(async (d, di) => {
+          const field = `spectra[${si}].dyes[${di}].path (${d.path})`;
+          try {
+            const table = readSpectraCsv(new TextDecoder().decode(await access.read(d.path, field)), { maxCells: budget.maxCsvCells });
+            if (!table.series.length) throw new Error('has no spectrum column');
+            return resampleSpectrum(table.wavelengthsNm, table.series[0].values, cube.wavelengths);
+          } catch (e) {
+            throw new Error(`${field}: ${(e as Error).message}`);
+          }
+        }),
+      );
+      const k = endmembers.length;
+      const s = await streamUnmix(cube, endmembers, spectra.dyes.map((d) => d.id), access, `bake/${detail.id}`, detail.id, { workers: options.workers, progress });
+      progress(1, detail.id);
+      const rssMb = process.resourceUsage().maxRSS / 1024;
+      log(
+        `  ${detail.id}: ${cube.width} x ${cube.height} x ${cube.bands} unmixed into ${k} endmembers in ${s.seconds.toFixed(2)} s ` +
+          `(${(s.pixelsPerSecond / 1e6).toFixed(2)} Mpx/s ${s.workers ? `on ${s.workers} worker threads` : "in one thread"}, blocks of ${s.linesPerBlock} lines), mean RMSE ${s.meanRmse.toExponential(2)}, peak RSS ${rssMb.toFixed(0)} MB`,
+      );
+    } finally {
+      await cube.close();
     }
-    await access.write(`${outDir}/abundances.f32`, new Uint8Array(abundances.buffer, abundances.byteOffset, abundances.byteLength), 'bake');
-    await access.write(`${outDir}/rmse.f32`, new Uint8Array(rmse.buffer, rmse.byteOffset, rmse.byteLength), 'bake');
-    let meanRmse = 0;
-    for (let p = 0; p < pixels; p++) meanRmse += rmse[p] / pixels;
-    await access.write(
-      `${outDir}/unmixing.json`,
-      JSON.stringify(
-        {
-          format: 'fadeatlas-unmixing/1',
-          detail: detail.id,
-          method: 'fcls',
-          width: cube.width,
-          height: cube.height,
-          endmembers: spectra.dyes.map((d) => d.id),
-          abundances: { path: 'abundances.f32', type: 'float32', layout: 'pixel-major: [(y * width + x) * endmembers + j]' },
-          rmse: { path: 'rmse.f32', type: 'float32', layout: 'y * width + x' },
-          maps: files,
-          meanRmse,
-        },
-        null,
-        2,
-      ) + '\n',
-      'bake',
-    );
-    log(`  ${detail.id}: ${cube.width} x ${cube.height} x ${cube.bands} unmixed into ${k} endmembers in ${seconds.toFixed(2)} s, mean RMSE ${meanRmse.toExponential(2)}`);
   }
   return manifest;
 }

@@ -2,7 +2,7 @@
 // only regular files whose real path (symlinks resolved) stays inside the folder's real path are
 // read or written — no symlink out, no device (/dev/zero), no FIFO — and reads are size-capped.
 import { constants } from 'node:fs';
-import { lstat, mkdir, open, realpath, stat } from 'node:fs/promises';
+import { lstat, mkdir, open, realpath, rename, rm, stat, type FileHandle } from 'node:fs/promises';
 import { dirname, join, relative, sep } from 'node:path';
 import { relativePathProblem } from '../src/dataset';
 
@@ -67,6 +67,48 @@ export class ObjectFolder {
     } finally {
       await handle.close();
     }
+  }
+
+  /**
+   * Opens a regular file inside the folder for streaming reads (no size cap: the caller reads it
+   * in blocks and checks its size against what the file's header says).
+   */
+  async openRead(rel: string, field: string): Promise<{ handle: FileHandle; size: number }> {
+    const real = await this.check(rel, field);
+    const handle = await open(real, constants.O_RDONLY | constants.O_NOFOLLOW | constants.O_NONBLOCK).catch(() => {
+      throw new FolderAccessError(`${field}: ${rel} cannot be opened`);
+    });
+    const info = await handle.stat();
+    if (!info.isFile()) {
+      await handle.close();
+      throw new FolderAccessError(`${field}: ${rel} is not a regular file (a device, FIFO or folder is never read)`);
+    }
+    return { handle, size: info.size };
+  }
+
+  /** Opens (creating or truncating) a regular file for positional writes, by the same checks as write. */
+  async openWrite(rel: string, field: string): Promise<FileHandle> {
+    await this.write(rel, new Uint8Array(0), field);
+    return open(join(this.real, rel), constants.O_WRONLY | constants.O_NOFOLLOW);
+  }
+
+  /** Removes a file or folder tree inside the folder (a missing one is no error). */
+  async remove(rel: string, field: string): Promise<void> {
+    const problem = relativePathProblem(rel);
+    if (problem !== null) throw new FolderAccessError(`${field}: unsafe path ${JSON.stringify(rel.slice(0, 80))}: ${problem}`);
+    const parent = await realpath(dirname(join(this.real, rel))).catch(() => null);
+    if (parent === null) return;
+    if (parent !== this.real && !inside(this.real, parent)) throw new FolderAccessError(`${field}: ${rel} leads outside the object's folder`);
+    await rm(join(parent, rel.split('/').pop()!), { recursive: true, force: true });
+  }
+
+  /** Renames `from` to `to` inside the folder (the atomic last step of a streamed output). */
+  async rename(from: string, to: string, field: string): Promise<void> {
+    for (const rel of [from, to]) {
+      const problem = relativePathProblem(rel);
+      if (problem !== null) throw new FolderAccessError(`${field}: unsafe path ${JSON.stringify(rel.slice(0, 80))}: ${problem}`);
+    }
+    await rename(join(this.real, from), join(this.real, to));
   }
 
   /**
