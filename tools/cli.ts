@@ -46,6 +46,8 @@ ${INIT_USAGE}
       --no-unmix       skip the hyperspectral unmixing
       --no-ktx2        write no GPU copies (ASTC + BC7 KTX2s) of the atlas and mockup maps
       --ktx2-level N   UASTC quality level 0 (fastest) .. 4 (default 1)
+      --workers N      unmixing worker threads (default: one per core; 0 = the default)
+      --block-mb N     MiB of Float32 per streamed block of cube lines (default 8)
   validate and bake take --budget <file.json>: limits over the defaults (README, "Hostile input")
   help                                     this text`;
 
@@ -59,6 +61,10 @@ export interface BakeOptions {
   /** Write KTX2 (UASTC) GPU copies of the atlas and the 8-bit mockup maps. */
   ktx2: boolean;
   ktx2Level: number;
+  /** Unmixing worker threads; 0 = one per core. */
+  workers: number;
+  /** MiB of Float32 per streamed block of cube lines. */
+  blockMb: number;
   /** The resource budget every file is checked against (DEFAULT_BUDGET unless --budget). */
   budget?: Readonly<ResourceBudget>;
 }
@@ -188,7 +194,10 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<vo
   }
   let updated: ObjectManifest = { ...manifest, segmentation: { path: segPath, encoding: 'label-ids' } };
   if (options.unmix && manifest.hyperspectral?.length) {
-    updated = await bakeUnmixing(folder, updated, progressPrinter('unmixing'), log, budget);
+    updated = await bakeUnmixing(folder, updated, progressPrinter('unmixing'), log, budget, {
+      workers: options.workers || undefined,
+      blockBytes: options.blockMb * 1024 * 1024,
+    });
   }
   if (options.ktx2) {
     log(`GPU copies (ASTC 4x4 + BC7 KTX2 from UASTC level ${options.ktx2Level}, with mipmaps):`);
@@ -247,6 +256,8 @@ export const DEFAULT_BAKE_OPTIONS: Readonly<BakeOptions> = Object.freeze({
   unmix: true,
   ktx2: true,
   ktx2Level: 1,
+  workers: 0,
+  blockMb: 8,
 });
 
 function parseBakeOptions(args: string[]): { target?: string; options: BakeOptions } {
@@ -259,6 +270,8 @@ function parseBakeOptions(args: string[]): { target?: string; options: BakeOptio
     '--max-hole': 'maxHole',
     '--gutter': 'gutter',
     '--ktx2-level': 'ktx2Level',
+    '--workers': 'workers',
+    '--block-mb': 'blockMb',
   };
   for (let i = 0; i < args.length; i++) {
     const a = args[i];
@@ -269,6 +282,7 @@ function parseBakeOptions(args: string[]): { target?: string; options: BakeOptio
       const v = Number(args[++i]);
       if (!Number.isInteger(v) || v < 0) throw new CliError(`${a} needs a whole number >= 0, got ${args[i] ?? 'nothing'}`);
       if (a === '--ktx2-level' && v > 4) throw new CliError(`--ktx2-level is 0 .. 4, got ${v}`);
+      if (a === '--block-mb' && v < 1) throw new CliError(`--block-mb needs a whole number >= 1, got ${v}`);
       (options[numeric[a]] as number) = v;
     } else if (a.startsWith('--')) throw new CliError(`unknown option ${a}`);
     else if (target) throw new CliError(`one object at a time (got ${target} and ${a})`);
