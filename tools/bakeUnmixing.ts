@@ -29,6 +29,7 @@ export async function bakeUnmixing(
 ): Promise<ObjectManifest> {
   // Every read and write stays inside the object's folder (no symlink out, no device).
   const access = await ObjectFolder.open(folder, Math.max(budget.maxCubeBytes, budget.maxDecompressedBytes));
+  const baked = new Set<string>();
   for (const [index, detail] of (manifest.hyperspectral ?? []).entries()) {
     const region = (manifest.regions ?? []).find((r) => r.hyperspectral === detail.id);
     const spectra = manifest.spectra?.find((s) => s.id === region?.spectra);
@@ -54,6 +55,7 @@ export async function bakeUnmixing(
       const k = endmembers.length;
       const s = await streamUnmix(cube, endmembers, spectra.dyes.map((d) => d.id), access, `bake/${detail.id}`, detail.id, { workers: options.workers, progress });
       progress(1, detail.id);
+      baked.add(detail.id);
       const rssMb = process.resourceUsage().maxRSS / 1024;
       log(
         `  ${detail.id}: ${cube.width} x ${cube.height} x ${cube.bands} unmixed into ${k} endmembers in ${s.seconds.toFixed(2)} s ` +
@@ -63,5 +65,7 @@ export async function bakeUnmixing(
       await cube.close();
     }
   }
-  return manifest;
+  // object.json names each detail's maps, so the app's detail panel and the curator can show them.
+  if (!baked.size) return manifest;
+  return { ...manifest, hyperspectral: manifest.hyperspectral!.map((h) => (baked.has(h.id) ? { ...h, maps: `bake/${h.id}/unmixing.json` } : h)) };
 }

@@ -99,11 +99,11 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
     required: ['illuminanceLux', 'hoursPerDay', 'daysPerYear'],
   },
   EnviHyperspectral: {
-    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect'],
+    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect', 'maps'],
     required: ['id', 'header', 'data', 'sizeMm'],
   },
   TiffHyperspectral: {
-    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect'],
+    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect', 'maps'],
     required: ['id', 'tiff', 'sizeMm'],
   },
   PhotoSpec: {

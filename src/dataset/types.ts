@@ -219,6 +219,8 @@ interface HyperspectralCommon {
   region?: string;
   /** [u0, v0, du, dv] in atlas UV (0..1) where the patch lies. */
   atlasRect?: [number, number, number, number];
+  /** The bake's unmixing.json (tiled abundance and RMSE maps, statistics); written by `bake`. */
+  maps?: RelativePath;
 }
 export interface EnviHyperspectral extends HyperspectralCommon {
   header: RelativePath;

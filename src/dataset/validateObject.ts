@@ -393,7 +393,7 @@ function validateHyperspectral(sink: Sink, path: string, value: unknown, collect
   if (!cube) return undefined;
   let id: string | undefined;
   field(cube, path, 'id', (p, v) => { id = expectId(sink, p, v); });
-  for (const key of ['header', 'data', 'tiff']) field(cube, path, key, (p, v) => expectRelativePath(sink, p, v));
+  for (const key of ['header', 'data', 'tiff', 'maps']) field(cube, path, key, (p, v) => expectRelativePath(sink, p, v));
   field(cube, path, 'sizeMm', (p, v) => expectNumberTuple(sink, p, v, 2, POSITIVE));
   field(cube, path, 'region', (p, v) => {
     const regionId = expectId(sink, p, v);

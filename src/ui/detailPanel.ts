@@ -1,6 +1,7 @@
 // "The measured detail": the hyperspectral patch as it looks today beside how the spectral model
 // shows it at the chosen time, so a visitor sees the evidence behind the spectral modes.
 import { STRINGS } from './strings';
+import { openTileViewer, type TileViewer } from './tileViewer';
 
 /** What the panel draws: the detail's size and its image at a time under a light. */
 export interface DetailSource {
@@ -12,6 +13,8 @@ export interface DetailPanel {
   show(source: DetailSource | null, sizeMm: readonly [number, number] | null): void;
   update(tYears: number, kelvin: number, label: string): void;
   setVisible(visible: boolean): void;
+  /** The bake's tiled maps of the scan (unmixing.json), or null; loaded only when shown. */
+  showMaps(indexUrl: URL | null): void;
 }
 
 export function createDetailPanel(host: HTMLElement): DetailPanel {
@@ -37,6 +40,36 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
   note.className = 'help';
   figure.append(caption, note, row);
   host.append(figure);
+  // The baked maps: a tile viewer that fetches only the tiles in view (ui/tileViewer.ts).
+  const mapsFigure = document.createElement('figure');
+  mapsFigure.className = 'group detail-maps';
+  mapsFigure.hidden = true;
+  const mapsCaption = document.createElement('figcaption');
+  mapsCaption.textContent = STRINGS.detailMapsTitle;
+  const mapsNote = document.createElement('p');
+  mapsNote.className = 'help';
+  mapsFigure.append(mapsCaption, mapsNote);
+  host.append(mapsFigure);
+  let mapsUrl: URL | null = null;
+  let viewer: TileViewer | null = null;
+  let opening: URL | null = null;
+  let shown = false;
+  const refreshMaps = (): void => {
+    mapsFigure.hidden = !shown || !mapsUrl;
+    if (mapsFigure.hidden || !mapsUrl || viewer || opening === mapsUrl) return;
+    const url = (opening = mapsUrl);
+    openTileViewer(url, { width: 320, height: 240, label: STRINGS.detailMapsTitle }).then(
+      (v) => {
+        if (url !== mapsUrl) return v.destroy();
+        viewer = v;
+        mapsNote.textContent = '';
+        mapsFigure.append(v.element);
+      },
+      (e: Error) => {
+        if (url === mapsUrl) mapsNote.textContent = e.message;
+      },
+    );
+  };
 
   let source: DetailSource | null = null;
   let buffer: Uint8ClampedArray | null = null;
@@ -77,6 +110,17 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
     },
     setVisible(visible) {
       figure.hidden = !visible || !source;
+      shown = visible;
+      refreshMaps();
+    },
+    showMaps(indexUrl) {
+      if (indexUrl?.href === mapsUrl?.href) return;
+      viewer?.destroy();
+      viewer = null;
+      opening = null;
+      mapsNote.textContent = '';
+      mapsUrl = indexUrl;
+      refreshMaps();
     },
   };
 }

@@ -57,6 +57,7 @@ export const STRINGS = {
   accession: 'Accession number',
 
   detailTitle: 'Measured detail',
+  detailMapsTitle: 'Unmixed maps of the whole scan (zoom and pan)',
   detailSize: (wCm: number, hCm: number) => `${wCm} × ${hCm} cm, hyperspectral image`,
 
   compareLabel: 'Compare',

@@ -43,7 +43,7 @@ async function objectWithCube(name: string, height: number): Promise<string> {
       const a = truth(x, y);
       line[b * W + x] = Math.round(10000 * (a * ea[b] + (1 - a) * eb[b]));
     }
-    if (!out.write(Buffer.from(line.buffer.slice(0)))) await new Promise((ok) => out.once('drain', ok));
+    if (!out.write(Buffer.from(line.buffer.slice(0)))) await new Promise<void>((ok) => out.once('drain', () => ok()));
   }
   await new Promise<void>((ok, ko) => out.end((e?: Error | null) => (e ? ko(e) : ok())));
   writeFileSync(join(root, 'budget.json'), JSON.stringify({ maxCubeBytes: 16 * 1024 * 1024 }));
