@@ -3,7 +3,10 @@
 // endmember's abundance map and the RMSE map with a colour scale.
 import type GUI from 'lil-gui';
 import type { CuratorPort } from './port';
-import { loadHyperspectral, resolveInsideFolder, type ObjectManifest } from '../../dataset';
+import { resolveInsideFolder, type ObjectManifest } from '../../dataset';
+import { isDroppedUrl } from '../../render/virtualFiles';
+import { openTileViewer, type TileViewer } from '../tileViewer';
+import { loadCuratorCube } from './croppedCube';
 import { activeBudget } from '../../render/budgetState';
 import { nfindr, readSpectraCsv, resampleSpectrum, type HyperCube } from '../../spectral';
 import { JobCancelledError } from '../../workers/client';
@@ -57,6 +60,23 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
   const SOURCES = ['object.json dyes', 'N-FINDR (from the cube)'] as const;
   const state = { detail: '', source: SOURCES[0] as (typeof SOURCES)[number], k: 4 };
   let detailIds: string[] = [];
+  // The bake's maps of the whole scan (hyperspectral[].maps), in a tile viewer.
+  let baked: TileViewer | null = null;
+  const showBaked = (scene: { baseUrl: URL; manifest: ObjectManifest }, detail: string): void => {
+    baked?.destroy();
+    baked = null;
+    const entry = scene.manifest.hyperspectral?.find((h) => h.id === detail);
+    if (!entry?.maps || isDroppedUrl(scene.baseUrl.href)) return;
+    const url = resolveInsideFolder(scene.baseUrl, entry.maps, 'hyperspectral[].maps');
+    openTileViewer(url, { width: 280, height: 200, label: `baked maps of ${detail}` }).then(
+      (v) => {
+        if (host.current()?.baseUrl !== scene.baseUrl) return v.destroy();
+        baked = v;
+        maps.append(v.element);
+      },
+      (e: Error) => maps.append(Object.assign(document.createElement('p'), { className: 'curator-note', textContent: `Baked maps: ${e.message}` })),
+    );
+  };
 
   const fetchBytes = async (url: string): Promise<Uint8Array> => {
     const r = await fetch(url);
@@ -78,8 +98,13 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
     progress.start(`Loading ${detail}`, null);
     let cube: HyperCube;
     let endmembers: Float64Array[];
+    let cropNote: string | null = null;
     try {
-      cube = await loadHyperspectral(fetchBytes, scene.baseUrl.href, scene.manifest, detail, activeBudget());
+      // A dropped scan over the budget is read as a centred window by the streaming reader.
+      const loaded = await loadCuratorCube(fetchBytes, scene.baseUrl, scene.manifest, detail, activeBudget());
+      cube = loaded.cube;
+      cropNote = loaded.note;
+      if (cropNote) note.textContent = cropNote;
       endmembers = extracted ? [] : await Promise.all(
         specs.map(async (d) => {
           const table = readSpectraCsv(new TextDecoder().decode(await fetchBytes(resolveInsideFolder(scene.baseUrl, d.path, 'spectra').href)), { maxCells: activeBudget().maxCsvCells });
@@ -113,8 +138,9 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
         ...ids.map((id, j) => mapCanvas(result.abundances, result.k, j, result.width, result.height, 0, 1, `abundance: ${id}`, (x) => x.toFixed(1))),
         mapCanvas(result.rmse, 1, 0, result.width, result.height, 0, rmseMax, 'RMSE', (x) => x.toExponential(1)),
       );
+      if (baked) maps.append(baked.element);
       progress.finish(
-        `${result.workers} workers, ${result.seconds.toFixed(2)} s; abundance sums ${summary.sumMin.toFixed(3)}–${summary.sumMax.toFixed(3)}, mean RMSE ${summary.meanRmse.toExponential(2)}`,
+        `${cropNote ? 'window only; ' : ''}${result.workers} workers, ${result.seconds.toFixed(2)} s; abundance sums ${summary.sumMin.toFixed(3)}–${summary.sumMax.toFixed(3)}, mean RMSE ${summary.meanRmse.toExponential(2)}`,
       );
     } catch (e) {
       progress.finish(e instanceof JobCancelledError ? 'Cancelled.' : `Failed: ${(e as Error).message}`);
@@ -133,6 +159,7 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
     summary = null;
     detailIds = (scene.manifest.hyperspectral ?? []).map((h) => h.id);
     state.detail = detailIds[0] ?? '';
+    showBaked(scene, state.detail);
     state.k = Math.max(2, Math.min(8, endmemberSpecs(scene.manifest, state.detail).length || 4));
     folder.controllersRecursive().forEach((c) => c.updateDisplay());
     detailCtrl.options(detailIds.length ? detailIds : ['(none)']);
@@ -151,6 +178,7 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
     summary: () => summary,
     dispose: () => {
       running?.cancel();
+      baked?.destroy();
       offObject();
     },
   };
