@@ -13,6 +13,7 @@ const suites: { file: string; fn: string }[] = [
   { file: 'unmix.bench.ts', fn: 'runUnmixBench' },
   { file: 'unmixWorkers.bench.ts', fn: 'runUnmixWorkersBench' },
   { file: 'unmixKs.bench.ts', fn: 'runKsUnmixBench' },
+  { file: 'stream.bench.ts', fn: 'runStreamBench' },
   { file: 'timeline.bench.ts', fn: 'runTimelineBench' },
   { file: 'browser.bench.ts', fn: 'runBrowserBench' },
 ];

@@ -216,19 +216,19 @@ export function openEnvi(headerText: string | EnviHeader, source: ByteSource, op
   const { samples: width, lines: height, bands } = header;
   checkEnviDataSize(header, source.size);
   const wavelengths = resolveWavelengths(header, options.wavelengthsNm);
-  const window = options.window ?? { x0: 0, y0: 0, width, height };
-  checkWindow(window, width, height);
-  const linesPerBlock = linesPerBlockFor(window.width, bands, options);
-  const blocks = (): Generator<EnviBlock> => enviBlocks(header, window.y0, window.height, linesPerBlock);
+  const win = options.window ?? { x0: 0, y0: 0, width, height };
+  checkWindow(win, width, height);
+  const linesPerBlock = linesPerBlockFor(win.width, bands, options);
+  const blocks = (): Generator<EnviBlock> => enviBlocks(header, win.y0, win.height, linesPerBlock);
   const readBlock = (block: EnviBlock): Promise<Uint8Array[]> => Promise.all(block.ranges.map((r) => source.read(r.offset, r.length)));
   async function* tiles(): AsyncGenerator<CubeTile> {
     for (const block of blocks()) {
-      const data = new Float32Array(block.lines * window.width * bands);
-      decodeEnviBlock(header, await readBlock(block), block.y0, block.lines, window.x0, window.width, data);
-      yield { x0: window.x0, y0: block.y0, cube: { width: window.width, height: block.lines, bands, wavelengths, data } };
+      const data = new Float32Array(block.lines * win.width * bands);
+      decodeEnviBlock(header, await readBlock(block), block.y0, block.lines, win.x0, win.width, data);
+      yield { x0: win.x0, y0: block.y0, cube: { width: win.width, height: block.lines, bands, wavelengths, data } };
     }
   }
-  return { header, width, height, bands, wavelengths, window, linesPerBlock, blocks, readBlock, tiles };
+  return { header, width, height, bands, wavelengths, window: win, linesPerBlock, blocks, readBlock, tiles };
 }
 
 /** Gathers a stream's tiles into one cube (the window's): for tests and small crops only. */

@@ -94,19 +94,19 @@ export async function openTiff(source: ByteSource, options: StreamTiffOptions = 
     if (rowBytes > maxCube) throw new CubeFormatError('size', `one row of TIFF ${image.isTiled ? 'tiles' : 'strips'} (${image.getTileHeight()} lines) needs ${rowBytes} bytes as Float32, over the limit of ${maxCube} bytes; write it in smaller strips or tiles`);
   }
   const wavelengths = await tiffWavelengths(image, bands, options.wavelengthsNm);
-  const window = options.window ?? { x0: 0, y0: 0, width, height };
-  checkWindow(window, width, height);
+  const win = options.window ?? { x0: 0, y0: 0, width, height };
+  checkWindow(win, width, height);
   // Blocks on the file's own strip/tile rows, so no strip is decoded twice (an odd linesPerBlock still works, slower).
   const fileRows = image.getTileHeight();
-  const planned = linesPerBlockFor(window.width, bands, options);
+  const planned = linesPerBlockFor(win.width, bands, options);
   const linesPerBlock = options.linesPerBlock !== undefined ? planned : Math.max(fileRows, planned - (planned % fileRows));
   const scale = options.reflectanceScaleFactor ?? 1;
   if (!(scale > 0)) throw new CubeFormatError('reflectance scale factor', `reflectance scale factor must be positive, got ${scale}`);
 
   async function* tiles(): AsyncGenerator<CubeTile> {
-    const { x0, width: w } = window;
-    for (let y = window.y0; y < window.y0 + window.height; y += linesPerBlock) {
-      const lines = Math.min(linesPerBlock, window.y0 + window.height - y);
+    const { x0, width: w } = win;
+    for (let y = win.y0; y < win.y0 + win.height; y += linesPerBlock) {
+      const lines = Math.min(linesPerBlock, win.y0 + win.height - y);
       const raster = await image.readRasters({ window: [x0, y, x0 + w, y + lines], interleave: true });
       const count = w * lines * bands;
       if (raster.length !== count) throw new CubeFormatError('size', `TIFF block at line ${y} holds ${raster.length} samples, expected ${w} x ${lines} x ${bands}`);
@@ -123,5 +123,5 @@ export async function openTiff(source: ByteSource, options: StreamTiffOptions = 
       yield { x0, y0: y, cube: { width: w, height: lines, bands, wavelengths, data } };
     }
   }
-  return { width, height, bands, wavelengths, window, linesPerBlock, tiles };
+  return { width, height, bands, wavelengths, window: win, linesPerBlock, tiles };
 }
