@@ -5,6 +5,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { encode } from 'fast-png';
 import type { Page } from 'playwright-core';
+import { fileURLToPath } from 'node:url';
 import { TilePyramid } from '../../tools/stream/tilePyramid';
 import { openPage, useChromium } from './chromium';
 
@@ -92,6 +93,7 @@ describe('tile viewer', () => {
     await page.waitForFunction(`(${litFraction.toString()})() > 0.3`, undefined, { timeout: 20_000 });
     const lit = await page.evaluate(`(${litFraction.toString()})()`);
     expect(lit).toBeLessThan(0.7);
+    await page.locator('.tile-viewer').screenshot({ path: fileURLToPath(new URL('../../test-results/tile-viewer.png', import.meta.url)) });
     expect(log.errors).toEqual([]);
     await page.context().close();
   }, 120_000);
