@@ -1,7 +1,6 @@
 // Reads a multi-band TIFF (one sample per band, as GDAL writes hyperspectral GeoTIFFs) into a
 // HyperCube through geotiff.js, loaded on first use so the app does not ship it otherwise.
 // Wavelengths come from the options or from GDAL band metadata ('wavelength', 'wavelength_units').
-import type { GeoTIFFImage } from 'geotiff';
 import { CubeFormatError } from './cubeFormatError';
 import type { HyperCube } from './hyperCube';
 import { DEFAULT_MAX_CUBE_BYTES, assertCubeWithinLimit } from './readEnvi';
@@ -28,7 +27,7 @@ function findItem(metadata: Record<string, unknown> | null, name: string): strin
 }
 
 /** Band centres in nm of a TIFF image: from the options, else from GDAL band metadata (checked increasing). */
-export async function tiffWavelengths(image: GeoTIFFImage, bands: number, given: ArrayLike<number> | undefined): Promise<Float64Array> {
+export async function tiffWavelengths(image: import('geotiff').GeoTIFFImage, bands: number, given: ArrayLike<number> | undefined): Promise<Float64Array> {
   const options = { wavelengthsNm: given };
   let wavelengths: Float64Array;
   if (options.wavelengthsNm !== undefined) {

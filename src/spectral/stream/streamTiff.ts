@@ -2,7 +2,6 @@
 // geotiff.js reading a Blob (a browser File, or Node's fs.openAsBlob), so only the strips or tiles
 // of the block in hand are fetched and decoded. A compressed TIFF may inflate without bound, so
 // only an uncompressed one whose strip/tile sizes add up streams past the whole-cube limit.
-import type { GeoTIFFImage } from 'geotiff';
 import { CubeFormatError } from '../cubeFormatError';
 import { assertCubeWithinLimit, DEFAULT_MAX_CUBE_BYTES } from '../readEnvi';
 import { tiffWavelengths } from '../readTiffCube';
@@ -30,7 +29,7 @@ export interface TiffStream {
  * An uncompressed TIFF is honest when every strip or tile holds at least the bytes its rows need
  * and lies inside the file: then decoding can never produce more than the file holds.
  */
-async function checkUncompressedLayout(image: GeoTIFFImage, fileSize: number): Promise<void> {
+async function checkUncompressedLayout(image: import('geotiff').GeoTIFFImage, fileSize: number): Promise<void> {
   const fd = image.fileDirectory;
   const tiled = image.isTiled;
   const offsets = (await fd.loadValue(tiled ? 'TileOffsets' : 'StripOffsets')) as ArrayLike<number | bigint>;
