@@ -105,11 +105,11 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
     required: ['illuminanceLux', 'hoursPerDay', 'daysPerYear'],
   },
   EnviHyperspectral: {
-    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect', 'protected'],
+    keys: ['id', 'header', 'data', 'sizeMm', 'region', 'atlasRect', 'protected', 'maps'],
     required: ['id', 'header', 'data', 'sizeMm'],
   },
   TiffHyperspectral: {
-    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect', 'protected'],
+    keys: ['id', 'tiff', 'sizeMm', 'region', 'atlasRect', 'protected', 'maps'],
     required: ['id', 'tiff', 'sizeMm'],
   },
   PhotoSpec: {

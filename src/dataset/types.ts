@@ -251,6 +251,8 @@ interface HyperspectralCommon {
    * running the fitted kinetics back from today.
    */
   protected?: boolean;
+  /** The bake's unmixing.json (tiled abundance and RMSE maps, statistics); written by `bake`. */
+  maps?: RelativePath;
 }
 export interface EnviHyperspectral extends HyperspectralCommon {
   header: RelativePath;
