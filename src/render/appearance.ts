@@ -2,12 +2,12 @@
 // which evidence (a mockup layer, a spectral target at time t, a reference photo's statistics),
 // and the lights. Applying a state writes uniforms (and flips defines only when the mode changes).
 import { roughnessRotationEncoding, type LightSpec, type ObjectManifest } from '../dataset';
-import { setLights, setRegion, clearRegions, setViewAdaptation, MAX_REGIONS, type FugitiveMaterial, type LightParams } from './material';
+import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, MAX_REGIONS, type FugitiveMaterial, type LightParams } from './material';
 import { viewAdaptationMatrixRgb, type LightSource, type ViewAdaptation } from '../colour';
 import { DEFAULT_DISPLAY } from '../spectral';
 import type { LabStats } from './colourTransfer';
 import type { MockupEntry, ObjectScene } from './objectScene';
-import { DEFAULT_KEY_LIGHT, degreeOfAdaptation, lightSourceOf, type AppearanceState, type LightSetting } from './modes';
+import { DEFAULT_KEY_LIGHT, degreeOfAdaptation, environmentOf, lightSourceOf, type AppearanceState, type LightSetting } from './modes';
 import { MODE_REGISTRY } from './modeRegistry';
 
 /** Where the evidence-derived targets come from (the spectral model, the photos, the timeline). */
@@ -43,7 +43,10 @@ export function lightsFor(manifest: ObjectManifest, key: LightSetting): LightPar
       ];
   let keyDone = false;
   const out: LightParams[] = [];
+  // Issue 18: with the gallery environment on, it is the ambient term (stage.ts lights the materials with it).
+  const environmentOn = environmentOf(key) > 0;
   for (const s of specs) {
+    if (environmentOn && (s.type === 'ambient' || s.type === 'hemisphere')) continue;
     const isKey = !keyDone && KEY_LIGHT_TYPES.has(s.type);
     const kelvin = isKey ? key.kelvin : s.kelvin;
     const type = isKey ? key.type : s.type;
@@ -135,6 +138,7 @@ export function applyAppearance(
     mat.setExposure(state.exposure);
     setLights(mat, lights);
     setViewAdaptation(mat, view);
+    setFibreSheen(mat, manifest.model.sheen); // issue 18: the model's own sheen outside the regions
     clearRegions(mat);
     slots.forEach((ri, slot) => {
       const label = ri + 1;
@@ -164,6 +168,8 @@ export function applyAppearance(
         rotationEncoding: mockup ? roughnessRotationEncoding(mockup.spec.maps.roughness) : 'angle', // issue 14: doubled-angle maps
         source,
         target,
+        // Issue 18: the mockup's sheen where it shows, else the region's, else the model's.
+        sheen: mockup?.spec.sheen ?? regions[ri].sheen ?? manifest.model.sheen,
       });
     });
   }
