@@ -55,8 +55,13 @@ vec2 DFGApprox(float NoV, float roughness) {
 // Ambient and environment light reflected towards o, with the sheen layer over it.
 vec3 ambientLight(Surface s, ShadingFrame fr, vec3 o, vec4 sheen) {
   float NoV = saturate(dot(fr.n, o));
+#ifdef USE_SHEEN
   float Ev = E_Sheen(NoV, sheen.a);
   float base = max(0.0, 1.0 - maxComponent(sheen.rgb) * Ev);
+#else
+  float Ev = 0.0;
+  float base = 1.0;
+#endif
   float w = 0.5 + 0.5 * dot(fr.n, ambientUp);
   vec3 irradiance = mix(ambientGround, ambientSky, w); // uniform radiance: rho_d L for Lambert
   vec3 specular = vec3(0.0);

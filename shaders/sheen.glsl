@@ -79,13 +79,20 @@ vec3 sheenLobe(vec4 sheen, vec3 i, vec3 o, vec3 n) {
 }
 
 // The sheen layer over a base BRDF value f for one light: f scaled by the albedo scaling, plus the sheen lobe.
+// Without USE_SHEEN (an object with no sheen anywhere) the layer compiles away: today's shader exactly.
 vec3 withSheen(vec3 f, vec4 sheen, vec3 i, vec3 o, vec3 n) {
+#ifndef USE_SHEEN
+  return f;
+#endif
   if (maxComponent(sheen.rgb) <= 0.0) return f;
   return f * sheenAlbedoScaling(sheen, saturate(dot(n, o)), saturate(dot(n, i))) + sheenLobe(sheen, i, o, n);
 }
 
 // The surface's sheen: the fibre default outside the regions, region slots blended by their weights.
 vec4 sheenAt(vec4 weights) {
+#ifndef USE_SHEEN
+  return vec4(0.0, 0.0, 0.0, 0.5);
+#endif
   float wSum = weights.x + weights.y + weights.z + weights.w;
   vec4 s = fibreSheen * (1.0 - wSum);
   for (int k = 0; k < MAX_REGIONS; k++) s += regionSheen[k] * weights[k];

@@ -117,6 +117,12 @@ export function viewMatrixFor(state: Pick<AppearanceState, 'light' | 'adaptation
   return viewAdaptationMatrixRgb(lightSourceOf(state.light), adaptation);
 }
 
+/** Issue 18: whether any sheen is stated (model, region or mockup) with a colour above 0. */
+export function hasSheen(manifest: ObjectManifest): boolean {
+  const on = (s: { colour: readonly number[] } | undefined): boolean => !!s && Math.max(...s.colour) > 0;
+  return on(manifest.model.sheen) || (manifest.regions ?? []).some((r) => on(r.sheen)) || (manifest.mockups ?? []).some((m) => on(m.sheen));
+}
+
 /** Writes `state` into the materials (one per mesh). Cheap: uniforms, and defines only on a mode flip. */
 export function applyAppearance(
   scene: ObjectScene,
@@ -134,7 +140,7 @@ export function applyAppearance(
   const photoId = state.photoId ?? manifest.photos?.[0]?.id ?? null;
   const fixedMockup = state.mockupId ? scene.mockups.find((m) => m.spec.id === state.mockupId) ?? null : null;
   for (const mat of materials) {
-    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping });
+    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping, sheen: hasSheen(manifest) });
     mat.setExposure(state.exposure);
     setLights(mat, lights);
     setViewAdaptation(mat, view);

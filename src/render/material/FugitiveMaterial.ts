@@ -40,6 +40,8 @@ export interface FugitiveFeatures {
    * (ENVMAP_MAX_LOD); 0 = off (the paper's reproduction: spot plus ambient only).
    */
   environmentMaxLod: number;
+  /** Issue 18: evaluate the sheen layer (off when the object states no sheen anywhere: no cost). */
+  sheen: boolean;
 }
 
 const MODE_DEFINE: Record<FugitiveMode, number> = { today: 0, mockup: 1, transfer: 2 };
@@ -56,6 +58,7 @@ export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
   overlay: false,
   debugOutput: 'none',
   environmentMaxLod: 0,
+  sheen: false,
 });
 
 function definesFor(f: FugitiveFeatures): Record<string, string | number> {
@@ -71,6 +74,7 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
   if (f.useTangent) d.USE_TANGENT = '';
   if (f.diffuseOnly) d.DIFFUSE_ONLY = '';
   if (f.overlay) d.OVERLAY = '';
+  if (f.sheen) d.USE_SHEEN = '';
   if (f.environmentMaxLod > 0) {
     d.USE_ENVIRONMENT = '';
     d.ENVMAP_MAX_LOD = f.environmentMaxLod.toFixed(1);

@@ -121,7 +121,7 @@ function run(): void {
   renderer.setSize(WIDTH, HEIGHT, false);
   const byteTarget = new WebGLRenderTarget(WIDTH, HEIGHT, { type: UnsignedByteType, format: RGBAFormat, colorSpace: NoColorSpace, depthBuffer: true });
   const floatTarget = new WebGLRenderTarget(WIDTH, HEIGHT, { type: FloatType, format: RGBAFormat, depthBuffer: true });
-  const material = new FugitiveMaterial();
+  const material = new FugitiveMaterial({ sheen: true });
   const geometries = [new PlaneGeometry(2.4, 2.4, 4, 4).rotateX(-Math.PI / 2), new SphereGeometry(0.35, 96, 64).translate(0.55, 0.35, 0.1)];
   for (const g of geometries) g.computeTangents();
   const scene = new Scene();
