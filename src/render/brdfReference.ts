@@ -259,8 +259,17 @@ export function spotCosinesInto(angleDeg: number, penumbra: number, out: { [i: n
  */
 export function lightColourOf(light: { kelvin: number; locus?: 'planckian' | 'daylight'; source?: LightSource }, kelvin?: number): Vec3 {
   if (light.source) return lightLinearSrgb(kelvin === undefined ? light.source : { kelvin });
-  return lightColourLinearSrgb(kelvin ?? light.kelvin, light.locus ?? 'planckian');
+  // Integrating Planck's law per pixel made the reference images slow: cached per kelvin and locus.
+  const key = `${kelvin ?? light.kelvin}|${light.locus ?? 'planckian'}`;
+  let c = legacyColourCache.get(key);
+  if (!c) {
+    c = lightColourLinearSrgb(kelvin ?? light.kelvin, light.locus ?? 'planckian');
+    if (legacyColourCache.size > 256) legacyColourCache.clear();
+    legacyColourCache.set(key, c);
+  }
+  return [c[0], c[1], c[2]];
 }
+const legacyColourCache = new Map<string, Vec3>();
 
 /** Radiance-colour scale a light contributes at a point: colour x intensity x distance and cone falloff. */
 export function lightArrival(

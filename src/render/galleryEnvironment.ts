@@ -6,11 +6,12 @@ import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import type { FugitiveMaterial } from './material';
 
 /**
- * The mean radiance of the prefiltered room's roughest level, measured once on SwiftShader
- * (tests/e2e/sheen.test.ts checks it): dividing by it makes environment intensity 1 a room whose
- * diffuse light equals an ambient term of intensity 1 in the same light colour.
+ * The mean radiance of the prefiltered room's roughest level over the normals of a sphere seen from
+ * the front and a little above (the room is brighter overhead), measured on SwiftShader
+ * (tests/e2e/sheen.test.ts checks it): dividing by it makes environment intensity 1 light a white
+ * diffuser about as an ambient term of intensity 1 in the same light colour does.
  */
-export const ROOM_MEAN_RADIANCE = 1;
+export const ROOM_MEAN_RADIANCE = 1.51;
 
 export interface GalleryEnvironment {
   /** The PMREM cube texture (mipmapped: level k prefiltered for roughness lodToRoughness(k)). */
