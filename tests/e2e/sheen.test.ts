@@ -1,6 +1,6 @@
 // Issue 18: the sheen lobe in FugitiveMaterial (Chromium, SwiftShader) against its CPU twin at
 // grazing views, pixel by pixel within 1/255, and the gallery environment: calibrated (a white
-// diffuser under the room at intensity 1 reflects ROOM_MEAN_RADIANCE), finite, and adding light.
+// diffuser under the room at intensity 1 reflects radiance 1), finite, and adding light.
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it, inject } from 'vitest';
 import { encode } from 'fast-png';
@@ -105,14 +105,15 @@ describe('sheen lobe: FugitiveMaterial against the CPU twin (SwiftShader)', () =
 });
 
 describe('gallery environment (RoomEnvironment through PMREM, in the page)', () => {
-  it('is calibrated: a white diffuser under the room at intensity 1 reflects ROOM_MEAN_RADIANCE on average (within 15 %)', () => {
+  it('is calibrated: a white diffuser under the room at intensity 1 reflects radiance 1 on average (within 15 %), ROOM_MEAN_RADIANCE divided out', () => {
     const m = environment.whiteDiffuserMean;
     const mean = (m[0] + m[1] + m[2]) / 3;
     console.log(`PMREM max LOD ${environment.maxLod}; white diffuser mean radiance ${m.map((v) => v.toFixed(4)).join(', ')} (ROOM_MEAN_RADIANCE ${ROOM_MEAN_RADIANCE})`);
     expect(environment.maxLod).toBeGreaterThanOrEqual(4);
     // The room is neutral: a white light gives a grey diffuser.
     expect(Math.max(...m) - Math.min(...m)).toBeLessThan(0.02 * mean);
-    expect(Math.abs(mean - ROOM_MEAN_RADIANCE)).toBeLessThan(0.15 * ROOM_MEAN_RADIANCE);
+    // setEnvironment divides by ROOM_MEAN_RADIANCE: 1 here means the constant is the room's measured mean.
+    expect(Math.abs(mean - 1)).toBeLessThan(0.15);
   });
 
   it('adds light to the anisotropic, sheened velvet, and stays finite', () => {
