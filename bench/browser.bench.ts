@@ -14,6 +14,7 @@ import { startStaticServer, type StaticServer } from '../tools/staticServer';
 import { launchChromium } from '../tests/e2e/chromium';
 import { demoInputHash } from '../tools/demo/ensure';
 import { type BenchRow, median } from './row';
+import { MODE_CASES } from './modes.bench';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist');
@@ -24,14 +25,8 @@ const FRAMES = 20;
 const WARMUP_FRAMES = 3;
 /** The paper's reported memory after load (MB), kimono and dress. */
 const PAPER_MB: Record<string, number> = { kimono: 274, dress: 585 };
-const MODES = [
-  { name: 'original', mode: 'original', diffuseOnly: false },
-  { name: 'mockup', mode: 'mockup', diffuseOnly: false },
-  { name: 'spectral', mode: 'spectral', diffuseOnly: false },
-  { name: 'reference', mode: 'reference', diffuseOnly: false },
-  { name: 'future', mode: 'future', diffuseOnly: false },
-  { name: 'diffuse-only', mode: 'original', diffuseOnly: true },
-] as const;
+// The same mode cases as the per-mode bench (modes.bench.ts), so the two tables line up.
+const MODES = MODE_CASES;
 
 const mb = (bytes: number): number => bytes / 1e6;
 
