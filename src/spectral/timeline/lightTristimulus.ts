@@ -74,14 +74,19 @@ export function lightTristimulus(model: SpectralModel, light: IlluminantOption =
   const adapt = adaptation === 'bradford' ? bradfordMatrix(white, WHITE_D65_XYZ) : null;
   // The light's RGB at Y = 1 (lightLinearSrgb's constant-luminance colour): the shader's multiplier.
   const lightRgb = adaptation === 'albedo' ? xyzToRenderRgb(white) : null;
-  if (lightRgb && !lightRgb.every((c) => c > 1e-6)) throw new RangeError('lightTristimulus: the light has no red, green or blue to divide by (outside the sRGB gamut)');
+  // A light outside the sRGB gamut (below about 1900 K blue goes negative) reaches the shader with
+  // that channel clamped to 0 (lightLinearSrgb), so whatever the albedo holds there is multiplied by
+  // 0: a channel under 1e-3 of the largest gets albedo 0 instead of a division that blows up.
+  const dark = lightRgb ? 1e-3 * Math.max(lightRgb[0], lightRgb[1], lightRgb[2]) : 0;
+  if (lightRgb && !(dark > 0)) throw new RangeError('lightTristimulus: the light has no red, green or blue at all (outside the sRGB gamut)');
+  const per = (value: number, c: number): number => (lightRgb![c] > dark ? value / lightRgb![c] : 0);
   const xyz = new Float64Array(model.k * 3);
   model.endmembers.forEach((e, j) => {
     let v = spectrumToXyz(model.wavelengthsNm, e.values, colorimetry);
     if (adapt) v = mat3MulVec3(adapt, v);
     if (lightRgb) {
       const rgb = xyzToRenderRgb(v);
-      v = renderRgbToXyz([rgb[0] / lightRgb[0], rgb[1] / lightRgb[1], rgb[2] / lightRgb[2]]);
+      v = renderRgbToXyz([per(rgb[0], 0), per(rgb[1], 1), per(rgb[2], 2)]);
     }
     xyz.set(v, j * 3);
   });

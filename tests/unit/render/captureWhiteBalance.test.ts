@@ -153,4 +153,22 @@ describe.each(['kimono', 'dress'] as const)('demo %s: the unaged mockup white-ba
       for (let i = 0; i < table.xyz.length; i++) moved = Math.max(moved, Math.abs(adapted.xyz[i] - table.xyz[i]));
       expect(moved).toBeGreaterThan(0.01);
     });
+
+  // The soak's random lights go down to 1500 K, where blue leaves the sRGB gamut (negative): the
+  // table must still be finite (it threw before), exact on the channels the light has, 0 on the other.
+  it('under 1500 K (blue outside the sRGB gamut) the albedo table is finite and exact where the light has a channel', () => {
+    const model = models.get(id);
+    expect(model, 'the test above built the model').toBeDefined();
+    const light: LightSource = { kelvin: 1500 };
+    const lightRgb = lightLinearSrgb(light);
+    expect(lightRgb[2]).toBeLessThan(1e-3 * Math.max(...lightRgb));
+    const table = lightTristimulus(model!, { kelvin: 1500, locus: 'planckian' }, { adaptation: 'albedo' });
+    expect(Array.from(table.xyz).every(Number.isFinite)).toBe(true);
+    model!.endmembers.forEach((e, j) => {
+      const albedo = xyzToRenderRgb([table.xyz[j * 3], table.xyz[j * 3 + 1], table.xyz[j * 3 + 2]]);
+      const product = spectralProductLinearSrgb(model!.wavelengthsNm, e.values, light);
+      for (const c of [0, 1]) expect(Math.abs(albedo[c] * lightRgb[c] - product[c])).toBeLessThan(1e-9);
+      expect(Math.abs(albedo[2])).toBeLessThan(1e-12);
+    });
+  });
 });
