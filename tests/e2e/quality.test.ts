@@ -32,8 +32,13 @@ describe('adaptive quality', () => {
     expect(q.budgetMs).toBeCloseTo(1000 / 60, 5);
     expect(q.medianFrameMs!).toBeGreaterThan(q.budgetMs);
     // A screenshot's frame is drawn at full resolution even while moving.
-    await page.evaluate(() => window.fadeatlas.frame());
-    expect((await buffer(page)).width).toBe(moving.css);
+    // Read in the same task as frame() resolves: the attract loop's next (scaled) frame may be drawn
+    // before a second evaluate reaches the page, which a loaded machine showed (544 px of 640).
+    const stillWidth = await page.evaluate(async () => {
+      await window.fadeatlas.frame();
+      return (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext().drawingBufferWidth;
+    });
+    expect(stillWidth).toBe(moving.css);
     // Stop the loop: the still view is drawn once more at full resolution.
     await page.mouse.move(3, 3);
     await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 5_000 });
