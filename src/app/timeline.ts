@@ -57,6 +57,8 @@ export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectral
     notes.push(STRINGS.modelKinetics(spectral.model.dyes.map((c) => `${c.dyeId}: ${c.kineticsName}`).join(', ')));
     notes.push(STRINGS.modelBand(spectral.timeline.bandLevel));
     notes.push(madeFromText(spectral.model.madeFrom));
+    const s = spectral.sample;
+    if (s) notes.push(STRINGS.modelSample(s.stride, spectral.model.width, spectral.model.height, s.fullWidth, s.fullHeight, s.fullBytes));
   }
   return notes;
 }

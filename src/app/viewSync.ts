@@ -3,7 +3,7 @@
 // live summary, the alert and the page state. Whoever changes the state (a button, the API, the
 // kiosk, the curator), what the page shows follows from it here and nowhere else.
 import { resolveInsideFolder } from '../dataset';
-import { isDroppedUrl } from '../render/virtualFiles';
+import { fetchableUrl } from '../render/virtualFiles';
 import { applyAppearance } from '../render/appearance';
 import { MODE_REGISTRY } from '../render/modeRegistry';
 import type { ModeName } from '../render/modes';
@@ -63,7 +63,8 @@ export function createViewSync(v: ViewParts): (state: AppState, previous: AppSta
         const hsi = m.hyperspectral?.find((h) => h.id === m.regions?.[o.evidence.spectral?.regionIndex ?? -1]?.hyperspectral);
         detail.show(o.evidence.spectral, hsi?.sizeMm ?? null);
         const mapped = hsi?.maps ? hsi : m.hyperspectral?.find((h) => h.maps);
-        detail.showMaps(mapped?.maps && !isDroppedUrl(o.scene.baseUrl.href) ? resolveInsideFolder(o.scene.baseUrl, mapped.maps, 'hyperspectral[].maps') : null);
+        // A dropped object's tiles are read from the drop (blob: URLs), never fetched from the site.
+        detail.showMaps(mapped?.maps ? resolveInsideFolder(o.scene.baseUrl, mapped.maps, 'hyperspectral[].maps') : null, fetchableUrl);
       }
       if (o.choices !== p?.object?.choices) panel.setModes(o.choices, o.choices[0]);
       if (o.timeline !== p?.object?.timeline) panel.configureTimeline(o.timeline);

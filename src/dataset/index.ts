@@ -22,9 +22,11 @@ export {
 export { roughnessRotationEncoding } from './roughnessRotationEncoding';
 export type { ShapeDef } from './shapes';
 export {
-  loadObject, loadSpectraForObject, loadHyperspectral, missingSeriesColumns, pngSizePx, atlasSizeProblems,
+  loadObject, loadSpectraForObject, loadHyperspectral, OVER_BUDGET_HINT, missingSeriesColumns, pngSizePx, atlasSizeProblems,
 } from './load';
 export type { FetchBytes, LoadedObject, LoadedSpectra, LoadedSpectraSeries } from './load';
+export { loadDetailCube } from './loadDetailCube';
+export type { CubeSample, DetailCube } from './loadDetailCube';
 export { assetPaths } from './assetPaths';
 export type { AssetReference } from './assetPaths';
 export { displayOf, DEFAULT_DISPLAY } from './display';

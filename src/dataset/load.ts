@@ -2,7 +2,7 @@
 // code runs in the browser (fetch), in a Worker and in the CLI (fs): no DOM and no fetch here.
 // Every failure becomes a ManifestError naming the manifest field at fault and the file.
 
-import { readEnvi, readSpectraCsv, readTiffCube } from '../spectral';
+import { assertCubeWithinLimit, CubeFormatError, parseEnviHeader, readEnvi, readSpectraCsv, readTiffCube } from '../spectral';
 import type { HyperCube, SpectraTable } from '../spectral';
 import { indexPath, keyPath, quote } from './checks';
 import { DEFAULT_BUDGET, type ResourceBudget } from './budget';
@@ -40,7 +40,7 @@ export interface LoadedSpectra {
 
 const FILE_PATH = '(file)';
 
-async function fetchOrThrow(fetchBytes: FetchBytes, url: string, field: string, file: string): Promise<Uint8Array> {
+export async function fetchOrThrow(fetchBytes: FetchBytes, url: string, field: string, file: string): Promise<Uint8Array> {
   try {
     return await fetchBytes(url);
   } catch (e) {
@@ -48,11 +48,11 @@ async function fetchOrThrow(fetchBytes: FetchBytes, url: string, field: string, 
   }
 }
 
-function errorText(e: unknown): string {
+export function errorText(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
-function decodeUtf8(bytes: Uint8Array, field: string, file: string): string {
+export function decodeUtf8(bytes: Uint8Array, field: string, file: string): string {
   try {
     return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
   } catch {
@@ -143,6 +143,9 @@ export async function loadSpectraForObject(
   return new Map(entries.filter((s) => out.has(s.id)).map((s) => [s.id, out.get(s.id)!]));
 }
 
+/** Said where a cube is over the budget: what lets the app model it anyway. */
+export const OVER_BUDGET_HINT = '; `fadeatlas bake` writes a sample of it (hyperspectral[].maps) that the app models instead';
+
 /** Reads the hyperspectral cube `id` (ENVI header + data, or a multi-band TIFF) into a HyperCube. */
 export async function loadHyperspectral(
   fetchBytes: FetchBytes, objectFolder: string, manifest: ObjectManifest, id: string, budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
@@ -166,11 +169,17 @@ export async function loadHyperspectral(
   }
   const headerField = keyPath(entryPath, 'header');
   const dataField = keyPath(entryPath, 'data');
-  const [headerBytes, dataBytes] = await Promise.all([
-    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.header), headerField, entry.header),
-    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.data), dataField, entry.data),
-  ]);
+  // The header first: a cube over the budget is refused before a byte of its data is fetched.
+  const headerBytes = await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.header), headerField, entry.header);
   const headerText = decodeUtf8(headerBytes, headerField, entry.header);
+  try {
+    const h = parseEnviHeader(headerText);
+    assertCubeWithinLimit(h.samples, h.lines, h.bands, budget.maxCubeBytes);
+  } catch (e) {
+    const hint = e instanceof CubeFormatError && e.field === 'size' ? OVER_BUDGET_HINT : '';
+    throw new ManifestError([{ path: headerField, message: `${quote(entry.header)}: ${errorText(e)}${hint}` }], entry.header);
+  }
+  const dataBytes = await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.data), dataField, entry.data);
   try {
     return readEnvi(headerText, dataBytes, { maxBytes: budget.maxCubeBytes });
   } catch (e) {

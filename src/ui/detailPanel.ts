@@ -13,8 +13,8 @@ export interface DetailPanel {
   show(source: DetailSource | null, sizeMm: readonly [number, number] | null): void;
   update(tYears: number, kelvin: number, label: string): void;
   setVisible(visible: boolean): void;
-  /** The bake's tiled maps of the scan (unmixing.json), or null; loaded only when shown. */
-  showMaps(indexUrl: URL | null): void;
+  /** The bake's tiled maps of the scan (unmixing.json), or null; loaded only when shown. `resolve`: see TileViewerOptions. */
+  showMaps(indexUrl: URL | null, resolve?: (href: string) => string): void;
 }
 
 export function createDetailPanel(host: HTMLElement): DetailPanel {
@@ -51,6 +51,7 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
   mapsFigure.append(mapsCaption, mapsNote);
   host.append(mapsFigure);
   let mapsUrl: URL | null = null;
+  let mapsResolve: ((href: string) => string) | undefined;
   let viewer: TileViewer | null = null;
   let opening: URL | null = null;
   let shown = false;
@@ -58,7 +59,7 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
     mapsFigure.hidden = !shown || !mapsUrl;
     if (mapsFigure.hidden || !mapsUrl || viewer || opening === mapsUrl) return;
     const url = (opening = mapsUrl);
-    openTileViewer(url, { width: 320, height: 240, label: STRINGS.detailMapsTitle }).then(
+    openTileViewer(url, { width: 320, height: 240, label: STRINGS.detailMapsTitle, resolve: mapsResolve }).then(
       (v) => {
         if (url !== mapsUrl) return v.destroy();
         viewer = v;
@@ -113,8 +114,9 @@ export function createDetailPanel(host: HTMLElement): DetailPanel {
       shown = visible;
       refreshMaps();
     },
-    showMaps(indexUrl) {
+    showMaps(indexUrl, resolve) {
       if (indexUrl?.href === mapsUrl?.href) return;
+      mapsResolve = resolve;
       viewer?.destroy();
       viewer = null;
       opening = null;

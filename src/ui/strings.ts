@@ -46,6 +46,8 @@ export const STRINGS = {
   curveLabel: (level: number) => `predicted colour change against today, with its ${Math.round(level * 100)} % band`,
   madeFromProtected: (what: string) => `"Made" from light-protected evidence: ${what}.`,
   madeFromKinetics: 'No light-protected evidence: "made" is the unaged mockup, reached by running the fitted kinetics back from today (an estimate).',
+  modelSample: (stride: number, w: number, h: number, fullW: number, fullH: number, fullBytes: number) =>
+    `The hyperspectral scan (${fullW} × ${fullH} px, ${(fullBytes / 2 ** 30).toFixed(2)} GiB as numbers) is larger than this page may load: the model reads the bake's sample of it, one pixel in ${stride} × ${stride} (${w} × ${h} px), so its colour statistics are those of the sample; the detail panel's maps show the whole scan.`,
   madeFromDetail: '"Made" is the best-kept part of the hyperspectral detail (not marked light-protected: an assumption).',
   aboutModel: 'About the model',
   modelReciprocity:

@@ -40,7 +40,18 @@ export function parseTileIndex(json: unknown): TileIndex {
   return t;
 }
 
-export function createTileViewer(indexUrl: URL, index: TileIndex, options: { width?: number; height?: number; label?: string } = {}): TileViewer {
+export interface TileViewerOptions {
+  width?: number;
+  height?: number;
+  label?: string;
+  /**
+   * The URL to load for a file's URL (default: itself). A dropped object's files are in memory, not
+   * on the site: the app passes its resolver to blob: URLs, so its tiles show as a served object's do.
+   */
+  resolve?: (href: string) => string;
+}
+
+export function createTileViewer(indexUrl: URL, index: TileIndex, options: TileViewerOptions = {}): TileViewer {
   const element = document.createElement('div');
   element.className = 'tile-viewer';
   const canvas = document.createElement('canvas');
@@ -82,6 +93,7 @@ export function createTileViewer(indexUrl: URL, index: TileIndex, options: { wid
   const urlOf = (level: number, x: number, y: number): string =>
     new URL(index.path.replace('{map}', encodeURIComponent(map)).replace('{level}', String(level)).replace('{x}', String(x)).replace('{y}', String(y)), indexUrl).href;
 
+  const resolve = options.resolve ?? ((href: string) => href);
   const tileImage = (url: string): HTMLImageElement | null => {
     let img = cache.get(url);
     if (img) {
@@ -93,7 +105,11 @@ export function createTileViewer(indexUrl: URL, index: TileIndex, options: { wid
     img = new Image();
     img.decoding = 'async';
     img.onload = () => schedule();
-    img.src = url;
+    try {
+      img.src = resolve(url);
+    } catch {
+      img.src = 'data:,'; // a tile the drop lacks: drawn as missing, never fetched from the server
+    }
     requested.push(url);
     cache.set(url, img);
     while (cache.size > CACHE_TILES) cache.delete(cache.keys().next().value!);
@@ -230,8 +246,8 @@ export function createTileViewer(indexUrl: URL, index: TileIndex, options: { wid
 }
 
 /** Fetches an unmixing.json and mounts its viewer; the URL of the index is the base of its tiles. */
-export async function openTileViewer(indexUrl: URL, options: { width?: number; height?: number; label?: string } = {}): Promise<TileViewer> {
-  const r = await fetch(indexUrl);
+export async function openTileViewer(indexUrl: URL, options: TileViewerOptions = {}): Promise<TileViewer> {
+  const r = await fetch(options.resolve ? options.resolve(indexUrl.href) : indexUrl);
   if (!r.ok) throw new Error(`${indexUrl.pathname}: HTTP ${r.status}`);
   return createTileViewer(indexUrl, parseTileIndex(await r.json()), options);
 }

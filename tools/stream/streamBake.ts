@@ -12,11 +12,44 @@ import { encode } from 'fast-png';
 import type { ObjectFolder } from '../objectFolder';
 import type { BakeCube } from './cubeJobs';
 import { TilePyramid } from './tilePyramid';
-import { HISTOGRAM_BINS, type ThreadInit, type ThreadJob, type ThreadMessage, type ThreadResult, unmixBlock } from './unmixThread';
+import { HISTOGRAM_BINS, sampleGrid, type ThreadInit, type ThreadJob, type ThreadMessage, type ThreadResult, unmixBlock } from './unmixThread';
 
 export const TILE_SIZE = 256;
 /** The RMSE maps and histograms span 0 .. this reflectance (stated in unmixing.json). */
 export const RMSE_SCALE = 0.05;
+/**
+ * The sample the app's spectral model reads when the cube is over the browser's budget: every s-th
+ * pixel of every s-th line, s the smallest stride that keeps it within this many pixels (65,536
+ * pixels of 128 bands: 32 MiB of Float32). A regular grid, not a mean: the spread of the colours
+ * (the model's colour statistics) survives; a 2x2 mean would shrink it.
+ */
+export const SAMPLE_MAX_PIXELS = 65_536;
+
+/** The sample's stride for a cube: 1 (the whole cube) when it already fits. */
+export function sampleStrideFor(width: number, height: number, maxPixels = SAMPLE_MAX_PIXELS): number {
+  let s = Math.max(1, Math.ceil(Math.sqrt((width * height) / maxPixels)));
+  while (Math.ceil(width / s) * Math.ceil(height / s) > maxPixels) s++;
+  return s;
+}
+
+/** The sample's ENVI header: Float32, BIP, little-endian, on the cube's wavelengths. */
+function sampleHeader(width: number, height: number, wavelengths: ArrayLike<number>, stride: number, detailId: string): string {
+  return [
+    'ENVI',
+    `description = {fadeatlas bake: one pixel in ${stride} x ${stride} of ${detailId.replace(/[{}\r\n]/g, '')}}`,
+    `samples = ${width}`,
+    `lines = ${height}`,
+    `bands = ${wavelengths.length}`,
+    'header offset = 0',
+    'file type = ENVI Standard',
+    'data type = 4',
+    'interleave = bip',
+    'byte order = 0',
+    'wavelength units = Nanometers',
+    `wavelength = {${Array.from(wavelengths, (w) => String(w)).join(', ')}}`,
+    '',
+  ].join('\n');
+}
 
 export interface StreamUnmixOptions {
   /** Worker threads; default one per core. */
@@ -82,6 +115,9 @@ export async function streamUnmix(
   options: StreamUnmixOptions = {},
 ): Promise<StreamUnmixSummary> {
   const { width, height, bands } = cube;
+  const stride = sampleStrideFor(width, height);
+  const sampleWidth = Math.ceil(width / stride);
+  const sampleHeight = Math.ceil(height / stride);
   const k = endmembers.length;
   const C = k + 1;
   const single = height <= cube.linesPerBlock;
@@ -105,6 +141,8 @@ export async function streamUnmix(
     handles.push(abundanceFile);
     const rmseFile = await access.openWrite(`${temp}/rmse.f32`, 'bake');
     handles.push(rmseFile);
+    const sampleFile = await access.openWrite(`${temp}/sample.f32`, 'bake');
+    handles.push(sampleFile);
     const mapIds = [...endmemberIds, 'rmse'];
     const grey = new Uint8Array(TILE_SIZE * TILE_SIZE);
     const pyramid = new TilePyramid(width, height, C, TILE_SIZE, async (level, tx, ty, w, h, values) => {
@@ -137,6 +175,10 @@ export async function streamUnmix(
       const px = lines * width;
       await abundanceFile.write(new Uint8Array(result.abundances.buffer), 0, px * k * 4, y0 * width * k * 4);
       await rmseFile.write(new Uint8Array(result.rmse.buffer), 0, px * 4, y0 * width * 4);
+      if (result.sample.length) {
+        const firstLine = sampleGrid(y0, lines, width, stride).firstLine;
+        await sampleFile.write(new Uint8Array(result.sample.buffer, result.sample.byteOffset, result.sample.byteLength), 0, result.sample.byteLength, firstLine * sampleWidth * bands * 4);
+      }
       const rows = new Float32Array(px * C);
       for (let p = 0; p < px; p++) {
         for (let j = 0; j < k; j++) rows[p * C + j] = result.abundances[p * k + j];
@@ -169,7 +211,7 @@ export async function streamUnmix(
     };
 
     const busy = new Array<number>(n).fill(0);
-    const init: ThreadInit = { endmembers, method: 'fcls', bands, header: cube.header, rmseScale: RMSE_SCALE };
+    const init: ThreadInit = { endmembers, method: 'fcls', bands, header: cube.header, rmseScale: RMSE_SCALE, sampleStride: stride };
     for (let i = 0; i < n; i++) {
       const w = single ? new InlineThread() : spawnThread();
       pool.push(w);
@@ -219,6 +261,8 @@ export async function streamUnmix(
       endmembers: endmemberIds,
       abundances: { path: 'abundances.f32', type: 'float32', layout: 'pixel-major: [(y * width + x) * endmembers + j]' },
       rmse: { path: 'rmse.f32', type: 'float32', layout: 'y * width + x' },
+      // What the app's spectral model reads in place of a cube over its budget (an ENVI pair).
+      sample: { header: 'sample.hdr', data: 'sample.f32', stride, width: sampleWidth, height: sampleHeight, bands },
       tiles: {
         format: 'fadeatlas-tiles/1',
         tileSize: TILE_SIZE,
@@ -237,6 +281,7 @@ export async function streamUnmix(
       meanRmse,
       seconds,
     };
+    await access.write(`${temp}/sample.hdr`, sampleHeader(sampleWidth, sampleHeight, cube.wavelengths, stride, detailId), 'bake');
     await access.write(`${temp}/unmixing.json`, JSON.stringify(index, null, 1) + '\n', 'bake');
     for (const h of handles.splice(0)) await h.close();
     // The only moment the old output is gone and the new one not yet in place is between these two calls.

@@ -12,6 +12,8 @@ export interface ThreadInit {
   header: EnviHeader | null;
   /** RMSE is histogrammed on 0 .. rmseScale. */
   rmseScale: number;
+  /** The sample the app reads instead of a cube over its budget: every `sampleStride`-th pixel of every `sampleStride`-th line. */
+  sampleStride: number;
 }
 
 export interface ThreadJob {
@@ -39,6 +41,15 @@ export interface ThreadResult {
   rmseMax: number;
   /** HISTOGRAM_BINS counts per map (k abundances on 0..1, then RMSE on 0..rmseScale). */
   histogram: Uint32Array;
+  /** The block's sample pixels (lines y % stride == 0, pixels x % stride == 0), band-interleaved by pixel. */
+  sample: Float32Array;
+}
+
+/** Sample lines of a block and sample pixels of a line, for a stride. */
+export function sampleGrid(y0: number, lines: number, width: number, stride: number): { firstLine: number; lineCount: number; perLine: number } {
+  const firstLine = Math.ceil(y0 / stride);
+  const end = Math.ceil((y0 + lines) / stride);
+  return { firstLine, lineCount: Math.max(0, end - firstLine), perLine: Math.ceil(width / stride) };
 }
 
 export type ThreadMessage = { result: ThreadResult } | { error: string };
@@ -47,7 +58,7 @@ let init: ThreadInit | null = null;
 
 /** One block, decoded and unmixed (also called in-process when the cube is a single block). */
 export function unmixBlock(job: ThreadJob, setup: ThreadInit): ThreadResult {
-  const { endmembers, method, bands, header, rmseScale } = setup;
+  const { endmembers, method, bands, header, rmseScale, sampleStride } = setup;
   const k = endmembers.length;
   const pixels = job.lines * job.width;
   let data = job.data;
@@ -77,7 +88,17 @@ export function unmixBlock(job: ThreadJob, setup: ThreadInit): ThreadResult {
     if (e > rmseMax) rmseMax = e;
     histogram[k * HISTOGRAM_BINS + Math.min(HISTOGRAM_BINS - 1, Math.floor((e / rmseScale) * HISTOGRAM_BINS))]++;
   }
-  return { id: job.id, abundances, rmse, spectrumSum, sums, rmseMax, histogram };
+  // The sample: copied as decoded (the reflectance the app would have read), not as unmixed.
+  const grid = sampleGrid(job.y0, job.lines, job.width, sampleStride);
+  const sample = new Float32Array(grid.lineCount * grid.perLine * bands);
+  for (let l = 0; l < grid.lineCount; l++) {
+    const row = (grid.firstLine + l) * sampleStride - job.y0;
+    for (let i = 0; i < grid.perLine; i++) {
+      const o = (row * job.width + i * sampleStride) * bands;
+      sample.set(data.subarray(o, o + bands), (l * grid.perLine + i) * bands);
+    }
+  }
+  return { id: job.id, abundances, rmse, spectrumSum, sums, rmseMax, histogram, sample };
 }
 
 if (parentPort) {
@@ -89,7 +110,7 @@ if (parentPort) {
     }
     try {
       const result = unmixBlock(message.job, init!);
-      port.postMessage({ result } satisfies ThreadMessage, [result.abundances.buffer as ArrayBuffer, result.rmse.buffer as ArrayBuffer]);
+      port.postMessage({ result } satisfies ThreadMessage, [result.abundances.buffer as ArrayBuffer, result.rmse.buffer as ArrayBuffer, result.sample.buffer as ArrayBuffer]);
     } catch (e) {
       port.postMessage({ error: (e as Error).message } satisfies ThreadMessage);
     }

@@ -3,10 +3,11 @@
 // spectral timeline model (unmixing, dye kinetics, today's dose) and answers the renderer's
 // question "what colour statistics at time t under this light". Evidence that reads correctly but
 // cannot be modelled (no dye fades in the series) leaves the object open without the spectral modes.
-import { loadHyperspectral, loadSpectraForObject, ManifestError, formatProblems, displayOf, resolveInsideFolder } from '../../dataset';
+import { loadDetailCube, loadSpectraForObject, ManifestError, formatProblems, displayOf, resolveInsideFolder } from '../../dataset';
 import { activeBudget } from '../../render/budgetState';
 import type { SpectralModel, Timeline } from '../../spectral/timeline';
 import type { DisplayConditions, HyperCube } from '../../spectral';
+import type { CubeSample } from '../../dataset';
 import type { ObjectScene } from '../../render/objectScene';
 import { relativeTarget, type LabStats } from '../../render/colourTransfer';
 import { lightSourceOf, type LightSetting } from '../../render/modes';
@@ -29,6 +30,8 @@ export interface LoadedSpectralEvidence extends SpectralEvidence {
   model: SpectralModel;
   timeline: Timeline;
   regionIndex: number;
+  /** Where the scan is over the browser's budget: the bake's sample the model was built on (else null). */
+  sample: CubeSample | null;
   /** The detail as RGBA at tYears under a light of `kelvin` (for the visitor's detail panel). */
   imageAt(tYears: number, kelvin: number, out: Uint8ClampedArray): Uint8ClampedArray;
   /** New display conditions (the curator's): the timeline's years are re-read at them. */
@@ -61,7 +64,7 @@ export function implausibleReflectance(cube: HyperCube): string | null {
  * loaders validate the bytes the model then reads). Its own function, so that no closure of the
  * evidence keeps the fetched bytes (the cube alone is ~90 MB at paper scale) alive.
  */
-async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, csvPaths: string[]): Promise<{ cube: HyperCube; texts: Map<string, string> }> {
+async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, csvPaths: string[]): Promise<{ cube: HyperCube; sample: CubeSample | null; texts: Map<string, string> }> {
   const manifest = scene.manifest;
   const folder = scene.baseUrl.href;
   const fetched = new Map<string, Promise<Uint8Array>>();
@@ -73,11 +76,12 @@ async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, cs
   try {
     // The dataset loaders check every CSV (and the columns its series name) and the cube, naming fields.
     const budget = activeBudget();
-    const [, cube] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest, budget), loadHyperspectral(fetcher, folder, manifest, hyperspectralId, budget)]);
+    // A scan over the budget is never fetched: the model reads the bake's sample of it instead.
+    const [, { cube, sample }] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest, budget), loadDetailCube(fetcher, folder, manifest, hyperspectralId, budget)]);
     const decoder = new TextDecoder();
     const texts = new Map<string, string>();
     for (const p of csvPaths) texts.set(p, decoder.decode(await fetcher(resolveInsideFolder(scene.baseUrl, p, 'spectra').href)));
-    return { cube, texts };
+    return { cube, sample, texts };
   } catch (e) {
     if (e instanceof ManifestError) throw new Error(formatProblems(e.problems));
     throw e;
@@ -94,7 +98,7 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
   const region = regions[regionIndex];
   const spec = manifest.spectra?.find((s) => s.id === region.spectra);
   if (!spec?.dyes?.length) return { evidence: null, unavailable: null };
-  const { cube, texts } = await readEvidenceFiles(scene, region.hyperspectral!, [spec.path, ...spec.dyes.map((d) => d.path)]);
+  const { cube, sample, texts } = await readEvidenceFiles(scene, region.hyperspectral!, [spec.path, ...spec.dyes.map((d) => d.path)]);
   const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
@@ -116,6 +120,7 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
       model,
       timeline,
       regionIndex,
+      sample,
       setDisplay: (d) => {
         display = d;
         evidence.timeline = buildTimeline(model, d);

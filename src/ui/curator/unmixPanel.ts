@@ -4,7 +4,7 @@
 import type GUI from 'lil-gui';
 import type { CuratorPort } from './port';
 import { resolveInsideFolder, type ObjectManifest } from '../../dataset';
-import { isDroppedUrl } from '../../render/virtualFiles';
+import { fetchableUrl } from '../../render/virtualFiles';
 import { openTileViewer, type TileViewer } from '../tileViewer';
 import { loadCuratorCube } from './croppedCube';
 import { activeBudget } from '../../render/budgetState';
@@ -66,9 +66,10 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
     baked?.destroy();
     baked = null;
     const entry = scene.manifest.hyperspectral?.find((h) => h.id === detail);
-    if (!entry?.maps || isDroppedUrl(scene.baseUrl.href)) return;
+    if (!entry?.maps) return;
     const url = resolveInsideFolder(scene.baseUrl, entry.maps, 'hyperspectral[].maps');
-    openTileViewer(url, { width: 280, height: 200, label: `baked maps of ${detail}` }).then(
+    // A dropped object's tiles come from the drop (blob: URLs), as its other files do.
+    openTileViewer(url, { width: 280, height: 200, label: `baked maps of ${detail}`, resolve: fetchableUrl }).then(
       (v) => {
         if (host.current()?.baseUrl !== scene.baseUrl) return v.destroy();
         baked = v;

@@ -12,7 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { decode } from 'fast-png';
-import { bytesSource, openEnvi, readSpectraCsv, resampleSpectrum, unmix } from '../../../src/spectral';
+import { bytesSource, openEnvi, readEnvi, readSpectraCsv, resampleSpectrum, unmix } from '../../../src/spectral';
 import { goodCases } from '../../fixtures/bad/badObjects';
 import { writeCase } from '../../fixtures/bad/writeBadObjects';
 
@@ -158,5 +158,26 @@ describe('streamed bake of a cube over the Float32 limit', () => {
     for (let p = 0; p < W * 1600; p++) meanTruth += truth(p % W, Math.floor(p / W)) / (W * 1600);
     expect(index.statistics.abundance['dye-a'].mean).toBeCloseTo(meanTruth, 3);
     expect(index.statistics.meanSpectrum.reflectance).toHaveLength(BANDS);
+
+    // The sample the app models instead of a cube over its budget: one pixel in 4 x 4 (150 x 400,
+    // within 65,536 pixels), equal bit for bit to those pixels as the streaming reader decodes them.
+    expect(index.sample).toEqual({ header: 'sample.hdr', data: 'sample.f32', stride: 4, width: 150, height: 400, bands: BANDS });
+    const sample = readEnvi(readFileSync(join(out, 'sample.hdr'), 'utf8'), new Uint8Array(readFileSync(join(out, 'sample.f32'))));
+    expect([sample.width, sample.height, sample.bands]).toEqual([150, 400, BANDS]);
+    expect(Array.from(sample.wavelengths)).toEqual(wavelengths);
+    let compared = 0;
+    for await (const t of openEnvi(header, bytesSource(raw), { linesPerBlock: 100 }).tiles()) {
+      for (let y = 0; y < t.cube.height; y++) {
+        const yy = t.y0 + y;
+        if (yy % 4) continue;
+        for (let x = 0; x < W; x += 4) {
+          const want = new Uint32Array(t.cube.data.buffer, t.cube.data.byteOffset + (y * W + x) * BANDS * 4, BANDS);
+          const got = new Uint32Array(sample.data.buffer, sample.data.byteOffset + ((yy / 4) * 150 + x / 4) * BANDS * 4, BANDS);
+          if (want.some((v, b) => v !== got[b])) throw new Error(`sample pixel (${x}, ${yy}) differs from the cube's`);
+          compared++;
+        }
+      }
+    }
+    expect(compared).toBe(150 * 400);
   }, 300_000);
 });

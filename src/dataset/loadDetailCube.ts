@@ -1,0 +1,124 @@
+// The cube the app's spectral model reads for a hyperspectral detail: the scan itself when it fits
+// the budget as Float32, else the bake's sample of it (unmixing.json's `sample`: every s-th pixel of
+// every s-th line, an ENVI pair beside the maps), so a scan of any size opens without the browser
+// ever fetching it. The sample keeps the spread of the colours (a regular grid, not a mean); the
+// model built on it is said to be built on it (`sample` in the result, a note in the app).
+import { readEnvi, parseEnviHeader, type HyperCube } from '../spectral';
+import { indexPath, keyPath, quote } from './checks';
+import { DEFAULT_BUDGET, type ResourceBudget } from './budget';
+import { decodeUtf8, errorText, fetchOrThrow, loadHyperspectral, type FetchBytes } from './load';
+import { ManifestError } from './manifestError';
+import { relativePathProblem } from './pathRule';
+import { resolveAssetPath } from './resolveAssetPath';
+import type { ObjectManifest } from './types';
+
+export interface CubeSample {
+  /** One pixel in stride x stride of the scan. */
+  stride: number;
+  /** The scan's own size. */
+  fullWidth: number;
+  fullHeight: number;
+  /** Float32 bytes the whole scan would have needed. */
+  fullBytes: number;
+}
+
+export interface DetailCube {
+  cube: HyperCube;
+  /** Null: the cube is the scan itself. */
+  sample: CubeSample | null;
+}
+
+interface SampleEntry {
+  header: string;
+  data: string;
+  stride: number;
+  width: number;
+  height: number;
+  bands: number;
+}
+
+const positiveInt = (v: unknown): v is number => Number.isSafeInteger(v) && (v as number) > 0;
+
+/** unmixing.json's size and sample, checked enough that a bad file fails by name. */
+function parseIndex(bytes: Uint8Array, field: string, file: string): { width: number; height: number; sample: SampleEntry | null } {
+  let json: unknown;
+  try {
+    json = JSON.parse(decodeUtf8(bytes, field, file));
+  } catch (e) {
+    if (e instanceof ManifestError) throw e;
+    throw new ManifestError([{ path: field, message: `${quote(file)} is not JSON: ${errorText(e)}` }], file);
+  }
+  const o = json as { width?: unknown; height?: unknown; sample?: Partial<SampleEntry> } | null;
+  const bad = (what: string): never => {
+    throw new ManifestError([{ path: field, message: `${quote(file)}: ${what}; run \`fadeatlas bake\` on the object again` }], file);
+  };
+  if (!o || typeof o !== 'object' || !positiveInt(o.width) || !positiveInt(o.height)) bad('has no positive integer "width" and "height"');
+  const s = o!.sample;
+  if (s === undefined) return { width: o!.width as number, height: o!.height as number, sample: null };
+  if (!s || typeof s.header !== 'string' || typeof s.data !== 'string' || ![s.stride, s.width, s.height, s.bands].every(positiveInt)) {
+    bad('its "sample" needs header, data, stride, width, height and bands');
+  }
+  for (const p of [s!.header!, s!.data!]) {
+    const problem = relativePathProblem(p);
+    if (problem) bad(`its sample path ${quote(p)} is not a safe relative path (${problem})`);
+  }
+  if (Math.ceil((o!.width as number) / s!.stride!) !== s!.width || Math.ceil((o!.height as number) / s!.stride!) !== s!.height) {
+    bad(`its sample of ${s!.width} x ${s!.height} is not one pixel in ${s!.stride} of ${o!.width} x ${o!.height}`);
+  }
+  return { width: o!.width as number, height: o!.height as number, sample: s as SampleEntry };
+}
+
+/**
+ * The scan `id` when it fits `budget.maxCubeBytes` as Float32; else, where the bake wrote one
+ * (`hyperspectral[].maps`), its sample; else the budget's refusal (which says to bake).
+ */
+export async function loadDetailCube(
+  fetchBytes: FetchBytes, objectFolder: string, manifest: ObjectManifest, id: string, budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
+): Promise<DetailCube> {
+  const entries = manifest.hyperspectral ?? [];
+  const i = entries.findIndex((h) => h.id === id);
+  const entry = entries[i];
+  if (!entry?.maps) return { cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null };
+  const entryPath = indexPath('hyperspectral', i);
+  const mapsField = keyPath(entryPath, 'maps');
+  const index = parseIndex(await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.maps), mapsField, entry.maps), mapsField, entry.maps);
+  const stale = (what: string): never => {
+    throw new ManifestError([{ path: mapsField, message: `${quote(entry.maps!)} was baked from a ${index.width} x ${index.height} scan, but ${what}; run \`fadeatlas bake\` on the object again` }], entry.maps);
+  };
+  // The ENVI header is small: it says whether the scan fits, and whether the bake is of this scan.
+  let scan: { width: number; height: number; bands: number; header: string } | null = null;
+  if (entry.header !== undefined) {
+    const headerField = keyPath(entryPath, 'header');
+    const text = decodeUtf8(await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.header), headerField, entry.header), headerField, entry.header);
+    try {
+      const h = parseEnviHeader(text);
+      scan = { width: h.samples, height: h.lines, bands: h.bands, header: entry.header };
+    } catch (e) {
+      throw new ManifestError([{ path: headerField, message: `${quote(entry.header)}: ${errorText(e)}` }], entry.header);
+    }
+  }
+  const bands = scan?.bands ?? index.sample?.bands ?? 0;
+  const fullBytes = (scan?.width ?? index.width) * (scan?.height ?? index.height) * bands * 4;
+  // A scan that fits is read whole (exact), as is one the bake wrote no sample of (which then says why not).
+  if (!index.sample || fullBytes <= budget.maxCubeBytes) return { cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null };
+  if (scan && (scan.width !== index.width || scan.height !== index.height || scan.bands !== index.sample.bands)) {
+    stale(`${quote(scan.header)} says ${scan.width} x ${scan.height} x ${scan.bands}`);
+  }
+  const s = index.sample;
+  const dir = entry.maps.slice(0, entry.maps.lastIndexOf('/') + 1);
+  const sampleField = `${mapsField} (sample)`;
+  const [headerBytes, dataBytes] = await Promise.all([
+    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, dir + s.header), sampleField, dir + s.header),
+    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, dir + s.data), sampleField, dir + s.data),
+  ]);
+  let cube: HyperCube;
+  try {
+    cube = readEnvi(decodeUtf8(headerBytes, sampleField, dir + s.header), dataBytes, { maxBytes: budget.maxCubeBytes });
+  } catch (e) {
+    throw new ManifestError([{ path: sampleField, message: `${quote(dir + s.header)}: ${errorText(e)}` }], dir + s.header);
+  }
+  if (cube.width !== s.width || cube.height !== s.height || cube.bands !== s.bands) {
+    stale(`its sample ${quote(dir + s.header)} is ${cube.width} x ${cube.height} x ${cube.bands}, not ${s.width} x ${s.height} x ${s.bands}`);
+  }
+  return { cube, sample: { stride: s.stride, fullWidth: index.width, fullHeight: index.height, fullBytes } };
+}
