@@ -4,7 +4,7 @@
 // ever requesting the scan's data file; the spectral mode must draw what it draws for the dress
 // itself (same textures, same statistics up to the sample); the "about the model" notes say so; and
 // the detail panel shows the baked maps from their tiles, also when the folder is dropped on the page
-// (tiles read from the drop, not the site).
+// (tiles read from the drop, not the site), where the curator unmixes a centred window of the dropped scan.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -133,12 +133,12 @@ describe('a hyperspectral scan over the page budget', () => {
     await page.context().close();
   }, 240_000);
 
-  it('opens the same folder dropped on the page, its tiles read from the drop', async () => {
-    const { page, log } = await openPage(chromium.browser, 'about:blank', { width: 480, height: 360 });
+  it('opens the same folder dropped on the page, its tiles read from the drop; the curator unmixes a window of it', async () => {
+    const { page, log } = await openPage(chromium.browser, 'about:blank', { width: 800, height: 600 });
     const asked = await serve(page);
     const network: string[] = [];
     page.on('request', (r) => network.push(new URL(r.url()).pathname));
-    await page.goto(`${chromium.baseUrl}?object=kimono`);
+    await page.goto(`${chromium.baseUrl}?object=kimono&curator=1`);
     await waitForReady(page);
     await page.setInputFiles('#open-files', folder);
     await page.waitForFunction(() => window.fadeatlas.getState().objectId === 'dress-large' && window.fadeatlas.getState().state === 'ready', undefined, { timeout: 120_000 });
@@ -149,6 +149,23 @@ describe('a hyperspectral scan over the page budget', () => {
     expect(await notes(page)).toMatch(/one pixel in 2 × 2/);
     await page.waitForFunction(() => !!document.querySelector('.detail-maps canvas'), undefined, { timeout: 30_000 });
     await expect.poll(() => mapsDrawn(page), { timeout: 30_000 }).toBeGreaterThan(0.2);
+
+    // The curator's live unmixing reads a centred window of the dropped scan through the streaming
+    // reader (32 MiB / (128 bands x 4 bytes) = 65,536 px: 256 x 256 of 312 x 408), and says so.
+    await page.waitForFunction(() => !!window.fadeatlasCurator);
+    const unmixFolder = page.locator(`xpath=//div[contains(concat(' ', @class, ' '), ' lil-gui ')][button[contains(@class, 'lil-title') and normalize-space() = 'Spectral endmembers and unmixing']]`).first();
+    if (await unmixFolder.evaluate((el) => el.classList.contains('lil-closed'))) await unmixFolder.locator('xpath=./button').click();
+    await page.getByRole('button', { name: 'load and unmix' }).click();
+    await page.waitForFunction(() => window.fadeatlasCurator!.unmix() !== null, undefined, { timeout: 120_000 }).catch(async (e: Error) => {
+      throw new Error(`${e.message}; the unmixing folder says: ${await unmixFolder.innerText()}`);
+    });
+    const u = (await page.evaluate(() => window.fadeatlasCurator!.unmix()))!;
+    expect([u.width, u.height]).toEqual([256, 256]);
+    expect(Math.abs(u.sumMin - 1)).toBeLessThan(1e-3);
+    expect(await unmixFolder.locator('.curator-note').first().textContent()).toMatch(/312 x 408 x 128 .* centred 256 x 256 window \(x 28–283, y 76–331\), read from the dropped file/);
+    // The curator's own viewer of the baked maps, read from the drop as well.
+    await expect.poll(() => page.locator('.curator-maps .tile-viewer').count(), { timeout: 30_000 }).toBe(1);
+
     expect(asked).toEqual([]); // nothing of the folder came from the site
     expect(network.filter((p) => p.includes('__dropped__'))).toEqual([]);
     expect(log.errors).toEqual([]);

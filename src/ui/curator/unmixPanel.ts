@@ -5,6 +5,7 @@ import type GUI from 'lil-gui';
 import type { CuratorPort } from './port';
 import { resolveInsideFolder, type ObjectManifest } from '../../dataset';
 import { fetchableUrl } from '../../render/virtualFiles';
+import { fetchBytes as readBytes } from '../../render/imagePixels';
 import { openTileViewer, type TileViewer } from '../tileViewer';
 import { loadCuratorCube } from './croppedCube';
 import { activeBudget } from '../../render/budgetState';
@@ -79,10 +80,13 @@ export function mountUnmixPanel(gui: GUI, host: CuratorPort): { summary(): Unmix
     );
   };
 
+  // The app's reader: a dropped object's files come from the drop (a plain fetch of them 404ed).
   const fetchBytes = async (url: string): Promise<Uint8Array> => {
-    const r = await fetch(url);
-    if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
-    return new Uint8Array(await r.arrayBuffer());
+    try {
+      return await readBytes(url);
+    } catch (e) {
+      throw new Error(`${url}: ${(e as Error).message}`);
+    }
   };
 
   const run = async (): Promise<void> => {

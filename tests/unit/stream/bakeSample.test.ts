@@ -91,7 +91,7 @@ describe('a scan over the budget', () => {
       const sd = Math.max(...[0, 1, 2].map((c) => Math.abs(b.sdLab[c] - a.sdLab[c]) / Math.max(a.sdLab[c], 0.5)));
       worstMean = Math.max(worstMean, dE);
       worstSd = Math.max(worstSd, sd);
-      lines.push(`t ${t.toFixed(1)} y: mean ΔE00 ${dE.toFixed(3)}, sd L*a*b* whole ${a.sdLab.map((v) => v.toFixed(2)).join('/')} sample ${b.sdLab.map((v) => v.toFixed(2)).join('/')}`);
+      lines.push(`t ${t.toFixed(1)} y: mean ΔE00 ${dE.toFixed(3)}, sd L*a*b* whole ${Array.from(a.sdLab, (v) => v.toFixed(2)).join('/')} sample ${Array.from(b.sdLab, (v) => v.toFixed(2)).join('/')}`);
     }
     console.log(`[bake sample] ${lines.join('\n  ')}`);
     expect(Math.abs(doseRatio - 1)).toBeLessThan(0.05);
@@ -106,7 +106,7 @@ describe('a scan over the budget', () => {
     expect([whole.cube.width, whole.cube.height]).toEqual([312, 408]);
     expect(requested).toContain(hsi(manifest).data);
 
-    const unbaked = { ...manifest, hyperspectral: [{ ...hsi(manifest), maps: undefined }] };
+    const unbaked = { ...manifest, hyperspectral: [{ ...hsi(manifest), maps: undefined }] } as ObjectManifest;
     const probe = fsFetch(root + '/');
     const e1 = await loadDetailCube(probe.fetchBytes, root + '/', unbaked, 'detail', budget).then(() => null, (e: unknown) => e);
     expect(e1).toBeInstanceOf(ManifestError);
@@ -116,7 +116,7 @@ describe('a scan over the budget', () => {
 
     const header = readFileSync(join(root, hsi(manifest).header!), 'utf8');
     writeFileSync(join(root, 'stale.hdr'), header.replace(/lines = \d+/, 'lines = 400'));
-    const stale = { ...manifest, hyperspectral: [{ ...hsi(manifest), header: 'stale.hdr' }] };
+    const stale = { ...manifest, hyperspectral: [{ ...hsi(manifest), header: 'stale.hdr' }] } as ObjectManifest;
     const e2 = await loadDetailCube(fsFetch(root + '/').fetchBytes, root + '/', stale, 'detail', budget).then(() => null, (e: unknown) => e);
     expect((e2 as ManifestError).problems[0].path).toBe('hyperspectral[0].maps');
     expect((e2 as Error).message).toMatch(/baked from a 312 x 408 scan, but "stale.hdr" says 312 x 400 x 128; run `fadeatlas bake`/);
