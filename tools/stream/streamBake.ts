@@ -253,7 +253,7 @@ export async function streamUnmix(
     const meanRmse = sums[2 * k] / pixels;
     const seconds = (performance.now() - t0) / 1000;
     const index = {
-      format: 'fadeatlas-unmixing/2',
+      format: 'fadeatlas-unmixing/3', // 3: adds `sample`
       detail: detailId,
       method: 'fcls',
       width,
