@@ -81,11 +81,10 @@ export async function loadDetailCube(
   if (!entry?.maps) return { cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null };
   const entryPath = indexPath('hyperspectral', i);
   const mapsField = keyPath(entryPath, 'maps');
-  const index = parseIndex(await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.maps), mapsField, entry.maps), mapsField, entry.maps);
-  const stale = (what: string): never => {
-    throw new ManifestError([{ path: mapsField, message: `${quote(entry.maps!)} was baked from a ${index.width} x ${index.height} scan, but ${what}; run \`fadeatlas bake\` on the object again` }], entry.maps);
-  };
-  // The ENVI header is small: it says whether the scan fits, and whether the bake is of this scan.
+  const whole = async (): Promise<DetailCube> => ({ cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null });
+  const readIndex = async () => parseIndex(await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.maps!), mapsField, entry.maps!), mapsField, entry.maps!);
+  // A scan that fits is read whole (exact), and the bake's index is not needed to open the object
+  // (offline, or a folder copied without bake/). The ENVI header is small: it says whether it fits.
   let scan: { width: number; height: number; bands: number; header: string } | null = null;
   if (entry.header !== undefined) {
     const headerField = keyPath(entryPath, 'header');
@@ -96,11 +95,19 @@ export async function loadDetailCube(
     } catch (e) {
       throw new ManifestError([{ path: headerField, message: `${quote(entry.header)}: ${errorText(e)}` }], entry.header);
     }
+    if (scan.width * scan.height * scan.bands * 4 <= budget.maxCubeBytes) return whole();
   }
+  // A TIFF's size is in the file: the index says it, and where the index cannot be read the TIFF
+  // reader applies the budget itself.
+  const index = scan ? await readIndex() : await readIndex().catch(() => null);
+  if (!index) return whole();
+  const stale = (what: string): never => {
+    throw new ManifestError([{ path: mapsField, message: `${quote(entry.maps!)} was baked from a ${index.width} x ${index.height} scan, but ${what}; run \`fadeatlas bake\` on the object again` }], entry.maps);
+  };
   const bands = scan?.bands ?? index.sample?.bands ?? 0;
   const fullBytes = (scan?.width ?? index.width) * (scan?.height ?? index.height) * bands * 4;
-  // A scan that fits is read whole (exact), as is one the bake wrote no sample of (which then says why not).
-  if (!index.sample || fullBytes <= budget.maxCubeBytes) return { cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null };
+  // No sample (a bake before it had one): the whole read, whose refusal says to bake again.
+  if (!index.sample || fullBytes <= budget.maxCubeBytes) return whole();
   if (scan && (scan.width !== index.width || scan.height !== index.height || scan.bands !== index.sample.bands)) {
     stale(`${quote(scan.header)} says ${scan.width} x ${scan.height} x ${scan.bands}`);
   }

@@ -5,7 +5,8 @@
 // compared with the model built on the dress's own whole detail: today's dose and the region's
 // colour statistics (mean and spread, CIELAB) from made to the future must agree, since a sample on
 // a grid keeps the spread of the colours. Also: within the budget the scan is read whole; a stale
-// bake and an over-budget scan with no bake are refused by name, before the data is fetched.
+// bake and an over-budget scan with no bake are refused by name, before the data is fetched, and a
+// scan that fits never reads the bake's index.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -105,6 +106,8 @@ describe('a scan over the budget', () => {
     expect(whole.sample).toBeNull();
     expect([whole.cube.width, whole.cube.height]).toEqual([312, 408]);
     expect(requested).toContain(hsi(manifest).data);
+    // A scan that fits opens without the bake's index (offline kiosks do not cache bake/).
+    expect(requested).not.toContain('bake/detail/unmixing.json');
 
     const unbaked = { ...manifest, hyperspectral: [{ ...hsi(manifest), maps: undefined }] } as ObjectManifest;
     const probe = fsFetch(root + '/');
