@@ -22,8 +22,10 @@ export default defineConfig({
           globalSetup: ['tests/e2e/globalSetup.ts'],
           testTimeout: 180_000,
           hookTimeout: 300_000,
-          fileParallelism: false,
-          maxWorkers: 1,
+          // Two files at a time: a file's page mostly waits on one renderer thread and the GPU
+          // process (SwiftShader), so a second file fills the other core (measured in the note).
+          fileParallelism: true,
+          maxWorkers: 2,
         },
       },
     ],

@@ -22,7 +22,7 @@ describe('adaptive quality', () => {
     const page = await chromium.open('object=dress&kiosk=1&kioskAttract=1&kioskReset=600');
     const start = await buffer(page);
     expect(start.width).toBe(start.css);
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 45_000 });
     await page.waitForFunction(() => window.fadeatlas.stats().quality.scale < 1, undefined, { timeout: 90_000 });
     const moving = await buffer(page);
     expect(moving.scale).toBeLessThan(1);
@@ -41,18 +41,18 @@ describe('adaptive quality', () => {
     expect(stillWidth).toBe(moving.css);
     // Stop the loop: the still view is drawn once more at full resolution.
     await page.mouse.move(3, 3);
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 5_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 30_000 });
     await page.waitForFunction(
       () => (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext().drawingBufferWidth === (document.getElementById('canvas') as HTMLCanvasElement).clientWidth,
       undefined,
-      { timeout: 10_000 },
+      { timeout: 30_000 },
     );
     await page.context().close();
   });
 
   it('?quality=full keeps full resolution while moving; a fixed scale is used as given', async () => {
     const page = await chromium.open('object=dress&kiosk=1&kioskAttract=1&kioskReset=600&quality=full');
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 45_000 });
     // Three of the 8-frame windows that take the adaptive page below full resolution.
     await page.waitForFunction(() => (window.fadeatlas.debug() as { renderer: { info: { render: { frame: number } } } }).renderer.info.render.frame > 24, undefined, { timeout: 90_000 });
     const b = await buffer(page);

@@ -16,8 +16,8 @@ describe('the page follows the state, whoever changed it', () => {
   it('the kiosk attract loop marks the mode it switches to', async () => {
     const page = await chromium.open('object=dress&kiosk=1&kioskAttract=1&kioskReset=600');
     expect(await pressedMode(page)).toEqual(['original']);
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
-    await page.waitForFunction(() => window.fadeatlas.getState().mode !== 'original', undefined, { timeout: 15_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 45_000 });
+    await page.waitForFunction(() => window.fadeatlas.getState().mode !== 'original', undefined, { timeout: 45_000 });
     const mode = await page.evaluate(() => window.fadeatlas.getState().mode);
     expect(mode).toBe('spectral');
     expect(await pressedMode(page)).toEqual([mode]);
@@ -31,12 +31,12 @@ describe('the page follows the state, whoever changed it', () => {
     const page = await chromium.open('object=dress&kiosk=1&kioskAttract=1&kioskReset=600');
     await page.evaluate(() => window.fadeatlas.setCompare({ mode: 'original', timeYears: 0 }));
     const before = await page.evaluate(() => document.querySelector('.compare-label.left')?.textContent ?? '');
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 45_000 });
     // Wait until the sweep has moved the time by a visible step.
     await page.waitForFunction(() => Math.abs(window.fadeatlas.getState().timeYears) > 0.5, undefined, { timeout: 30_000 });
     // Freeze the sweep (any input stops the attract loop) and compare the label with the slider's own text.
     await page.mouse.move(5, 5);
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 5_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 30_000 });
     await page.evaluate(() => window.fadeatlas.frame());
     const { left, slider } = await page.evaluate(() => ({
       left: document.querySelector('.compare-label.left')?.textContent ?? '',

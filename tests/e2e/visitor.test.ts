@@ -271,15 +271,15 @@ describe('kiosk', () => {
     const page = await open('object=dress&kiosk=1&kioskAttract=1&kioskReset=3');
     expect(await page.evaluate(() => document.documentElement.classList.contains('kiosk'))).toBe(true);
     await page.evaluate(() => window.fadeatlas.setMode('mockup'));
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 15_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 45_000 });
     const t1 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
     // The sweep moves the timeline every frame (frames are slow on a loaded software renderer).
-    await page.waitForFunction((t) => Math.abs(window.fadeatlas.getState().timeYears - t) > 0.01, t1, { timeout: 15_000 });
+    await page.waitForFunction((t) => Math.abs(window.fadeatlas.getState().timeYears - t) > 0.01, t1, { timeout: 45_000 });
     await page.waitForFunction(() => (window.fadeatlas.kiosk()?.resets ?? 0) >= 1, undefined, { timeout: 20_000 });
     const state = await page.evaluate(() => window.fadeatlas.getState());
     expect(state.objectId).toBe('dress');
     await page.mouse.move(10, 10);
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 5_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 30_000 });
     const contextMenuBlocked = await page.evaluate(() => !window.dispatchEvent(new MouseEvent('contextmenu', { cancelable: true })));
     expect(contextMenuBlocked).toBe(true);
     await page.context().close();
