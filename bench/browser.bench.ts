@@ -135,6 +135,27 @@ async function frameTimes(page: Page, frames: number): Promise<{ wallMs: number[
   }, { frames, warmup: WARMUP_FRAMES });
 }
 
+/**
+ * Issue 18: original mode as before the sheen and the gallery environment (`plain`: no sheen layer
+ * compiled, environment 0) or with both (the object's sheen, or a silk-like one where it states none,
+ * and the default environment). Materials are reached through debug().objectRoot, after the state
+ * change, so viewSync does not put the features back until the next change.
+ */
+async function setSheenAndEnvironment(page: Page, on: boolean): Promise<void> {
+  await page.evaluate(async (on) => {
+    const api = window.fadeatlas as unknown as { setLight(l: { environment?: number }): void; frame(): Promise<void>; debug(): { objectRoot: { traverse(fn: (o: unknown) => void): void } | null } };
+    api.setLight({ environment: on ? undefined : 0 });
+    await api.frame();
+    api.debug().objectRoot?.traverse((o) => {
+      const m = (o as { material?: { isFugitiveMaterial?: boolean; setFeatures(f: { sheen: boolean }): void; uniforms: { fibreSheen: { value: { x: number; y: number; z: number; w: number; set(...v: number[]): void } } } } }).material;
+      if (!m?.isFugitiveMaterial) return;
+      m.setFeatures({ sheen: on });
+      const s = m.uniforms.fibreSheen.value;
+      if (on && Math.max(s.x, s.y, s.z) === 0) s.set(0.3, 0.3, 0.3, 0.35);
+    });
+  }, on);
+}
+
 interface DebugHooks {
   useReferenceMaterial?: (on: boolean) => Promise<void>;
   gpuAssets?: () => { name: string; kind: string; bytes: number }[];
@@ -255,6 +276,19 @@ export async function runBrowserBench(): Promise<BenchRow[]> {
         });
       }
       await page.evaluate(() => window.fadeatlas.setMode('original', { diffuseOnly: false }));
+
+      // Issue 18: sheen + environment against the plain original mode, alternated in one page (A B A B).
+      const plain: number[] = [], sheened: number[] = [];
+      for (let round = 0; round < 2; round++) {
+        await setSheenAndEnvironment(page, false);
+        plain.push(...(await frameTimes(page, FRAMES / 2)).wallMs);
+        await setSheenAndEnvironment(page, true);
+        sheened.push(...(await frameTimes(page, FRAMES / 2)).wallMs);
+      }
+      rows.push({ name: `frame ${id} original, no sheen or environment`, median: median(plain), unit: 'ms', runs: plain.length });
+      rows.push({ name: `frame ${id} original + sheen + environment`, median: median(sheened), unit: 'ms', runs: sheened.length });
+      rows.push({ name: `frame ${id} (sheen + environment) / original`, median: median(sheened) / median(plain), unit: 'ratio', runs: sheened.length, note: 'goal <= 1.25' });
+      await page.evaluate(() => window.fadeatlas.setLight({ environment: undefined }));
 
       const has = await hooks(page);
       if (has.referenceMaterial) {

@@ -2,7 +2,7 @@
 // region, blended at region edges), the paper's BRDF under our own lights, then the output stage.
 // Defines (set by FugitiveMaterial.ts, each flip recompiles once):
 //   FUGITIVE_MODE 0 today (scan colour, fibre defaults) | 1 mockup | 2 colour transfer (spectral, reference)
-//   TONE_MAPPING 0 none | 1 Khronos PBR Neutral;  USE_TANGENT;  DIFFUSE_ONLY;  OVERLAY
+//   TONE_MAPPING 0 none | 1 Khronos PBR Neutral;  USE_TANGENT;  DIFFUSE_ONLY;  OVERLAY;  USE_ENVIRONMENT (ENVMAP_MAX_LOD)
 //   DEBUG_OUTPUT 0 | 1 world position | 2 N | 3 T | 4 B (the UV frame before normal mapping) | 5 linear radiance
 precision highp float;
 precision highp int;
@@ -28,6 +28,8 @@ precision highp sampler2DArray;
 #include <segmentation>
 #include <svbrdf>
 #include <colourTransfer>
+#include <sheen>
+#include <environment>
 
 in vec3 vPositionWorld;
 in vec3 vNormalWorld;
@@ -46,10 +48,11 @@ uniform vec3 regionOverlayColour[MAX_REGIONS]; // sRGB-encoded display colours
 
 layout(location = 0) out highp vec4 fragColour;
 
-// Per-light terms go inside the loop beside specularLobe (e.g. a sheen lobe), image-based light
-// beside the ambient term; per-region surface channels are filled in regionSurface / mockupSurface
-// and blended by accumulateSurface / scaledSurface (svbrdf.glsl).
-vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o) {
+// Per-light terms go inside the loop beside specularLobe (the sheen lobe is there), image-based
+// light beside the ambient term; per-region surface channels are filled in regionSurface /
+// mockupSurface and blended by accumulateSurface / scaledSurface (svbrdf.glsl).
+// sheen: linear sheen colour and roughness (sheenAt), layered over each light's f and the ambient.
+vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o, vec4 sheen) {
   vec3 radiance = vec3(0.0);
   vec3 fd = diffuseLobe(s.diffuse);
   for (int k = 0; k < MAX_LIGHTS; k++) {
@@ -58,10 +61,10 @@ vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o) {
     vec3 E = lightArrival(k, p, l);
     float NoL = dot(fr.n, l);
     if (NoL <= 0.0) continue;
-    vec3 f = fd + specularLobe(s.specular, s.f0, s.ax, s.ay, l, o, fr.n, fr.t, fr.b);
+    vec3 f = withSheen(fd + specularLobe(s.specular, s.f0, s.ax, s.ay, l, o, fr.n, fr.t, fr.b), sheen, l, o, fr.n);
     radiance += f * E * NoL;
   }
-  return radiance + ambientIrradianceLambert(s.diffuse, fr.n);
+  return radiance + ambientLight(s, fr, o, sheen);
 }
 
 #if FUGITIVE_MODE != 0
@@ -154,7 +157,7 @@ void main() {
 #else
   ShadingFrame fr = shadingFrame(tbn, s.normalTangent, axisFromDoubled(s.rotation2));
   vec3 o = normalizeOr(cameraPosition - vPositionWorld, fr.n);
-  vec3 radiance = viewAdaptation * shade(s, fr, vPositionWorld, o);
+  vec3 radiance = viewAdaptation * shade(s, fr, vPositionWorld, o, sheenAt(weights));
 #if DEBUG_OUTPUT == 5
   fragColour = vec4(radiance, 1.0);
   return;

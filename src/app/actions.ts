@@ -120,6 +120,7 @@ export function setLightFromApi(s: AppState, light: Partial<LightSetting>): AppS
   }
   if (!(next.kelvin >= 1500 && next.kelvin <= 20000)) throw new Error(`light kelvin must be 1500-20000, got ${next.kelvin}`);
   if (!(next.intensity >= 0)) throw new Error(`light intensity must be >= 0, got ${next.intensity}`);
+  if (next.environment !== undefined && !(next.environment >= 0 && next.environment <= 10)) throw new Error(`light environment must be 0-10 (0: off, the paper's reproduction), got ${next.environment}`);
   return { ...s, appearance: { ...s.appearance, light: next } };
 }
 

@@ -78,7 +78,7 @@ export function createViewSync(v: ViewParts): (state: AppState, previous: AppSta
         applyAppearance(o.scene, o.scene.materials, a, o.targets, o.display.illuminanceLux);
         const cmp = compareAppearance(s);
         if (cmp) applyAppearance(o.scene, o.scene.compareMaterials, cmp, o.targets, o.display.illuminanceLux);
-        stage.sync(a.light);
+        stage.sync(a.light, o.scene);
       }
       const choice = choiceFor(o.choices, a.mode, a.photoId);
       if (choice) panel.setActive(choice);

@@ -45,6 +45,16 @@ export interface ModelSpec {
   atlas: AtlasSpec;
   /** Illuminant under which the atlas was captured; treat as D65 when absent. */
   captureIlluminant?: IlluminantSpec;
+  /** Issue 18: the model's own cloth sheen (from KHR_materials_sheen), outside the regions; absent: none. */
+  sheen?: SheenSpec;
+}
+
+/** Issue 18: a cloth sheen layer over the BRDF (Charlie sheen, KHR_materials_sheen's parameters). */
+export interface SheenSpec {
+  /** Linear RGB, each 0..1; [0, 0, 0] is no sheen. */
+  colour: Vec3;
+  /** Perceptual sheen roughness 0..1 (alpha = roughness²). */
+  roughness: number;
 }
 
 /** The model's base-colour texture, stored as its own image; the sizes are checked against the decoded image. */
@@ -101,6 +111,8 @@ export interface RegionSpec {
   spectra?: string;
   /** Id into `hyperspectral`. */
   hyperspectral?: string;
+  /** Issue 18: the region's sheen (when its mockup states none); absent: the model's. */
+  sheen?: SheenSpec;
 }
 
 /** A texel belongs to the region when its HSV lies in any of the boxes (a union). */
@@ -130,6 +142,8 @@ export interface MockupSpec {
    * to D65. Absent: read as D65, with a validation warning.
    */
   captureIlluminant?: IlluminantSpec;
+  /** Issue 18: the swatch's sheen, used where a region shows this mockup; absent: the region's. */
+  sheen?: SheenSpec;
 }
 
 /** The 13 SVBRDF channels in 4 images. */

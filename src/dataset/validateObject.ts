@@ -15,6 +15,7 @@ import type { ObjectManifest, ObjectValidationResult } from './types';
 import type { Range } from './checks';
 import { NON_NEGATIVE, POSITIVE, UNIT, field, validateKelvinWithLocus, validateText, type Rec } from './validateCommon';
 import { validateAgeing, validateSpectra } from './validateEvidence';
+import { validateSheen } from './validateSheen';
 
 interface Reference {
   path: string;
@@ -166,6 +167,7 @@ function validateModel(sink: Sink, path: string, value: unknown): void {
     field(atlas, p, 'gpu', (pp, vv) => validateGpuCopies(sink, pp, vv));
   });
   field(model, path, 'captureIlluminant', (p, v) => validateIlluminant(sink, p, v));
+  field(model, path, 'sheen', (p, v) => validateSheen(sink, p, v));
 }
 
 function validateSegmentation(sink: Sink, path: string, value: unknown, regions: unknown): void {
@@ -195,6 +197,7 @@ function validateRegion(sink: Sink, path: string, value: unknown, collected: Col
   validateText(sink, region, path, 'label');
   field(region, path, 'fugitive', (p, v) => expectBoolean(sink, p, v));
   field(region, path, 'priority', (p, v) => expectInteger(sink, p, v));
+  field(region, path, 'sheen', (p, v) => validateSheen(sink, p, v));
   field(region, path, 'rule', (p, v) => {
     const rule = expectShape(sink, p, v, 'RegionRule');
     if (!rule) return;
@@ -275,6 +278,7 @@ function validateMockup(sink: Sink, path: string, value: unknown): string | unde
   for (const key of ['label', 'fibre', 'dye']) validateText(sink, mockup, path, key);
   field(mockup, path, 'ageingHours', (p, v) => expectNumber(sink, p, v, NON_NEGATIVE));
   field(mockup, path, 'sizeMm', (p, v) => expectNumberTuple(sink, p, v, 2, POSITIVE));
+  field(mockup, path, 'sheen', (p, v) => validateSheen(sink, p, v));
   field(mockup, path, 'maps', (p, v) => {
     const maps = expectShape(sink, p, v, 'SvbrdfMaps');
     if (!maps) return;

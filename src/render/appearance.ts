@@ -2,12 +2,12 @@
 // which evidence (a mockup layer, a spectral target at time t, a reference photo's statistics),
 // and the lights. Applying a state writes uniforms (and flips defines only when the mode changes).
 import { roughnessRotationEncoding, type LightSpec, type ObjectManifest } from '../dataset';
-import { setLights, setRegion, clearRegions, setViewAdaptation, MAX_REGIONS, type FugitiveMaterial, type LightParams } from './material';
+import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, MAX_REGIONS, type FugitiveMaterial, type LightParams } from './material';
 import { viewAdaptationMatrixRgb, type LightSource, type ViewAdaptation } from '../colour';
 import { DEFAULT_DISPLAY } from '../spectral';
 import type { LabStats } from './colourTransfer';
 import type { MockupEntry, ObjectScene } from './objectScene';
-import { DEFAULT_KEY_LIGHT, degreeOfAdaptation, lightSourceOf, type AppearanceState, type LightSetting } from './modes';
+import { DEFAULT_KEY_LIGHT, degreeOfAdaptation, environmentOf, lightSourceOf, type AppearanceState, type LightSetting } from './modes';
 import { MODE_REGISTRY } from './modeRegistry';
 
 /** Where the evidence-derived targets come from (the spectral model, the photos, the timeline). */
@@ -57,7 +57,10 @@ export function lightsFor(manifest: ObjectManifest, key: LightSetting): LightPar
       ];
   let keyDone = false;
   const out: LightParams[] = [];
+  // Issue 18: with the gallery environment on, it is the ambient term (stage.ts lights the materials with it).
+  const environmentOn = environmentOf(key) > 0;
   for (const s of specs) {
+    if (environmentOn && (s.type === 'ambient' || s.type === 'hemisphere')) continue;
     const isKey = !keyDone && KEY_LIGHT_TYPES.has(s.type);
     const kelvin = isKey ? key.kelvin : s.kelvin;
     const type = isKey ? key.type : s.type;
@@ -128,6 +131,12 @@ export function viewMatrixFor(state: Pick<AppearanceState, 'light' | 'adaptation
   return viewAdaptationMatrixRgb(lightSourceOf(state.light), adaptation);
 }
 
+/** Issue 18: whether any sheen is stated (model, region or mockup) with a colour above 0. */
+export function hasSheen(manifest: ObjectManifest): boolean {
+  const on = (s: { colour: readonly number[] } | undefined): boolean => !!s && Math.max(...s.colour) > 0;
+  return on(manifest.model.sheen) || (manifest.regions ?? []).some((r) => on(r.sheen)) || (manifest.mockups ?? []).some((m) => on(m.sheen));
+}
+
 /** Writes `state` into the materials (one per mesh). Cheap: uniforms, and defines only on a mode flip. */
 export function applyAppearance(
   scene: ObjectScene,
@@ -147,10 +156,11 @@ export function applyAppearance(
   // The key light's spectrum, as lightsFor gave it to the shader: the light the albedo is relit for.
   const keySource = lights.find((l) => KEY_LIGHT_TYPES.has(l.type))?.source ?? lightSourceOf(state.light);
   for (const mat of materials) {
-    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping });
+    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping, sheen: hasSheen(manifest) });
     mat.setExposure(state.exposure);
     setLights(mat, lights);
     setViewAdaptation(mat, view);
+    setFibreSheen(mat, manifest.model.sheen); // issue 18: the model's own sheen outside the regions
     clearRegions(mat);
     slots.forEach((ri, slot) => {
       const label = ri + 1;
@@ -193,6 +203,8 @@ export function applyAppearance(
         albedoMatrix,
         source,
         target,
+        // Issue 18: the mockup's sheen where it shows, else the region's, else the model's.
+        sheen: mockup?.spec.sheen ?? regions[ri].sheen ?? manifest.model.sheen,
       });
     });
   }

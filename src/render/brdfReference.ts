@@ -4,6 +4,7 @@
 import { lightColourLinearSrgb, lightLinearSrgb, linearToSrgb, type LightSource } from '../colour';
 import type { LightParams } from './material/lightParams';
 import { MAX_LIGHTS } from './material/limits';
+import { sheenAlbedo, sheenAlbedoScaling, sheenLobe, type SheenParams } from './sheenReference';
 
 export type Vec3 = [number, number, number];
 type Vec3Like = ArrayLike<number>;
@@ -22,6 +23,8 @@ export interface BrdfParams {
   /** GGX alpha along the anisotropy axis t and across it (b). */
   alphaX: number;
   alphaY: number;
+  /** Issue 18: the sheen layer (sheenReference.ts); absent or colour 0: none. */
+  sheen?: SheenParams;
 }
 
 const dot = (a: Vec3Like, b: Vec3Like): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -89,6 +92,14 @@ export function evalBrdf(
     }
   }
   for (let c = 0; c < 3; c++) out[c] = params.diffuseLinear[c] / Math.PI + params.specularLinear[c] * spec;
+  const sh = params.sheen;
+  if (sh && Math.max(sh.colour[0], sh.colour[1], sh.colour[2]) > 0) {
+    // The sheen layer (shader withSheen): base scaled by the KHR_materials_sheen albedo scaling, plus c D V.
+    const clampCos = (v: number): number => Math.min(Math.max(v, 0), 1);
+    const k = sheenAlbedoScaling(sh, clampCos(dot(n, wo)), clampCos(dot(n, wi)));
+    const lobe = sheenLobe(sh, wi, wo, n, [0, 0, 0]);
+    for (let c = 0; c < 3; c++) out[c] = out[c] * k + lobe[c];
+  }
   return out;
 }
 
@@ -248,8 +259,17 @@ export function spotCosinesInto(angleDeg: number, penumbra: number, out: { [i: n
  */
 export function lightColourOf(light: { kelvin: number; locus?: 'planckian' | 'daylight'; source?: LightSource }, kelvin?: number): Vec3 {
   if (light.source) return lightLinearSrgb(kelvin === undefined ? light.source : { kelvin });
-  return lightColourLinearSrgb(kelvin ?? light.kelvin, light.locus ?? 'planckian');
+  // Integrating Planck's law per pixel made the reference images slow: cached per kelvin and locus.
+  const key = `${kelvin ?? light.kelvin}|${light.locus ?? 'planckian'}`;
+  let c = legacyColourCache.get(key);
+  if (!c) {
+    c = lightColourLinearSrgb(kelvin ?? light.kelvin, light.locus ?? 'planckian');
+    if (legacyColourCache.size > 256) legacyColourCache.clear();
+    legacyColourCache.set(key, c);
+  }
+  return [c[0], c[1], c[2]];
 }
+const legacyColourCache = new Map<string, Vec3>();
 
 /** Radiance-colour scale a light contributes at a point: colour x intensity x distance and cone falloff. */
 export function lightArrival(
@@ -336,7 +356,14 @@ export function shadePixel(input: PixelInput, lights: readonly LightParams[], ou
   }
   const amb = ambientRadiance(lights);
   const w = 0.5 + 0.5 * dot(n, amb.up);
-  for (let k = 0; k < 3; k++) out[k] += input.params.diffuseLinear[k] * (amb.ground[k] + (amb.sky[k] - amb.ground[k]) * w);
+  // The sheen layer over the ambient (shader ambientLight): base scaled by 1 - max3(c) E(NoV), plus c E(NoV) L.
+  const sh = input.params.sheen, sc = sh?.colour ?? [0, 0, 0];
+  const Ev = sheenAlbedo(Math.min(Math.max(dot(n, wo), 0), 1), sh?.roughness ?? 0.5);
+  const base = Math.max(0, 1 - Math.max(sc[0], sc[1], sc[2]) * Ev);
+  for (let k = 0; k < 3; k++) {
+    const L = amb.ground[k] + (amb.sky[k] - amb.ground[k]) * w;
+    out[k] += input.params.diffuseLinear[k] * L * base + sc[k] * Ev * L;
+  }
   return out;
 }
 

@@ -18,6 +18,25 @@ export interface LightSetting {
   type: 'spot' | 'directional' | 'point';
   /** The light's spectrum, when it is not a colour temperature on its locus: a CIE name ('LED-B2', 'FL2') or a measured SPD. */
   spd?: string | { wavelengthsNm: number[]; values: number[] };
+  /**
+   * Issue 18: the gallery environment's intensity (a room lit in the key light's colour, in units of
+   * an ambient term's radiance); absent: DEFAULT_ENVIRONMENT_INTENSITY. 0 is the paper's reproduction
+   * (the key spot plus the object's ambient term, as its figures were made).
+   */
+  environment?: number;
+}
+
+/** The gallery environment's default intensity (absent `environment`). */
+export const DEFAULT_ENVIRONMENT_INTENSITY = 0.35;
+
+/** The environment intensity a setting asks for. */
+export function environmentOf(light: Pick<LightSetting, 'environment'>): number {
+  return light.environment ?? DEFAULT_ENVIRONMENT_INTENSITY;
+}
+
+/** The paper's reproduction preset: one spot at 3500 K or 6600 K plus the ambient term, no environment. */
+export function paperLightPreset(kelvin: 3500 | 6600): LightSetting {
+  return { kelvin, intensity: 3, type: 'spot', environment: 0 };
 }
 
 /**

@@ -177,6 +177,8 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
       metresPerUnit: 1,
       atlas: { path: 'atlas.png', widthPx: layout.sizePx, heightPx: layout.sizePx },
       captureIlluminant: CAPTURE_ILLUMINANT,
+      // Issue 18: a cloth sheen over the BRDF: silk's a faint, narrow colourless one; cotton's broad and fuzzy.
+      sheen: garment.info.fibre === 'silk' ? { colour: [0.3, 0.3, 0.3], roughness: 0.35 } : { colour: [0.15, 0.15, 0.15], roughness: 0.8 },
     },
     regions: garment.regions.map((r, i) => ({
       id: r.id,

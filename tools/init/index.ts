@@ -12,6 +12,7 @@ import { baseColourSource, variantNames, type BaseColourSource } from './baseCol
 import { uvSetsOf, uvSetStats, chooseUvSet, fits, type UvSetStats } from './uvSets';
 import { bakeAtlas } from './bakeAtlas';
 import { decodeImage, imageSignature } from './decodeImage';
+import { modelSheen } from './modelSheen';
 import { proposeRegions, type Proposal } from './proposeRegions';
 import { moveUvSetToZero, dropBaseColour, relaxForReaders } from './rewriteModel';
 import { InitError } from './initError';
@@ -128,6 +129,11 @@ export async function runInit(modelPath: string, options: InitOptions, log: (lin
   log(`read ${modelPath} (${kind}): ${prims.length} primitives, ${root.listMaterials().length} materials, ${root.listTextures().length} textures` +
     (variants.length ? `, variants ${variants.map((v) => `"${v}"`).join(', ')} (showing ${options.variant ? `"${options.variant}"` : 'the default materials'})` : ''));
   const sources = await Promise.all(prims.map((p) => baseColourSource(p, options.variant)));
+  // Issue 18: the model's own sheen (KHR_materials_sheen), for the texels outside the regions.
+  const sheen = await modelSheen(prims, sources.map((s) => s.material));
+  if (sheen) {
+    log(`sheen from KHR_materials_sheen of "${sheen.material}" (${(100 * sheen.share).toFixed(0)} % of the surface): colour ${sheen.sheen.colour.join(', ')} (linear), roughness ${sheen.sheen.roughness}; it applies to the whole model outside the regions`);
+  }
 
   const sets = uvSetsOf(prims);
   const uvStats = sets.map((s) => uvSetStats(prims, s));
@@ -206,7 +212,7 @@ export async function runInit(modelPath: string, options: InitOptions, log: (lin
     id,
     title: options.title ?? basename(modelPath, extname(modelPath)),
     description: 'Made by fadeatlas init. Capture light unknown: the atlas is read as if captured under D65 until model.captureIlluminant is stated.',
-    model: { gltf: 'model.glb', metresPerUnit, atlas: { path: 'atlas.png', widthPx: width, heightPx: height } },
+    model: { gltf: 'model.glb', metresPerUnit, atlas: { path: 'atlas.png', widthPx: width, heightPx: height }, ...(sheen ? { sheen: sheen.sheen } : {}) },
     regions: proposal.regions,
     camera: { position: at(0, 0.4, 3.4), target: at(0, 0, 0), fovDeg: 35 },
     lights: [

@@ -13,6 +13,10 @@ import { GLSL3, RawShaderMaterial, DoubleSide, type Side } from 'three';
 import { createFugitiveUniforms, type FugitiveUniforms } from './fugitiveUniforms';
 import { MAX_LIGHTS, MAX_REGIONS } from './limits';
 import { FUGITIVE_FRAGMENT_SHADER, FUGITIVE_VERTEX_SHADER } from './shaderChunks';
+import { sheenAlbedoGlsl } from '../sheenReference';
+
+// Issue 18: the sheen albedo table, made on the CPU, so both evaluations read the same numbers.
+const SHEEN_E_TABLE = sheenAlbedoGlsl();
 
 /** today: the scan's colour with fibre defaults; mockup: regions take their mockup's 13 channels;
  * transfer: regions keep their surface but their colour moves to target statistics (spectral, reference). */
@@ -31,6 +35,13 @@ export interface FugitiveFeatures {
   /** Tint the fugitive regions (segmentation check). */
   overlay: boolean;
   debugOutput: FugitiveDebugOutput;
+  /**
+   * Issue 18: the gallery environment's image-based light, with the PMREM's last mip level
+   * (ENVMAP_MAX_LOD); 0 = off (the paper's reproduction: spot plus ambient only).
+   */
+  environmentMaxLod: number;
+  /** Issue 18: evaluate the sheen layer (off when the object states no sheen anywhere: no cost). */
+  sheen: boolean;
 }
 
 const MODE_DEFINE: Record<FugitiveMode, number> = { today: 0, mockup: 1, transfer: 2 };
@@ -46,6 +57,8 @@ export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
   diffuseOnly: false,
   overlay: false,
   debugOutput: 'none',
+  environmentMaxLod: 0,
+  sheen: false,
 });
 
 function definesFor(f: FugitiveFeatures): Record<string, string | number> {
@@ -53,6 +66,7 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
     // Array sizes: one definition in TS, injected so the shader's arrays match the uniforms.
     MAX_LIGHTS,
     MAX_REGIONS,
+    SHEEN_E_TABLE,
     FUGITIVE_MODE: MODE_DEFINE[f.mode],
     TONE_MAPPING: TONE_DEFINE[f.toneMapping],
     DEBUG_OUTPUT: DEBUG_DEFINE[f.debugOutput],
@@ -60,6 +74,11 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
   if (f.useTangent) d.USE_TANGENT = '';
   if (f.diffuseOnly) d.DIFFUSE_ONLY = '';
   if (f.overlay) d.OVERLAY = '';
+  if (f.sheen) d.USE_SHEEN = '';
+  if (f.environmentMaxLod > 0) {
+    d.USE_ENVIRONMENT = '';
+    d.ENVMAP_MAX_LOD = f.environmentMaxLod.toFixed(1);
+  }
   return d;
 }
 

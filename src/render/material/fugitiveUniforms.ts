@@ -1,7 +1,7 @@
 // Every uniform FugitiveMaterial's shaders read, built in one factory as three.js `{ value }`
 // entries. Arrays are typed arrays written in place by setLights / setRegion, so updating them
 // allocates nothing; three.js uploads them as they are.
-import { Matrix3, Vector3, type Texture } from 'three';
+import { Matrix3, Vector3, Vector4, type Texture } from 'three';
 
 import { MAX_LIGHTS, MAX_REGIONS } from './limits';
 
@@ -25,6 +25,13 @@ export interface FugitiveUniforms {
   fibreSpecular: { value: Vector3 };
   fibreF0: { value: number };
   fibreRoughness: { value: Vector3 };
+  /** Issue 18: linear RGB sheen colour and perceptual sheen roughness outside the regions (colour 0: no sheen). */
+  fibreSheen: { value: Vector4 };
+  /** Per region slot, the same packing (4 floats each). */
+  regionSheen: { value: Float32Array };
+  /** Issue 18: the PMREM cube map of the gallery room (read under the `environment` feature) and its tint x intensity. */
+  envMap: { value: Texture | null };
+  environmentColour: { value: Vector3 };
   // Region slots (MAX_REGIONS each).
   regionLabel: { value: Int32Array };
   regionMockupLayer: { value: Int32Array };
@@ -81,6 +88,10 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     fibreSpecular: { value: new Vector3(...FIBRE_DEFAULTS.specularLinear) },
     fibreF0: { value: FIBRE_DEFAULTS.f0 },
     fibreRoughness: { value: new Vector3(FIBRE_DEFAULTS.alphaX, FIBRE_DEFAULTS.alphaY, FIBRE_DEFAULTS.rotationRad) },
+    fibreSheen: { value: new Vector4(0, 0, 0, 0.5) },
+    regionSheen: { value: new Float32Array(MAX_REGIONS * 4) },
+    envMap: { value: null },
+    environmentColour: { value: new Vector3() },
     regionLabel: { value: new Int32Array(MAX_REGIONS) },
     regionMockupLayer: { value: new Int32Array(MAX_REGIONS).fill(-1) },
     regionUvRepeat: { value: new Float32Array(MAX_REGIONS * 2).fill(1) },

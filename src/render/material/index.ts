@@ -4,7 +4,7 @@ export { FugitiveMaterial, DEFAULT_FEATURES, type FugitiveFeatures, type Fugitiv
 export { createFugitiveUniforms, FIBRE_DEFAULTS, MAX_LIGHTS, MAX_REGIONS, type FugitiveUniforms } from './fugitiveUniforms';
 export { setLights } from './lights';
 export { spotPreset, LIGHT_MIN_KELVIN, LIGHT_MAX_KELVIN, type LightParams, type SpotLightParams, type DirectionalLightParams, type PointLightParams, type AmbientLightParams, type HemisphereLightParams } from './lightParams';
-export { setRegion, clearRegion, clearRegions, setViewAdaptation, type RegionSlotParams, type RotationEncoding } from './regions';
+export { setRegion, clearRegion, clearRegions, setViewAdaptation, setFibreSheen, type RegionSlotParams, type RotationEncoding } from './regions';
 export {
   packMockupTextures,
   packMockupRole,

@@ -29,6 +29,8 @@ export interface RegionSlotParams {
   /** Colour transfer: statistics of the region in today's atlas and of the target. */
   source?: LabStats;
   target?: LabStats;
+  /** Issue 18: the region's sheen (linear RGB colour, perceptual roughness); absent: none. */
+  sheen?: { colour: readonly [number, number, number]; roughness: number };
   /** Overlay tint, sRGB-encoded 0..1. */
   overlaySrgb?: readonly [number, number, number];
 }
@@ -68,6 +70,25 @@ export function setRegion(material: { uniforms: FugitiveUniforms }, slot: number
   write3(u.regionTargetMeanLab.value, slot, dst.meanLab);
   write3(u.regionTargetSdLab.value, slot, dst.sdLab);
   if (p.overlaySrgb) write3(u.regionOverlayColour.value, slot, p.overlaySrgb);
+  writeSheen(u.regionSheen.value, slot * 4, p.sheen, 'setRegion');
+}
+
+/** Sheen colour (linear RGB, each 0..1) and roughness 0..1 into four floats; absent: no sheen. */
+function writeSheen(out: { [i: number]: number }, o: number, sheen: RegionSlotParams['sheen'], who: string): void {
+  if (!sheen) { out[o] = out[o + 1] = out[o + 2] = 0; out[o + 3] = 0.5; return; }
+  const c = sheen.colour;
+  if (!(c.length === 3 && [...c, sheen.roughness].every((v) => Number.isFinite(v) && v >= 0 && v <= 1))) {
+    throw new RangeError(`${who}: sheen colour and roughness must be numbers 0..1, got ${JSON.stringify(sheen)}`);
+  }
+  out[o] = c[0]; out[o + 1] = c[1]; out[o + 2] = c[2]; out[o + 3] = sheen.roughness;
+}
+
+/** Issue 18: the sheen of every texel outside the regions (the model's own, from KHR_materials_sheen); absent: none. */
+export function setFibreSheen(material: { uniforms: FugitiveUniforms }, sheen: RegionSlotParams['sheen']): void {
+  const v = material.uniforms.fibreSheen.value;
+  const tmp = [0, 0, 0, 0];
+  writeSheen(tmp, 0, sheen, 'setFibreSheen');
+  v.set(tmp[0], tmp[1], tmp[2], tmp[3]);
 }
 
 /** Empties a slot (label 0 never matches: the region shows as "not fugitive"). */
@@ -75,6 +96,7 @@ export function clearRegion(material: { uniforms: FugitiveUniforms }, slot: numb
   material.uniforms.regionAlbedoMatrix.value.set([1, 0, 0, 0, 1, 0, 0, 0, 1], slot * 9);
   material.uniforms.regionLabel.value[slot] = 0;
   material.uniforms.regionMockupLayer.value[slot] = -1;
+  material.uniforms.regionSheen.value.fill(0, slot * 4, slot * 4 + 4);
 }
 
 export function clearRegions(material: { uniforms: FugitiveUniforms }): void {

@@ -5,11 +5,13 @@ import colourTransfer from '../../../shaders/colourTransfer.glsl?raw';
 import common from '../../../shaders/common.glsl?raw';
 import diffuse from '../../../shaders/diffuse.glsl?raw';
 import distribution from '../../../shaders/distribution.glsl?raw';
+import environment from '../../../shaders/environment.glsl?raw';
 import fresnel from '../../../shaders/fresnel.glsl?raw';
 import geometry from '../../../shaders/geometry.glsl?raw';
 import lights from '../../../shaders/lights.glsl?raw';
 import lobes from '../../../shaders/lobes.glsl?raw';
 import segmentation from '../../../shaders/segmentation.glsl?raw';
+import sheen from '../../../shaders/sheen.glsl?raw';
 import svbrdf from '../../../shaders/svbrdf.glsl?raw';
 import tangentFrame from '../../../shaders/tangentFrame.glsl?raw';
 import toneMapping from '../../../shaders/toneMapping.glsl?raw';
@@ -24,11 +26,13 @@ export const SHADER_CHUNKS: Readonly<Record<string, string>> = Object.freeze({
   common,
   diffuse,
   distribution,
+  environment,
   fresnel,
   geometry,
   lights,
   lobes,
   segmentation,
+  sheen,
   svbrdf,
   tangentFrame,
   toneMapping,

@@ -4,7 +4,7 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
 import type { CuratorPort } from './port';
-import type { AdaptationSetting, ModeName } from '../../render/modes';
+import { environmentOf, type AdaptationSetting, type ModeName } from '../../render/modes';
 import { ILLUMINANT_NAMES, parseSpdCsv } from '../../colour';
 import type { ObjectScene } from '../../render/objectScene';
 
@@ -33,6 +33,7 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorPort): () => void 
     kelvin: a.light.kelvin,
     intensity: a.light.intensity,
     lightType: a.light.type,
+    environment: environmentOf(a.light),
     diffuseOnly: a.diffuseOnly,
     overlay: a.overlay,
   };
@@ -47,6 +48,7 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorPort): () => void 
     state.kelvin = s.light.kelvin;
     state.intensity = s.light.intensity;
     state.lightType = s.light.type;
+    state.environment = environmentOf(s.light);
     state.diffuseOnly = s.diffuseOnly;
     state.overlay = s.overlay;
     all.forEach((c) => c.updateDisplay());
@@ -148,6 +150,10 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorPort): () => void 
     light.add(state, 'kelvin', 1800, 10000, 50).name('key light (K)').onChange(setLight),
     light.add(state, 'intensity', 0, 10, 0.1).name('intensity').onChange(setLight),
     light.add(state, 'lightType', ['spot', 'directional', 'point']).name('type').onChange(setLight),
+    // Issue 18: the gallery room's light in the key light's colour; 0 is the paper's reproduction (spot + ambient).
+    light.add(state, 'environment', 0, 3, 0.05).name('environment (0: paper)').onChange((v: number) => {
+      try { host.setLight({ environment: v }); } catch (e) { host.alert([(e as Error).message]); }
+    }),
     light.add(state, 'exposure', 0.1, 4, 0.05).onChange((x: number) => host.setAppearance({ exposure: x })),
     light.add(state, 'toneMapping', ['none', 'pbrNeutral']).name('tone mapping').onChange((t: 'none' | 'pbrNeutral') => host.setAppearance({ toneMapping: t })),
     light.add(state, 'diffuseOnly').name('diffuse only').onChange((on: boolean) => host.setAppearance({ diffuseOnly: on })),

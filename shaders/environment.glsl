@@ -1,0 +1,75 @@
+// The ambient term (issue 18): the hemisphere ambient of lights.glsl and, under USE_ENVIRONMENT, a
+// gallery room (three.js RoomEnvironment prefiltered by PMREMGenerator, a mipmapped cube map) tinted
+// by the key light's colour. Sheen layers over both (KHR_materials_sheen albedo scaling). The CPU twin
+// (brdfReference.shadePixel) evaluates the hemisphere part; the environment is checked by eye and bench.
+#include <common>
+#include <lights>
+#include <sheen>
+#include <svbrdf>
+#include <tangentFrame>
+
+#ifdef USE_ENVIRONMENT
+uniform samplerCube envMap;
+// The key light's linear-sRGB colour (from its SPD, as the spot's) times the environment intensity.
+uniform vec3 environmentColour;
+
+// Inverse of PMREMGenerator.lodToRoughness (Filament's perceptualRoughnessToLod); ENVMAP_MAX_LOD is injected.
+float roughnessToMip(float roughness) {
+  float r = saturate(roughness);
+  return ENVMAP_MAX_LOD * r * (2.0 - r);
+}
+
+// Prefiltered radiance around the reflection of o about n (three.js getIBLRadiance).
+vec3 iblRadiance(vec3 o, vec3 n, float roughness) {
+  vec3 r = reflect(-o, n);
+  float r2 = roughness * roughness;
+  r = normalize(mix(r, n, r2 * r2));
+  return environmentColour * textureLod(envMap, r, roughnessToMip(roughness)).rgb;
+}
+
+// Filament / three.js anisotropic IBL: the normal bent towards the plane across the smoother axis,
+// as far as the lobe is anisotropic, then an isotropic lookup at the smoother roughness.
+vec3 iblAnisotropicRadiance(ShadingFrame fr, vec3 o, float ax, float ay) {
+  float aMin = max(min(ax, ay), MIN_ALPHA);
+  float aMax = max(ax, ay);
+  float anisotropy = sqrt(saturate((aMax - aMin) / max(1.0 - aMin, 1e-4)));
+  float roughness = sqrt(aMin); // perceptual, three.js convention alpha = roughness^2
+  vec3 sharpAxis = ax < ay ? fr.t : fr.b; // the axis the highlight stays sharp along
+  vec3 bent = normalizeOr(cross(cross(sharpAxis, o), sharpAxis), fr.n);
+  float k = 1.0 - anisotropy * (1.0 - roughness);
+  k *= k;
+  bent = normalizeOr(mix(bent, fr.n, k * k), fr.n);
+  return iblRadiance(o, bent, roughness);
+}
+
+// Karis 2014, "Physically Based Shading on Mobile": the split-sum DFG terms (scale, bias) of F0.
+vec2 DFGApprox(float NoV, float roughness) {
+  const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+  const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+  vec4 r = roughness * c0 + c1;
+  float a004 = min(r.x * r.x, exp2(-9.28 * NoV)) * r.x + r.y;
+  return vec2(-1.04, 1.04) * a004 + r.zw;
+}
+#endif
+
+// Ambient and environment light reflected towards o, with the sheen layer over it.
+vec3 ambientLight(Surface s, ShadingFrame fr, vec3 o, vec4 sheen) {
+  float NoV = saturate(dot(fr.n, o));
+#ifdef USE_SHEEN
+  float Ev = E_Sheen(NoV, sheen.a);
+  float base = max(0.0, 1.0 - maxComponent(sheen.rgb) * Ev);
+#else
+  float Ev = 0.0;
+  float base = 1.0;
+#endif
+  float w = 0.5 + 0.5 * dot(fr.n, ambientUp);
+  vec3 irradiance = mix(ambientGround, ambientSky, w); // uniform radiance: rho_d L for Lambert
+  vec3 specular = vec3(0.0);
+#ifdef USE_ENVIRONMENT
+  // Diffuse from the PMREM's roughest level (three.js getIBLIrradiance / pi).
+  irradiance += environmentColour * textureLod(envMap, fr.n, ENVMAP_MAX_LOD).rgb;
+  vec2 fab = DFGApprox(NoV, sqrt(max(sqrt(s.ax * s.ay), MIN_ALPHA)));
+  specular = s.specular * (s.f0 * fab.x + fab.y) * iblAnisotropicRadiance(fr, o, s.ax, s.ay);
+#endif
+  return base * (s.diffuse * irradiance + specular) + sheen.rgb * Ev * irradiance;
+}

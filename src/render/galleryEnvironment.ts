@@ -1,0 +1,46 @@
+// Issue 18: the gallery's ambient light as an environment: three.js's neutral RoomEnvironment
+// prefiltered by PMREMGenerator in the page (no files), handed to FugitiveMaterial with the key
+// light's colour as its tint. Rebuilt after a lost WebGL context (render targets do not survive it).
+import { PMREMGenerator, type Texture, type WebGLRenderer } from 'three';
+import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
+import type { FugitiveMaterial } from './material';
+
+/**
+ * The mean radiance of the prefiltered room's roughest level over the normals of a sphere seen from
+ * the front and a little above (the room is brighter overhead), measured on SwiftShader
+ * (tests/e2e/sheen.test.ts checks it): dividing by it makes environment intensity 1 light a white
+ * diffuser about as an ambient term of intensity 1 in the same light colour does.
+ */
+export const ROOM_MEAN_RADIANCE = 1.51;
+
+export interface GalleryEnvironment {
+  /** The PMREM cube texture (mipmapped: level k prefiltered for roughness lodToRoughness(k)). */
+  readonly texture: Texture;
+  /** Its last mip level (FugitiveMaterial's environmentMaxLod). */
+  readonly maxLod: number;
+  dispose(): void;
+}
+
+export function createGalleryEnvironment(renderer: WebGLRenderer): GalleryEnvironment {
+  const pmrem = new PMREMGenerator(renderer);
+  const room = new RoomEnvironment();
+  // sigma 0.04: the blur three.js's own examples use, so the room's light panels have soft edges.
+  const target = pmrem.fromScene(room, 0.04);
+  room.dispose();
+  pmrem.dispose();
+  const texture = target.texture;
+  return { texture, maxLod: Math.max(1, texture.mipmaps.length - 1), dispose: () => target.dispose() };
+}
+
+/**
+ * Writes the environment into a material: `colourLinear` is the key light's linear-sRGB colour (its
+ * SPD at constant luminance, as the spot's), `intensity` 0 (or no environment) turns it off, which
+ * recompiles the material once without the image-based terms.
+ */
+export function setEnvironment(material: FugitiveMaterial, env: GalleryEnvironment | null, colourLinear: readonly number[], intensity: number): void {
+  const on = env !== null && intensity > 0;
+  const k = on ? intensity / ROOM_MEAN_RADIANCE : 0;
+  material.uniforms.envMap.value = on ? env.texture : null;
+  material.uniforms.environmentColour.value.set(colourLinear[0] * k, colourLinear[1] * k, colourLinear[2] * k);
+  material.setFeatures({ environmentMaxLod: on ? env.maxLod : 0 });
+}
