@@ -31,12 +31,16 @@ export function createStage(viewer: Viewer): Stage {
   // A child of the plinth, so whatever hides the plinth (read-back masks) hides its shadow too.
   shadow.plane.position.y -= plinth.position.y;
   plinth.add(shadow.plane);
-  // The room is prefiltered once (a few ms); after a lost context its render target is gone: rebuilt lazily.
+  // The room is prefiltered once (a few ms); after a lost context its render target is gone.
   let environment: GalleryEnvironment | null = null;
   let last: { light: LightSetting; scene?: ObjectScene } | null = null;
-  viewer.canvas.addEventListener('webglcontextrestored', () => {
-    environment = null;
-    if (last) queueMicrotask(() => last && apply(last.light, last.scene, true));
+  // Rebuilt once the viewer can draw again (viewer.contextLost false), before its first frame. A
+  // 'webglcontextrestored' listener ran too early: apply() saw contextLost, left the environment
+  // unbuilt and switched it off in the materials, while lightsFor still left out the ambient term
+  // it replaces (the object came back lit by the spot alone).
+  viewer.afterContextRestore(() => {
+    environment = null; // its render target belonged to the lost context (nothing to free on the new one)
+    if (last) apply(last.light, last.scene, true);
   });
 
   function apply(light: LightSetting, scene: ObjectScene | undefined, forceShadow: boolean): void {
@@ -54,6 +58,7 @@ export function createStage(viewer: Viewer): Stage {
 
   // Only when the object moved (or was replaced or removed): a comparison of its world matrix per frame.
   function updateShadow(force: boolean): void {
+    if (viewer.contextLost) return; // nothing draws; the restore renders it again
     const root = last?.scene?.root;
     if (shadow.update(viewer.renderer, viewer.scene, root && root.parent ? root : null, force)) viewer.requestRender();
   }

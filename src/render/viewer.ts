@@ -59,6 +59,7 @@ export class Viewer {
    * when it resolves (or fails).
    */
   onContextRestore: (() => Promise<void>) | null = null;
+  private readonly restoredListeners = new Set<() => void>();
   /** Adaptive resolution: the scale moving frames are drawn at, from their measured period. */
   readonly quality: QualityController;
   private readonly maxPixelRatio: number;
@@ -109,6 +110,12 @@ export class Viewer {
         if (this.disposed) return;
         this.contextLost = false;
         this.contextRestores++;
+        // What lived only on the GPU (render targets) is rebuilt now that the context can draw
+        // again, before the first frame: not in a 'webglcontextrestored' listener, which runs while
+        // contextLost is still true and the textures' pixels are not back yet.
+        for (const fn of this.restoredListeners) {
+          try { fn(); } catch (e) { console.error('fadeatlas: rebuilding after a lost WebGL context failed:', e); }
+        }
         // three.js rebuilds its GL state on restore, but its clear colour starts again from black.
         this.renderer.setClearColor(this.background, 1);
         this.resize();
@@ -215,6 +222,16 @@ export class Viewer {
   /** How many onFrame listeners are registered (teardown tests count them). */
   get frameListenerCount(): number {
     return this.frameListeners.size;
+  }
+
+  /**
+   * Called after a lost context has come back and onContextRestore resolved, before anything is
+   * drawn: rebuild here what has no CPU copy three.js could re-upload (render targets: a PMREM, a
+   * shadow). Returns the function that removes the listener.
+   */
+  afterContextRestore(fn: () => void): () => void {
+    this.restoredListeners.add(fn);
+    return () => this.restoredListeners.delete(fn);
   }
 
   onFrame(fn: () => void): () => void {

@@ -290,6 +290,18 @@ describe('kiosk', () => {
     // Mockup mode samples every texture: the atlas, the labels and the four mockup arrays.
     await page.evaluate(() => window.fadeatlas.setMode('mockup'));
     const before = await shot(page);
+    // Issue 18: the gallery environment (a PMREM render target, no CPU copy) is lit in every material.
+    const environments = (): Promise<{ maxLod: number; map: string | null }[]> => page.evaluate(() => {
+      const out: { maxLod: number; map: string | null }[] = [];
+      (window.fadeatlas.debug().objectRoot as { traverse(fn: (o: { material?: unknown }) => void): void }).traverse((o) => {
+        const m = o.material as { isFugitiveMaterial?: boolean; features: { environmentMaxLod: number }; uniforms: { envMap: { value: { uuid: string } | null } } } | undefined;
+        if (m?.isFugitiveMaterial) out.push({ maxLod: m.features.environmentMaxLod, map: m.uniforms.envMap.value?.uuid ?? null });
+      });
+      return out;
+    });
+    const envBefore = await environments();
+    expect(envBefore.length).toBeGreaterThan(0);
+    expect(envBefore.every((e) => e.maxLod > 0 && e.map), 'the default light has the gallery environment').toBe(true);
     await page.evaluate(async () => {
       const gl = (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext();
       const ext = gl.getExtension('WEBGL_lose_context')!;
@@ -300,6 +312,11 @@ describe('kiosk', () => {
     await page.waitForFunction(() => window.fadeatlas.debug().contextLosses === 1);
     // The textures dropped their CPU copies after upload: the object reads them again, then draws.
     await page.waitForFunction(() => window.fadeatlas.debug().contextRestores === 1, undefined, { timeout: 20_000 });
+    // The lost PMREM is prefiltered again and every material samples the new one (it once came back
+    // switched off, with the ambient term it replaces still left out: lit by the spot alone).
+    const envAfter = await environments();
+    expect(envAfter.map((e) => e.maxLod), 'the environment is on again after the restore').toEqual(envBefore.map((e) => e.maxLod));
+    expect(envAfter.every((e) => e.map && e.map !== envBefore[0].map), 'a PMREM made in the restored context').toBe(true);
     const after = await shot(page, 'kimono-after-context-loss');
     const diff = count(changed(before, after, 12));
     expect(diff, 'the restored frame matches the one before the loss').toBeLessThan(0.01 * VIEW.width * VIEW.height);
