@@ -15,6 +15,7 @@ import { launchChromium } from '../tests/e2e/chromium';
 import { demoInputHash } from '../tools/demo/ensure';
 import { type BenchRow, median } from './row';
 import { MODE_CASES } from './modes.bench';
+import { setSheenAndEnvironment } from './sheenCase';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist');
@@ -133,27 +134,6 @@ async function frameTimes(page: Page, frames: number): Promise<{ wallMs: number[
     }
     return { wallMs, cpuMs };
   }, { frames, warmup: WARMUP_FRAMES });
-}
-
-/**
- * Issue 18: original mode as before the sheen and the gallery environment (`plain`: no sheen layer
- * compiled, environment 0) or with both (the object's sheen, or a silk-like one where it states none,
- * and the default environment). Materials are reached through debug().objectRoot, after the state
- * change, so viewSync does not put the features back until the next change.
- */
-async function setSheenAndEnvironment(page: Page, on: boolean): Promise<void> {
-  await page.evaluate(async (on) => {
-    const api = window.fadeatlas as unknown as { setLight(l: { environment?: number }): void; frame(): Promise<void>; debug(): { objectRoot: { traverse(fn: (o: unknown) => void): void } | null } };
-    api.setLight({ environment: on ? undefined : 0 });
-    await api.frame();
-    api.debug().objectRoot?.traverse((o) => {
-      const m = (o as { material?: { isFugitiveMaterial?: boolean; setFeatures(f: { sheen: boolean }): void; uniforms: { fibreSheen: { value: { x: number; y: number; z: number; w: number; set(...v: number[]): void } } } } }).material;
-      if (!m?.isFugitiveMaterial) return;
-      m.setFeatures({ sheen: on });
-      const s = m.uniforms.fibreSheen.value;
-      if (on && Math.max(s.x, s.y, s.z) === 0) s.set(0.3, 0.3, 0.3, 0.35);
-    });
-  }, on);
 }
 
 interface DebugHooks {

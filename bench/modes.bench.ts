@@ -1,5 +1,7 @@
-// `npm run bench -- modes`: frame cost of every mode as a ratio to the original mode, and
-// FugitiveMaterial against MeshPhysicalMaterial with anisotropy, both objects at 1280 x 720.
+// `npm run bench -- modes`: frame cost of every mode as a ratio to the original mode, original mode
+// with sheen + gallery environment against it without them (issue 18), and FugitiveMaterial against
+// MeshPhysicalMaterial with anisotropy, both objects at 1280 x 720. FADEATLAS_BENCH_CASES=a,b runs
+// only those cases (names as in the rows: original, mockup, ..., plain, sheen+environment).
 // Modes are interleaved round by round in one page, so a load change on the shared machine moves
 // every mode alike and the ratios (taken within each round, then the median) stay comparable.
 import { build } from 'vite';
@@ -11,12 +13,14 @@ import { startStaticServer } from '../tools/staticServer';
 import { launchChromium } from '../tests/e2e/chromium';
 import { type BenchRow, median } from './row';
 import { cpuMs, gpuPids } from './gpuProcess';
+import { setSheenAndEnvironment } from './sheenCase';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist-modes');
 const OBJECTS = (process.env.FADEATLAS_BENCH_OBJECTS ?? 'kimono,dress').split(',');
 const ROUNDS = Number(process.env.FADEATLAS_BENCH_ROUNDS ?? 5);
 const FRAMES_PER_ROUND = Math.max(3, Number(process.env.FADEATLAS_BENCH_FRAMES ?? 5));
+const ONLY_CASES = process.env.FADEATLAS_BENCH_CASES?.split(',');
 const WIDTH = 1280;
 const HEIGHT = 720;
 
@@ -97,6 +101,8 @@ async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Se
       await p.evaluate(async ({ mode, diffuseOnly }) => {
         const d = (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug;
         await d.useReferenceMaterial(false);
+        // Every mode case with the default light (the gallery environment on; the plain case turns it off).
+        window.fadeatlas.setLight({ environment: undefined } as never);
         window.fadeatlas.setMode(mode as never, { diffuseOnly });
       }, { mode, diffuseOnly });
     };
@@ -108,18 +114,38 @@ async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Se
         await p.evaluate(() => (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug.useReferenceMaterial(true));
       },
     });
-    const t = await interleaved(page, cases, ROUNDS, gpuPid);
-    const original = t.get('original')!;
-    const rows: BenchRow[] = [
-      { name: `frame ${id} original (${WIDTH}x${HEIGHT}), wall`, median: median(original.wall), unit: 'ms', runs: ROUNDS, note: `median of ${ROUNDS} rounds x ${FRAMES_PER_ROUND} frames` },
-      { name: `frame ${id} original, GPU-process CPU`, median: median(original.gpu), unit: 'ms', runs: ROUNDS, note: 'SwiftShader: CPU ms per frame, all its threads' },
-    ];
+    // Issue 18: original mode as it was before sheen and environment, and with both, side by side.
+    cases.push(
+      { name: 'plain', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, false); } },
+      { name: 'sheen+environment', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, true); } },
+      // A breakdown, run only when named in FADEATLAS_BENCH_CASES.
+      { name: 'sheen-only', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, true, false); } },
+      { name: 'environment-only', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, false, true); } },
+    );
+    const chosen = ONLY_CASES ? cases.filter((c) => ONLY_CASES.includes(c.name)) : cases.filter((c) => !c.name.endsWith('-only'));
+    const t = await interleaved(page, chosen, ROUNDS, gpuPid);
+    const rows: BenchRow[] = [];
     const both = (name: string, num: Timing, den: Timing, goal: string): BenchRow[] => [
       ratioRow(`${name}, GPU-process CPU`, num.gpu, den.gpu, goal),
       ratioRow(`${name}, wall`, num.wall, den.wall, goal),
     ];
-    for (const m of MODE_CASES.slice(1)) rows.push(...both(`frame ${id} ${m.name} / original`, t.get(m.name)!, original, m.name === 'diffuse-only' ? 'goal < 1' : 'goal <= 1.3'));
-    rows.push(...both(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
+    const original = t.get('original');
+    if (original) {
+      rows.push(
+        { name: `frame ${id} original (${WIDTH}x${HEIGHT}), wall`, median: median(original.wall), unit: 'ms', runs: ROUNDS, note: `median of ${ROUNDS} rounds x ${FRAMES_PER_ROUND} frames` },
+        { name: `frame ${id} original, GPU-process CPU`, median: median(original.gpu), unit: 'ms', runs: ROUNDS, note: 'SwiftShader: CPU ms per frame, all its threads' },
+      );
+      for (const m of MODE_CASES.slice(1)) if (t.has(m.name)) rows.push(...both(`frame ${id} ${m.name} / original`, t.get(m.name)!, original, m.name === 'diffuse-only' ? 'goal < 1' : 'goal <= 1.3'));
+      if (t.has('MeshPhysicalMaterial')) rows.push(...both(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
+    }
+    const plain = t.get('plain'), sheened = t.get('sheen+environment');
+    if (plain && sheened) {
+      rows.push({ name: `frame ${id} original without sheen or environment, GPU-process CPU`, median: median(plain.gpu), unit: 'ms', runs: ROUNDS });
+      rows.push(...both(`frame ${id} original (sheen + environment) / original without them`, sheened, plain, 'goal <= 1.25'));
+    }
+    for (const part of ['sheen-only', 'environment-only']) {
+      if (plain && t.has(part)) rows.push(...both(`frame ${id} original (${part}) / original without sheen or environment`, t.get(part)!, plain, 'breakdown'));
+    }
     return rows;
   } finally {
     await context.close();
