@@ -21,31 +21,42 @@ float D_Charlie(float alpha, float NoH) {
   return (2.0 + invAlpha) * pow(sin2h, invAlpha * 0.5) / (2.0 * PI);
 }
 
-// Their fitted exponent of Lambda, interpolated on (1 - alpha)^2.
-float charlieL(float x, float alpha) {
-  float q = (1.0 - alpha) * (1.0 - alpha);
-  float a = mix(21.5473, 25.3245, q);
-  float b = mix(3.82987, 3.32435, q);
-  float c = mix(0.19823, 0.16801, q);
-  float d = mix(-1.9776, -1.27393, q);
-  float e = mix(-4.32054, -4.85967, q);
-  return a / (1.0 + b * pow(x, c)) + d * x + e;
+// Their fitted exponent of Lambda, L(x) = a / (1 + b x^c) + d x + e, its five coefficients
+// interpolated on (1 - alpha)^2: computed once per lobe evaluation, shared by both directions.
+struct CharlieFit { float a; float b; float c; float d; float e; float l05; };
+
+float charlieL(CharlieFit f, float x) {
+  return f.a / (1.0 + f.b * pow(x, f.c)) + f.d * x + f.e;
 }
 
-float Lambda_Charlie(float cosTheta, float alpha) {
-  return cosTheta < 0.5 ? exp(charlieL(cosTheta, alpha)) : exp(2.0 * charlieL(0.5, alpha) - charlieL(1.0 - cosTheta, alpha));
+CharlieFit charlieFit(float alpha) {
+  float q = (1.0 - alpha) * (1.0 - alpha);
+  CharlieFit f = CharlieFit(mix(21.5473, 25.3245, q), mix(3.82987, 3.32435, q), mix(0.19823, 0.16801, q), mix(-1.9776, -1.27393, q), mix(-4.32054, -4.85967, q), 0.0);
+  f.l05 = charlieL(f, 0.5);
+  return f;
+}
+
+// Lambda = exp(L(cos)) below 0.5, exp(2 L(0.5) - L(1 - cos)) above: one L either way (a select, not
+// both sides evaluated, which SwiftShader's lanes would otherwise do).
+float Lambda_Charlie(CharlieFit f, float cosTheta) {
+  bool low = cosTheta < 0.5;
+  float l = charlieL(f, low ? cosTheta : 1.0 - cosTheta);
+  return exp(low ? l : 2.0 * f.l05 - l);
 }
 
 // Visibility V = G / (4 NoV NoL), Smith with their Lambda (no terminator softening).
 float V_Charlie(float NoV, float NoL, float alpha) {
-  return 1.0 / ((1.0 + Lambda_Charlie(NoV, alpha) + Lambda_Charlie(NoL, alpha)) * (4.0 * max(NoV, MIN_COS) * max(NoL, MIN_COS)));
+  CharlieFit f = charlieFit(alpha);
+  return 1.0 / ((1.0 + Lambda_Charlie(f, NoV) + Lambda_Charlie(f, NoL)) * (4.0 * max(NoV, MIN_COS) * max(NoL, MIN_COS)));
 }
 
 // The lobe's directional albedo, 16 cosines by 8 roughnesses, integrated on the CPU (sheenReference.ts)
-// and injected as the define SHEEN_E_TABLE so both evaluations read the same numbers.
-const float SHEEN_E[] = SHEEN_E_TABLE;
+// and set as a uniform so both evaluations read the same numbers; entry o is [o >> 2][o & 3]. Not a
+// `const float[128]`: indexed per fragment, SwiftShader copies a constant array at every call.
+uniform vec4 sheenAlbedoTable[32];
+float sheenE(int o) { return sheenAlbedoTable[o >> 2][o & 3]; }
 
-// Directional albedo E(mu): bilinear in SHEEN_E.
+// Directional albedo E(mu): bilinear in the table.
 float E_Sheen(float NoV, float roughness) {
   float x = saturate(NoV) * 15.0;
   float y = (clamp(roughness, MIN_SHEEN_ROUGHNESS, 1.0) - MIN_SHEEN_ROUGHNESS) / (1.0 - MIN_SHEEN_ROUGHNESS) * 7.0;
@@ -54,8 +65,8 @@ float E_Sheen(float NoV, float roughness) {
   float fx = x - float(i0);
   float fy = y - float(j0);
   int o = i0 * 8 + j0;
-  float a = mix(SHEEN_E[o], SHEEN_E[o + 8], fx);
-  float b = mix(SHEEN_E[o + 1], SHEEN_E[o + 9], fx);
+  float a = mix(sheenE(o), sheenE(o + 8), fx);
+  float b = mix(sheenE(o + 1), sheenE(o + 9), fx);
   return mix(a, b, fy);
 }
 

@@ -124,7 +124,9 @@ export function sheenLobe(sheen: SheenParams, wi: ArrayLike<number>, wo: ArrayLi
   return out;
 }
 
-/** The table as a GLSL array constructor (`float[128](...)`), the shader's SHEEN_E_TABLE define. */
-export function sheenAlbedoGlsl(): string {
-  return `float[${SHEEN_E_MU * SHEEN_E_R}](${SHEEN_ALBEDO_TABLE.map((v) => (v === 0 ? '0.0' : v.toExponential(6))).join(', ')})`;
-}
+/**
+ * The table as FugitiveMaterial's uniform `sheenAlbedoTable` (vec4[32], entry o at [o >> 2][o & 3]),
+ * shared by every material. A uniform, not a GLSL `const float[128]`: a constant array indexed per
+ * fragment is copied into local memory at every call on SwiftShader (issue 18's cost).
+ */
+export const SHEEN_ALBEDO_TABLE_F32: Float32Array = new Float32Array(SHEEN_ALBEDO_TABLE);

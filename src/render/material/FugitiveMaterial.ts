@@ -13,10 +13,6 @@ import { GLSL3, RawShaderMaterial, DoubleSide, type Side } from 'three';
 import { createFugitiveUniforms, type FugitiveUniforms } from './fugitiveUniforms';
 import { MAX_LIGHTS, MAX_REGIONS } from './limits';
 import { FUGITIVE_FRAGMENT_SHADER, FUGITIVE_VERTEX_SHADER } from './shaderChunks';
-import { sheenAlbedoGlsl } from '../sheenReference';
-
-// Issue 18: the sheen albedo table, made on the CPU, so both evaluations read the same numbers.
-const SHEEN_E_TABLE = sheenAlbedoGlsl();
 
 /** today: the scan's colour with fibre defaults; mockup: regions take their mockup's 13 channels;
  * transfer: regions keep their surface but their colour moves to target statistics (spectral, reference). */
@@ -66,7 +62,6 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
     // Array sizes: one definition in TS, injected so the shader's arrays match the uniforms.
     MAX_LIGHTS,
     MAX_REGIONS,
-    SHEEN_E_TABLE,
     FUGITIVE_MODE: MODE_DEFINE[f.mode],
     TONE_MAPPING: TONE_DEFINE[f.toneMapping],
     DEBUG_OUTPUT: DEBUG_DEFINE[f.debugOutput],

@@ -4,6 +4,7 @@
 import { Matrix3, Vector3, Vector4, type Texture } from 'three';
 
 import { MAX_LIGHTS, MAX_REGIONS } from './limits';
+import { SHEEN_ALBEDO_TABLE_F32 } from '../sheenReference';
 
 export { MAX_LIGHTS, MAX_REGIONS };
 
@@ -29,6 +30,8 @@ export interface FugitiveUniforms {
   fibreSheen: { value: Vector4 };
   /** Per region slot, the same packing (4 floats each). */
   regionSheen: { value: Float32Array };
+  /** Issue 18: the sheen lobe's albedo table (sheenReference.ts), one array shared by every material. */
+  sheenAlbedoTable: { value: Float32Array };
   /** Issue 18: the PMREM cube map of the gallery room (read under the `environment` feature) and its tint x intensity. */
   envMap: { value: Texture | null };
   environmentColour: { value: Vector3 };
@@ -90,6 +93,7 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     fibreRoughness: { value: new Vector3(FIBRE_DEFAULTS.alphaX, FIBRE_DEFAULTS.alphaY, FIBRE_DEFAULTS.rotationRad) },
     fibreSheen: { value: new Vector4(0, 0, 0, 0.5) },
     regionSheen: { value: new Float32Array(MAX_REGIONS * 4) },
+    sheenAlbedoTable: { value: SHEEN_ALBEDO_TABLE_F32 },
     envMap: { value: null },
     environmentColour: { value: new Vector3() },
     regionLabel: { value: new Int32Array(MAX_REGIONS) },
