@@ -104,6 +104,9 @@ vec4 sheenAt(vec4 weights) {
 #ifndef USE_SHEEN
   return vec4(0.0, 0.0, 0.0, 0.5);
 #endif
+#if FUGITIVE_MODE == 0 && !defined(OVERLAY)
+  return fibreSheen; // today's mode has no region weights (surfaceAt leaves them 0): the same value, no loop
+#endif
   float wSum = weights.x + weights.y + weights.z + weights.w;
   vec4 s = fibreSheen * (1.0 - wSum);
   for (int k = 0; k < MAX_REGIONS; k++) s += regionSheen[k] * weights[k];
