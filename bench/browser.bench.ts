@@ -15,6 +15,7 @@ import { launchChromium } from '../tests/e2e/chromium';
 import { demoInputHash } from '../tools/demo/ensure';
 import { type BenchRow, median } from './row';
 import { MODE_CASES } from './modes.bench';
+import { setSheenAndEnvironment } from './sheenCase';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist');
@@ -255,6 +256,19 @@ export async function runBrowserBench(): Promise<BenchRow[]> {
         });
       }
       await page.evaluate(() => window.fadeatlas.setMode('original', { diffuseOnly: false }));
+
+      // Issue 18: sheen + environment against the plain original mode, alternated in one page (A B A B).
+      const plain: number[] = [], sheened: number[] = [];
+      for (let round = 0; round < 2; round++) {
+        await setSheenAndEnvironment(page, false);
+        plain.push(...(await frameTimes(page, FRAMES / 2)).wallMs);
+        await setSheenAndEnvironment(page, true);
+        sheened.push(...(await frameTimes(page, FRAMES / 2)).wallMs);
+      }
+      rows.push({ name: `frame ${id} original, no sheen or environment`, median: median(plain), unit: 'ms', runs: plain.length });
+      rows.push({ name: `frame ${id} original + sheen + environment`, median: median(sheened), unit: 'ms', runs: sheened.length });
+      rows.push({ name: `frame ${id} (sheen + environment) / original`, median: median(sheened) / median(plain), unit: 'ratio', runs: sheened.length, note: 'goal <= 1.25' });
+      await page.evaluate(() => window.fadeatlas.setLight({ environment: undefined }));
 
       const has = await hooks(page);
       if (has.referenceMaterial) {

@@ -31,6 +31,13 @@ export interface FugitiveFeatures {
   /** Tint the fugitive regions (segmentation check). */
   overlay: boolean;
   debugOutput: FugitiveDebugOutput;
+  /**
+   * Issue 18: the gallery environment's image-based light, with the PMREM's last mip level
+   * (ENVMAP_MAX_LOD); 0 = off (the paper's reproduction: spot plus ambient only).
+   */
+  environmentMaxLod: number;
+  /** Issue 18: evaluate the sheen layer (off when the object states no sheen anywhere: no cost). */
+  sheen: boolean;
 }
 
 const MODE_DEFINE: Record<FugitiveMode, number> = { today: 0, mockup: 1, transfer: 2 };
@@ -46,6 +53,8 @@ export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
   diffuseOnly: false,
   overlay: false,
   debugOutput: 'none',
+  environmentMaxLod: 0,
+  sheen: false,
 });
 
 function definesFor(f: FugitiveFeatures): Record<string, string | number> {
@@ -60,6 +69,11 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
   if (f.useTangent) d.USE_TANGENT = '';
   if (f.diffuseOnly) d.DIFFUSE_ONLY = '';
   if (f.overlay) d.OVERLAY = '';
+  if (f.sheen) d.USE_SHEEN = '';
+  if (f.environmentMaxLod > 0) {
+    d.USE_ENVIRONMENT = '';
+    d.ENVMAP_MAX_LOD = f.environmentMaxLod.toFixed(1);
+  }
   return d;
 }
 
