@@ -19,7 +19,9 @@ async function buffer(page: Page): Promise<{ width: number; css: number; scale: 
 
 describe('adaptive quality', () => {
   it('lowers the resolution while the kiosk turns the object, and draws full resolution when still', async () => {
-    const page = await chromium.open('object=dress&kiosk=1&kioskAttract=1&kioskReset=600');
+    // Attract after 5 s idle: long enough that the loop, stopped by the mouse, is seen stopped (with
+    // sheen a SwiftShader frame can take over a second, and 1 s of idle restarted it between polls).
+    const page = await chromium.open('object=dress&kiosk=1&kioskAttract=5&kioskReset=600');
     const start = await buffer(page);
     expect(start.width).toBe(start.css);
     await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === true, undefined, { timeout: 45_000 });
@@ -41,11 +43,11 @@ describe('adaptive quality', () => {
     expect(stillWidth).toBe(moving.css);
     // Stop the loop: the still view is drawn once more at full resolution.
     await page.mouse.move(3, 3);
-    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 30_000 });
+    await page.waitForFunction(() => window.fadeatlas.kiosk()?.attracting === false, undefined, { timeout: 30_000, polling: 100 });
     await page.waitForFunction(
       () => (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext().drawingBufferWidth === (document.getElementById('canvas') as HTMLCanvasElement).clientWidth,
       undefined,
-      { timeout: 30_000 },
+      { timeout: 30_000, polling: 100 },
     );
     await page.context().close();
   });
