@@ -22,10 +22,10 @@ export default defineConfig({
           globalSetup: ['tests/e2e/globalSetup.ts'],
           testTimeout: 180_000,
           hookTimeout: 300_000,
-          // Two files at a time: a file's page mostly waits on one renderer thread and the GPU
-          // process (SwiftShader), so a second file fills the other core (measured in the note).
-          fileParallelism: true,
-          maxWorkers: 2,
+          // One file at a time. (Two at a time needs the unit project's maxWorkers to match, or
+          // Vitest refuses to run both projects in one run; not measured to pay on 2 cores yet.)
+          fileParallelism: false,
+          maxWorkers: 1,
         },
       },
     ],
