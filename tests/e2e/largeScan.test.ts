@@ -12,29 +12,18 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
 import { decode } from 'fast-png';
-import { readEnvi, writeEnvi, type HyperCube } from '../../src/spectral';
+import { readEnvi, writeEnvi } from '../../src/spectral';
 import type { ObjectManifest } from '../../src/dataset';
 import { bakeUnmixing } from '../../tools/bakeUnmixing';
 import { resolveBudget } from '../../src/dataset';
 import { openPage, useChromium, waitForReady } from './chromium';
+import { tiledCube } from '../fixtures/tiledCube';
 
 const chromium = useChromium({ beforeAll, afterAll });
 const datasets = fileURLToPath(new URL('../../public/datasets/', import.meta.url));
 const MAX_CUBE_BYTES = 32 * 1024 * 1024;
 let temp: string;
 let folder: string;
-
-function tiled(cube: HyperCube, n: number): HyperCube {
-  const { width, height, bands } = cube;
-  const data = new Float32Array(width * n * height * n * bands);
-  for (let y = 0; y < height * n; y++) {
-    for (let x = 0; x < width * n; x++) {
-      const from = ((y % height) * width + (x % width)) * bands;
-      data.set(cube.data.subarray(from, from + bands), (y * width * n + x) * bands);
-    }
-  }
-  return { width: width * n, height: height * n, bands, wavelengths: cube.wavelengths, data };
-}
 
 beforeAll(async () => {
   temp = mkdtempSync(join(tmpdir(), 'fadeatlas-large-scan-'));
@@ -43,7 +32,7 @@ beforeAll(async () => {
   const manifest = JSON.parse(readFileSync(join(folder, 'object.json'), 'utf8')) as ObjectManifest;
   const hsi = manifest.hyperspectral![0];
   const cube = readEnvi(readFileSync(join(folder, hsi.header!), 'utf8'), readFileSync(join(folder, hsi.data!)));
-  const files = writeEnvi(tiled(cube, 3), { interleave: 'bil', dataType: 2, reflectanceScaleFactor: 10000 });
+  const files = writeEnvi(tiledCube(cube, 3), { interleave: 'bil', dataType: 2, reflectanceScaleFactor: 10000 });
   writeFileSync(join(folder, hsi.header!), files.header);
   writeFileSync(join(folder, hsi.data!), new Uint8Array(files.data));
   const baked = await bakeUnmixing(folder, { ...manifest, id: 'dress-large', title: 'Dress with a large scan' }, () => undefined, () => undefined, resolveBudget({}).budget, { workers: 2 });

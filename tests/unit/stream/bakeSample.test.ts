@@ -17,24 +17,13 @@ import { writeEnvi, type HyperCube } from '../../../src/spectral';
 import { buildSpectralModelFromObject, buildTimeline, detailColourStats, type SpectralModel } from '../../../src/spectral/timeline';
 import { bakeUnmixing } from '../../../tools/bakeUnmixing';
 import { loadDemoObject, type DemoObject } from '../spectral-timeline/demoObjects';
+import { tiledCube } from '../../fixtures/tiledCube';
 
 const TILES = 3;
 let root: string;
 let dress: DemoObject;
 let manifest: ObjectManifest;
 const budget = resolveBudget({ maxCubeBytes: 32 * 1024 * 1024 }).budget;
-
-function tiled(cube: HyperCube, n: number): HyperCube {
-  const { width, height, bands } = cube;
-  const data = new Float32Array(width * n * height * n * bands);
-  for (let y = 0; y < height * n; y++) {
-    for (let x = 0; x < width * n; x++) {
-      const from = ((y % height) * width + (x % width)) * bands;
-      data.set(cube.data.subarray(from, from + bands), (y * width * n + x) * bands);
-    }
-  }
-  return { width: width * n, height: height * n, bands, wavelengths: cube.wavelengths, data };
-}
 
 function fsFetch(folder: string): { fetchBytes: FetchBytes; requested: string[] } {
   const requested: string[] = [];
@@ -58,7 +47,7 @@ beforeAll(async () => {
     writeFileSync(join(root, path), text);
   }
   // int16 x 10000, as the demo writes it: the tiled scan decodes to exactly the dress's values.
-  const files = writeEnvi(tiled(dress.cube, TILES), { interleave: 'bil', dataType: 2, reflectanceScaleFactor: 10000 });
+  const files = writeEnvi(tiledCube(dress.cube, TILES), { interleave: 'bil', dataType: 2, reflectanceScaleFactor: 10000 });
   mkdirSync(dirname(join(root, hsi(m).header!)), { recursive: true });
   writeFileSync(join(root, hsi(m).header!), files.header);
   writeFileSync(join(root, hsi(m).data!), new Uint8Array(files.data));
