@@ -27,7 +27,9 @@ describe('peer bench', () => {
     const src = resolve(import.meta.dirname, '../../../src');
     const walk = (dir: string): string[] =>
       readdirSync(dir).flatMap((f) => (statSync(join(dir, f)).isDirectory() ? walk(join(dir, f)) : [join(dir, f)]));
-    const offenders = walk(src).filter((f) => /\.(ts|js|html)$/.test(f) && readFileSync(f, 'utf8').includes('model-viewer'));
+    // The package's specifier anywhere (an import, a dynamic import, a script src), not the word in
+    // prose: the contact shadow's comment names model-viewer as the technique's source.
+    const offenders = walk(src).filter((f) => /\.(ts|js|html)$/.test(f) && readFileSync(f, 'utf8').includes('@google/model-viewer'));
     expect(offenders).toEqual([]);
   });
 });
