@@ -57,6 +57,7 @@ interface TextureReport {
   bytes: number;
   released: boolean;
   cpuBytes: number;
+  renderTarget: boolean;
 }
 
 /** Every texture the object's materials sample: its GPU estimate, and what CPU pixels it still holds. */
@@ -69,11 +70,11 @@ async function textures(page: Page): Promise<TextureReport[]> {
       const mesh = o as { isMesh?: boolean; material?: { uniforms?: Record<string, { value: unknown }> } };
       if (!mesh.isMesh) return;
       for (const u of Object.values(mesh.material?.uniforms ?? {})) {
-        const t = u.value as { isTexture?: boolean; name: string; userData: { released?: boolean }; image?: { data?: ArrayBufferView | null }; mipmaps?: { data?: ArrayBufferView }[] };
+        const t = u.value as { isTexture?: boolean; isRenderTargetTexture?: boolean; name: string; userData: { released?: boolean }; image?: { data?: ArrayBufferView | null }; mipmaps?: { data?: ArrayBufferView }[] };
         if (!t?.isTexture || seen.has(t)) continue;
         seen.add(t);
         const cpu = (t.image?.data?.byteLength ?? 0) + (t.mipmaps ?? []).reduce((s, m) => s + (m?.data?.byteLength ?? 0), 0);
-        out.push({ name: t.name, bytes: bytes.get(t.name) ?? -1, released: !!t.userData.released, cpuBytes: cpu });
+        out.push({ name: t.name, bytes: bytes.get(t.name) ?? -1, released: !!t.userData.released, cpuBytes: cpu, renderTarget: !!t.isRenderTargetTexture });
       }
     });
     return out;
@@ -120,8 +121,10 @@ describe('GPU copies (ASTC 4x4, BC7)', () => {
     // Visitor mode keeps no CPU pixels of any texture once it is on the GPU.
     for (const choice of ['auto', 'off'] as const) {
       for (const t of results[choice].textures) {
-        expect(t.released, `${choice}: ${t.name} released`).toBe(true);
         expect(t.cpuBytes, `${choice}: ${t.name} CPU bytes`).toBe(0);
+        // Drawn on the GPU (the gallery environment's PMREM, issue 18): never had CPU pixels to release.
+        if (t.renderTarget) continue;
+        expect(t.released, `${choice}: ${t.name} released`).toBe(true);
         expect(t.bytes, `${choice}: ${t.name} keeps its GPU estimate`).toBeGreaterThan(0);
       }
     }
