@@ -1,6 +1,6 @@
 // The ambient term (issue 18): the hemisphere ambient of lights.glsl and, under USE_ENVIRONMENT, a
-// gallery room (three.js RoomEnvironment prefiltered by PMREMGenerator, a mipmapped cube map) tinted
-// by the key light's colour. Sheen layers over both (KHR_materials_sheen albedo scaling). The CPU twin
+// gallery room (three.js RoomEnvironment: its specular prefiltered by PMREMGenerator, a mipmapped cube
+// map; its diffuse as spherical harmonics) tinted by the key light's colour. Sheen layers over both (the scaling of sheen.glsl). The CPU twin
 // (brdfReference.shadePixel) evaluates the hemisphere part; the environment is checked by eye and bench.
 #include <common>
 #include <lights>
@@ -12,6 +12,17 @@
 uniform samplerCube envMap;
 // The key light's linear-sRGB colour (from its SPD, as the spot's) times the environment intensity.
 uniform vec3 environmentColour;
+// The room's diffuse light E(n) / pi as nine spherical-harmonic terms, colour and intensity folded in
+// (src/render/roomSh.ts, shDiffuseCoefficients): on SwiftShader a polynomial costs less than a cube lookup.
+uniform vec3 environmentDiffuseSh[9];
+
+// Ramamoorthi and Hanrahan 2001: irradiance from 9 SH coefficients, a quadratic in the unit normal.
+vec3 environmentDiffuse(vec3 n) {
+  vec3 r = environmentDiffuseSh[0] + environmentDiffuseSh[1] * n.y + environmentDiffuseSh[2] * n.z + environmentDiffuseSh[3] * n.x;
+  r += environmentDiffuseSh[4] * (n.x * n.y) + environmentDiffuseSh[5] * (n.y * n.z) + environmentDiffuseSh[6] * (n.z * n.z);
+  r += environmentDiffuseSh[7] * (n.x * n.z) + environmentDiffuseSh[8] * (n.x * n.x - n.y * n.y);
+  return max(r, vec3(0.0));
+}
 
 // Inverse of PMREMGenerator.lodToRoughness (Filament's perceptualRoughnessToLod); ENVMAP_MAX_LOD is injected.
 float roughnessToMip(float roughness) {
@@ -53,23 +64,16 @@ vec2 DFGApprox(float NoV, float roughness) {
 #endif
 
 // Ambient and environment light reflected towards o, with the sheen layer over it.
-vec3 ambientLight(Surface s, ShadingFrame fr, vec3 o, vec4 sheen) {
-  float NoV = saturate(dot(fr.n, o));
-#ifdef USE_SHEEN
-  float Ev = E_Sheen(NoV, sheen.a);
-  float base = max(0.0, 1.0 - maxComponent(sheen.rgb) * Ev);
-#else
-  float Ev = 0.0;
-  float base = 1.0;
-#endif
+vec3 ambientLight(Surface s, ShadingFrame fr, vec3 o, SheenView sheen) {
+  float NoV = saturate(sheen.NoV);
   float w = 0.5 + 0.5 * dot(fr.n, ambientUp);
   vec3 irradiance = mix(ambientGround, ambientSky, w); // uniform radiance: rho_d L for Lambert
   vec3 specular = vec3(0.0);
 #ifdef USE_ENVIRONMENT
-  // Diffuse from the PMREM's roughest level (three.js getIBLIrradiance / pi).
-  irradiance += environmentColour * textureLod(envMap, fr.n, ENVMAP_MAX_LOD).rgb;
+  // Diffuse from the room's spherical harmonics (as three.js's LightProbe; before, the PMREM's roughest level).
+  irradiance += environmentDiffuse(fr.n);
   vec2 fab = DFGApprox(NoV, sqrt(max(sqrt(s.ax * s.ay), MIN_ALPHA)));
   specular = s.specular * (s.f0 * fab.x + fab.y) * iblAnisotropicRadiance(fr, o, s.ax, s.ay);
 #endif
-  return base * (s.diffuse * irradiance + specular) + sheen.rgb * Ev * irradiance;
+  return sheen.scale * (s.diffuse * irradiance + specular) + sheen.colour * sheen.Ev * irradiance;
 }

@@ -51,20 +51,22 @@ layout(location = 0) out highp vec4 fragColour;
 // Per-light terms go inside the loop beside specularLobe (the sheen lobe is there), image-based
 // light beside the ambient term; per-region surface channels are filled in regionSurface /
 // mockupSurface and blended by accumulateSurface / scaledSurface (svbrdf.glsl).
-// sheen: linear sheen colour and roughness (sheenAt), layered over each light's f and the ambient.
+// sheen: linear sheen colour and roughness (sheenAt), layered over each light's f and the ambient;
+// its view-dependent terms once per fragment (sheenView), not per light.
 vec3 shade(Surface s, ShadingFrame fr, vec3 p, vec3 o, vec4 sheen) {
   vec3 radiance = vec3(0.0);
   vec3 fd = diffuseLobe(s.diffuse);
+  SheenView sv = sheenView(sheen, o, fr.n);
   for (int k = 0; k < MAX_LIGHTS; k++) {
     if (k >= lightCount) break;
     vec3 l;
     vec3 E = lightArrival(k, p, l);
     float NoL = dot(fr.n, l);
     if (NoL <= 0.0) continue;
-    vec3 f = withSheen(fd + specularLobe(s.specular, s.f0, s.ax, s.ay, l, o, fr.n, fr.t, fr.b), sheen, l, o, fr.n);
+    vec3 f = withSheen(fd + specularLobe(s.specular, s.f0, s.ax, s.ay, l, o, fr.n, fr.t, fr.b), sv, l, o, fr.n);
     radiance += f * E * NoL;
   }
-  return radiance + ambientLight(s, fr, o, sheen);
+  return radiance + ambientLight(s, fr, o, sv);
 }
 
 #if FUGITIVE_MODE != 0

@@ -1,6 +1,9 @@
-// Cloth sheen lobe added to the paper's f = f_d + f_s (issue 18): Charlie distribution and visibility
-// (Estevez and Kulla 2017) and the glTF KHR_materials_sheen albedo scaling of the base lobes.
+// Cloth sheen lobe added to the paper's f = f_d + f_s (issue 18): the Charlie distribution (Estevez
+// and Kulla 2017) with the Neubelt and Pettineo 2013 visibility, and the base lobes scaled by the
+// energy the sheen reflects towards the viewer (Filament's sheen scaling, 1 - max3(c) E(NoV)).
 // Mirrored by src/render/sheenReference.ts (which also makes the albedo table); one term per function.
+// Everything that depends only on the viewer is computed once per fragment (SheenView), so a light
+// adds one pow (the distribution) and a few multiplies.
 #include <common>
 
 // Sheen roughness below this makes the Charlie lobe a spike no 8-bit output resolves (three.js clamps the same).
@@ -21,33 +24,10 @@ float D_Charlie(float alpha, float NoH) {
   return (2.0 + invAlpha) * pow(sin2h, invAlpha * 0.5) / (2.0 * PI);
 }
 
-// Their fitted exponent of Lambda, L(x) = a / (1 + b x^c) + d x + e, its five coefficients
-// interpolated on (1 - alpha)^2: computed once per lobe evaluation, shared by both directions.
-struct CharlieFit { float a; float b; float c; float d; float e; float l05; };
-
-float charlieL(CharlieFit f, float x) {
-  return f.a / (1.0 + f.b * pow(x, f.c)) + f.d * x + f.e;
-}
-
-CharlieFit charlieFit(float alpha) {
-  float q = (1.0 - alpha) * (1.0 - alpha);
-  CharlieFit f = CharlieFit(mix(21.5473, 25.3245, q), mix(3.82987, 3.32435, q), mix(0.19823, 0.16801, q), mix(-1.9776, -1.27393, q), mix(-4.32054, -4.85967, q), 0.0);
-  f.l05 = charlieL(f, 0.5);
-  return f;
-}
-
-// Lambda = exp(L(cos)) below 0.5, exp(2 L(0.5) - L(1 - cos)) above: one L either way (a select, not
-// both sides evaluated, which SwiftShader's lanes would otherwise do).
-float Lambda_Charlie(CharlieFit f, float cosTheta) {
-  bool low = cosTheta < 0.5;
-  float l = charlieL(f, low ? cosTheta : 1.0 - cosTheta);
-  return exp(low ? l : 2.0 * f.l05 - l);
-}
-
-// Visibility V = G / (4 NoV NoL), Smith with their Lambda (no terminator softening).
-float V_Charlie(float NoV, float NoL, float alpha) {
-  CharlieFit f = charlieFit(alpha);
-  return 1.0 / ((1.0 + Lambda_Charlie(f, NoV) + Lambda_Charlie(f, NoL)) * (4.0 * max(NoV, MIN_COS) * max(NoL, MIN_COS)));
+// Neubelt and Pettineo 2013, "Crafting a Next-Gen Material Pipeline for The Order: 1886": the cloth
+// visibility V = 1 / (4 (NoL + NoV - NoL NoV)), clamped to 1 as Filament and three.js do.
+float V_Neubelt(float NoV, float NoL) {
+  return saturate(1.0 / (4.0 * max(NoL + NoV - NoL * NoV, 1e-4)));
 }
 
 // The lobe's directional albedo, 16 cosines by 8 roughnesses, integrated on the CPU (sheenReference.ts)
@@ -72,31 +52,42 @@ float E_Sheen(float NoV, float roughness) {
 
 float maxComponent(vec3 c) { return max(c.r, max(c.g, c.b)); }
 
-// KHR_materials_sheen: the base lobes lose the energy the sheen layer reflects,
-// scale = min(1 - max3(c) E(NoV), 1 - max3(c) E(NoL)).
-float sheenAlbedoScaling(vec4 sheen, float NoV, float NoL) {
-  float m = maxComponent(sheen.rgb);
-  return max(0.0, min(1.0 - m * E_Sheen(NoV, sheen.a), 1.0 - m * E_Sheen(NoL, sheen.a)));
+// The sheen as seen from o: its colour and alpha, its albedo towards o and the scaling of the base lobes.
+struct SheenView { vec3 colour; float alpha; float NoV; float Ev; float scale; };
+
+// Filament's sheen scaling: the base lobes lose the energy the sheen layer reflects towards o,
+// scale = 1 - max3(c) E(NoV); a white Lambertian base under a white sheen then reflects exactly what it receives.
+SheenView sheenView(vec4 sheen, vec3 o, vec3 n) {
+  SheenView v;
+  v.colour = sheen.rgb;
+  v.alpha = sheenAlpha(sheen.a);
+  v.NoV = dot(n, o);
+#ifdef USE_SHEEN
+  v.Ev = E_Sheen(saturate(v.NoV), sheen.a);
+  v.scale = max(0.0, 1.0 - maxComponent(sheen.rgb) * v.Ev);
+#else
+  v.Ev = 0.0;
+  v.scale = 1.0;
+#endif
+  return v;
 }
 
 // f_sheen = c D V (linear RGB), 0 below the horizon of light or viewer.
-vec3 sheenLobe(vec4 sheen, vec3 i, vec3 o, vec3 n) {
+vec3 sheenLobe(SheenView v, vec3 i, vec3 o, vec3 n) {
   float NoI = dot(n, i);
-  float NoO = dot(n, o);
-  if (NoI <= 0.0 || NoO <= 0.0) return vec3(0.0);
-  float alpha = sheenAlpha(sheen.a);
+  if (NoI <= 0.0 || v.NoV <= 0.0) return vec3(0.0);
   vec3 h = normalizeOr(i + o, n);
-  return sheen.rgb * (D_Charlie(alpha, saturate(dot(n, h))) * V_Charlie(NoO, NoI, alpha));
+  return v.colour * (D_Charlie(v.alpha, saturate(dot(n, h))) * V_Neubelt(v.NoV, NoI));
 }
 
-// The sheen layer over a base BRDF value f for one light: f scaled by the albedo scaling, plus the sheen lobe.
+// The sheen layer over a base BRDF value f for one light: f scaled, plus the sheen lobe.
 // Without USE_SHEEN (an object with no sheen anywhere) the layer compiles away: today's shader exactly.
-vec3 withSheen(vec3 f, vec4 sheen, vec3 i, vec3 o, vec3 n) {
+vec3 withSheen(vec3 f, SheenView v, vec3 i, vec3 o, vec3 n) {
 #ifndef USE_SHEEN
   return f;
 #endif
-  if (maxComponent(sheen.rgb) <= 0.0) return f;
-  return f * sheenAlbedoScaling(sheen, saturate(dot(n, o)), saturate(dot(n, i))) + sheenLobe(sheen, i, o, n);
+  if (maxComponent(v.colour) <= 0.0) return f;
+  return f * v.scale + sheenLobe(v, i, o, n);
 }
 
 // The surface's sheen: the fibre default outside the regions, region slots blended by their weights.

@@ -4,7 +4,7 @@
 import { lightColourLinearSrgb, lightLinearSrgb, linearToSrgb, type LightSource } from '../colour';
 import type { LightParams } from './material/lightParams';
 import { MAX_LIGHTS } from './material/limits';
-import { sheenAlbedo, sheenAlbedoScaling, sheenLobe, type SheenParams } from './sheenReference';
+import { sheenAlbedo, sheenLobe, sheenScaling, type SheenParams } from './sheenReference';
 
 export type Vec3 = [number, number, number];
 type Vec3Like = ArrayLike<number>;
@@ -94,9 +94,8 @@ export function evalBrdf(
   for (let c = 0; c < 3; c++) out[c] = params.diffuseLinear[c] / Math.PI + params.specularLinear[c] * spec;
   const sh = params.sheen;
   if (sh && Math.max(sh.colour[0], sh.colour[1], sh.colour[2]) > 0) {
-    // The sheen layer (shader withSheen): base scaled by the KHR_materials_sheen albedo scaling, plus c D V.
-    const clampCos = (v: number): number => Math.min(Math.max(v, 0), 1);
-    const k = sheenAlbedoScaling(sh, clampCos(dot(n, wo)), clampCos(dot(n, wi)));
+    // The sheen layer (shader withSheen): base scaled by 1 - max3(c) E(NoV), plus c D V.
+    const k = sheenScaling(sh, Math.min(Math.max(dot(n, wo), 0), 1));
     const lobe = sheenLobe(sh, wi, wo, n, [0, 0, 0]);
     for (let c = 0; c < 3; c++) out[c] = out[c] * k + lobe[c];
   }

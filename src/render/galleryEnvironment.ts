@@ -4,14 +4,15 @@
 import { PMREMGenerator, type Texture, type WebGLRenderer } from 'three';
 import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import type { FugitiveMaterial } from './material';
+import { ROOM_RADIANCE_SH, shDiffuseCoefficients, shMeanRadianceSeen } from './roomSh';
 
 /**
- * The mean radiance of the prefiltered room's roughest level over the normals of a sphere seen from
- * the front and a little above (the room is brighter overhead), measured on SwiftShader
- * (tests/e2e/sheen.test.ts checks it): dividing by it makes environment intensity 1 light a white
- * diffuser about as an ambient term of intensity 1 in the same light colour does.
+ * The mean radiance a white diffuser reflects under the room, over the normals of a sphere seen from
+ * the front and a little above (the room is brighter overhead), from the room's spherical harmonics
+ * (tests/e2e/sheen.test.ts measures it on the rendered sphere): dividing by it makes environment
+ * intensity 1 light a white diffuser about as an ambient term of intensity 1 in the same light colour does.
  */
-export const ROOM_MEAN_RADIANCE = 1.51;
+export const ROOM_MEAN_RADIANCE = shMeanRadianceSeen(ROOM_RADIANCE_SH);
 
 export interface GalleryEnvironment {
   /** The PMREM cube texture (mipmapped: level k prefiltered for roughness lodToRoughness(k)). */
@@ -42,5 +43,6 @@ export function setEnvironment(material: FugitiveMaterial, env: GalleryEnvironme
   const k = on ? intensity / ROOM_MEAN_RADIANCE : 0;
   material.uniforms.envMap.value = on ? env.texture : null;
   material.uniforms.environmentColour.value.set(colourLinear[0] * k, colourLinear[1] * k, colourLinear[2] * k);
+  shDiffuseCoefficients(ROOM_RADIANCE_SH, [colourLinear[0] * k, colourLinear[1] * k, colourLinear[2] * k], material.uniforms.environmentDiffuseSh.value);
   material.setFeatures({ environmentMaxLod: on ? env.maxLod : 0 });
 }

@@ -1,6 +1,7 @@
-// CPU twin of shaders/sheen.glsl (issue 18): the Charlie sheen lobe (Estevez and Kulla 2017, with
-// their visibility fit), its directional albedo as a small table, and the KHR_materials_sheen albedo
-// scaling of the base lobes. Float64; the shader reads the same table (injected as a const array).
+// CPU twin of shaders/sheen.glsl (issue 18): the Charlie sheen lobe (Estevez and Kulla 2017's
+// distribution, Neubelt and Pettineo 2013's visibility), its directional albedo as a small table, and
+// the scaling of the base lobes by what the sheen reflects. Float64; the shader reads the same table
+// (set as the uniform sheenAlbedoTable).
 
 /** Sheen roughness below this is a spike no 8-bit output resolves (three.js clamps the same). */
 export const MIN_SHEEN_ROUGHNESS = 0.07;
@@ -27,21 +28,13 @@ export function dCharlie(alpha: number, NoH: number): number {
   return ((2 + inv) * Math.pow(sin2h, inv * 0.5)) / (2 * Math.PI);
 }
 
-/** Estevez and Kulla 2017, the fitted exponent of their Lambda (interpolated on (1 - alpha)^2). */
-function charlieL(x: number, alpha: number): number {
-  const q = (1 - alpha) * (1 - alpha);
-  const mix = (u: number, v: number): number => u + (v - u) * q;
-  return mix(21.5473, 25.3245) / (1 + mix(3.82987, 3.32435) * Math.pow(x, mix(0.19823, 0.16801))) + mix(-1.9776, -1.27393) * x + mix(-4.32054, -4.85967);
-}
-
-/** Their Lambda(cos theta); the branch for cos >= 0.5 mirrors the fit, as they give it. */
-export function lambdaCharlie(cosTheta: number, alpha: number): number {
-  return cosTheta < 0.5 ? Math.exp(charlieL(cosTheta, alpha)) : Math.exp(2 * charlieL(0.5, alpha) - charlieL(1 - cosTheta, alpha));
-}
-
-/** Visibility V = G / (4 NoV NoL), height-uncorrelated Smith with their Lambda (no terminator softening). */
-export function vCharlie(NoV: number, NoL: number, alpha: number): number {
-  return 1 / ((1 + lambdaCharlie(NoV, alpha) + lambdaCharlie(NoL, alpha)) * (4 * Math.max(NoV, 1e-4) * Math.max(NoL, 1e-4)));
+/**
+ * Neubelt and Pettineo 2013, the cloth visibility V = 1 / (4 (NoL + NoV - NoL NoV)), clamped to 1 as
+ * Filament and three.js do (the shader's V_Neubelt). Chosen over Estevez and Kulla's fitted Lambda
+ * (two pow and an exp per direction, 1.5x the frame on SwiftShader) for the frame cost (issue 18).
+ */
+export function vNeubelt(NoV: number, NoL: number): number {
+  return Math.min(1, 1 / (4 * Math.max(NoL + NoV - NoL * NoV, 1e-4)));
 }
 
 /**
@@ -56,7 +49,7 @@ export function integrateSheenAlbedo(mu: number, roughness: number, n = 256): nu
   const dc = 1 / n, dphi = Math.PI / n; // phi over 0..pi, doubled by symmetry
   for (let i = 0; i < n; i++) {
     const ct = (i + 0.5) * dc, st = Math.sqrt(1 - ct * ct);
-    const v = vCharlie(m, ct, alpha) * ct;
+    const v = vNeubelt(m, ct) * ct;
     for (let j = 0; j < n; j++) {
       const phi = (j + 0.5) * dphi;
       const hx = st * Math.cos(phi) + ox, hy = st * Math.sin(phi), hz = ct + oz;
@@ -68,25 +61,26 @@ export function integrateSheenAlbedo(mu: number, roughness: number, n = 256): nu
 
 /**
  * E at mu = i / 15 (rows) and roughness 0.07 + 0.93 j / 7 (columns), from integrateSheenAlbedo(n = 256),
- * capped at 1 (the visibility fit overshoots at the grazing limit of the smoothest sheen) and below 1e-6 set to 0.
+ * capped at 1 (the Neubelt visibility, not derived from a masking function, overshoots towards grazing:
+ * up to 1.92 for the smoothest sheen at mu = 0) and below 1e-6 set to 0.
  */
 export const SHEEN_ALBEDO_TABLE: readonly number[] = Object.freeze([
-  1, 1, 0.822711, 0.746601, 0.760488, 0.813841, 0.865366, 0.864733,
-  0.783987, 0.710765, 0.631186, 0.630002, 0.673011, 0.734044, 0.783745, 0.786868,
-  0.218769, 0.445714, 0.465823, 0.49856, 0.551642, 0.612419, 0.659882, 0.667383,
-  0.0560991, 0.287884, 0.354865, 0.406857, 0.466038, 0.526794, 0.573271, 0.584278,
-  0.0123737, 0.186293, 0.27327, 0.336247, 0.399012, 0.459505, 0.505334, 0.519234,
-  0.00224438, 0.119121, 0.210587, 0.279002, 0.343467, 0.403322, 0.448559, 0.464883,
-  0.000320566, 0.0745384, 0.161371, 0.23123, 0.295891, 0.354723, 0.399326, 0.417697,
-  0.0000343082, 0.0452433, 0.122349, 0.190695, 0.254325, 0.311777, 0.355678, 0.375781,
-  0.0000025851, 0.0264056, 0.0914455, 0.15618, 0.217837, 0.273639, 0.316793, 0.338377,
-  0, 0.0146992, 0.0673891, 0.12739, 0.186636, 0.240775, 0.283259, 0.30619,
-  0, 0.00766497, 0.0485451, 0.102909, 0.1593, 0.21171, 0.253568, 0.277739,
-  0, 0.00364578, 0.03377, 0.0817165, 0.134752, 0.185307, 0.22655, 0.251864,
-  0, 0.00151565, 0.0222873, 0.0631757, 0.11233, 0.160874, 0.201502, 0.227869,
-  0, 0.000507924, 0.0135351, 0.0468844, 0.091628, 0.137994, 0.178007, 0.205351,
-  0, 0.00011208, 0.00707887, 0.0325817, 0.0724001, 0.116433, 0.155847, 0.184109,
-  0, 0.00000491155, 0.00255975, 0.0200815, 0.0544877, 0.0960652, 0.134944, 0.16411,
+  1, 1, 0.975727, 0.790572, 0.684088, 0.618011, 0.57458, 0.544714,
+  0.847808, 0.986017, 0.805852, 0.685554, 0.609608, 0.56014, 0.526679, 0.503241,
+  0.314919, 0.701704, 0.651145, 0.585809, 0.53722, 0.503091, 0.479013, 0.461703,
+  0.0948328, 0.478419, 0.515714, 0.494534, 0.46944, 0.448961, 0.433418, 0.421764,
+  0.0215385, 0.313805, 0.40261, 0.414558, 0.408678, 0.399869, 0.391822, 0.385226,
+  0.00389408, 0.201793, 0.312943, 0.347524, 0.356485, 0.357243, 0.355561, 0.353361,
+  0.000554134, 0.126744, 0.241544, 0.290712, 0.311001, 0.319623, 0.323399, 0.32507,
+  0.0000590879, 0.0771279, 0.184338, 0.241939, 0.270713, 0.285806, 0.294305, 0.29943,
+  0.00000443583, 0.0450528, 0.138476, 0.199729, 0.234609, 0.254992, 0.267595, 0.27583,
+  0, 0.0249636, 0.101848, 0.163025, 0.201977, 0.226617, 0.242786, 0.253835,
+  0, 0.0129063, 0.0728268, 0.131035, 0.172291, 0.200266, 0.219521, 0.233125,
+  0, 0.0060728, 0.0501131, 0.103148, 0.145153, 0.175625, 0.197527, 0.213456,
+  0, 0.00249474, 0.0326479, 0.078875, 0.120252, 0.152445, 0.176591, 0.194631,
+  0, 0.000825778, 0.0195497, 0.0578218, 0.0973397, 0.130532, 0.15654, 0.176493,
+  0, 0.000179944, 0.0100748, 0.0396603, 0.0762175, 0.109726, 0.13723, 0.15891,
+  0, 0.00000777372, 0.00358797, 0.0241145, 0.0567215, 0.0898938, 0.118541, 0.141767,
 ]);
 
 /** Bilinear lookup of the table, clamped; the shader's E_Sheen does exactly this. */
@@ -103,10 +97,14 @@ export function sheenAlbedo(mu: number, roughness: number): number {
 
 const max3 = (c: ArrayLike<number>): number => Math.max(c[0], c[1], c[2]);
 
-/** KHR_materials_sheen: base lobes scaled by min(1 - max3(c) E(NoV), 1 - max3(c) E(NoL)), never below 0. */
-export function sheenAlbedoScaling(sheen: SheenParams, NoV: number, NoL: number): number {
-  const m = max3(sheen.colour);
-  return Math.max(0, Math.min(1 - m * sheenAlbedo(NoV, sheen.roughness), 1 - m * sheenAlbedo(NoL, sheen.roughness)));
+/**
+ * Filament's sheen scaling: the base lobes scaled by 1 - max3(c) E(NoV), never below 0 (the energy the
+ * sheen reflects towards the viewer). Not KHR_materials_sheen's min over both directions: that needs
+ * E(NoL) per light, and the viewer's term alone already keeps a white base under a white sheen at
+ * exactly the energy it receives.
+ */
+export function sheenScaling(sheen: SheenParams, NoV: number): number {
+  return Math.max(0, 1 - max3(sheen.colour) * sheenAlbedo(NoV, sheen.roughness));
 }
 
 /** The sheen lobe c D V for unit wi, wo, n; 0 below either horizon. Written into out (RGB). */
@@ -119,7 +117,7 @@ export function sheenLobe(sheen: SheenParams, wi: ArrayLike<number>, wo: ArrayLi
   hx /= hl; hy /= hl; hz /= hl;
   const NoH = Math.min(Math.max(hx * n[0] + hy * n[1] + hz * n[2], 0), 1);
   const alpha = sheenAlpha(sheen.roughness);
-  const s = dCharlie(alpha, NoH) * vCharlie(NoO, NoI, alpha);
+  const s = dCharlie(alpha, NoH) * vNeubelt(NoO, NoI);
   for (let k = 0; k < 3; k++) out[k] = sheen.colour[k] * s;
   return out;
 }

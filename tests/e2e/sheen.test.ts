@@ -8,6 +8,7 @@ import { srgbToLinear, type Vec3 } from '../../src/colour';
 import { decodeRoughnessTexel, expectedSrgb8Image, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
 import { FIBRE_DEFAULTS } from '../../src/render/material/fugitiveUniforms';
 import { ROOM_MEAN_RADIANCE } from '../../src/render/galleryEnvironment';
+import { ROOM_RADIANCE_SH } from '../../src/render/roomSh';
 import { openPage, waitForReady, useChromium } from './chromium';
 import type { EnvironmentResult, SheenScene, SheenSceneResult } from './pages/sheen';
 
@@ -114,6 +115,35 @@ describe('gallery environment (RoomEnvironment through PMREM, in the page)', () 
     expect(Math.max(...m) - Math.min(...m)).toBeLessThan(0.02 * mean);
     // setEnvironment divides by ROOM_MEAN_RADIANCE: 1 here means the constant is the room's measured mean.
     expect(Math.abs(mean - 1)).toBeLessThan(0.15);
+  });
+
+  it('its diffuse light is the room\'s: the shipped SH are three.js\'s projection of the room, and give the irradiance a direct sum over the cube\'s texels gives', () => {
+    const projected = environment.roomSh;
+    console.log(`room SH as projected in the page: ${JSON.stringify(projected.map((c) => c.map((v) => Number(v.toPrecision(6)))))}`);
+    const scale = Math.max(...projected[0].map(Math.abs));
+    let worstCoefficient = 0;
+    for (let i = 0; i < 9; i++) for (let c = 0; c < 3; c++) worstCoefficient = Math.max(worstCoefficient, Math.abs(projected[i][c] - ROOM_RADIANCE_SH[i][c]));
+    console.log(`shipped vs projected SH: max |difference| ${(worstCoefficient / scale * 100).toFixed(3)} % of L00`);
+    expect(worstCoefficient).toBeLessThan(0.01 * scale);
+    const grey = (v: number[]): number => (v[0] + v[1] + v[2]) / 3;
+    const mean = environment.irradiance.reduce((a, r) => a + grey(r.direct), 0) / environment.irradiance.length;
+    let worst = 0, squares = 0;
+    for (const r of environment.irradiance) {
+      const err = Math.max(...[0, 1, 2].map((c) => Math.abs(r.sh[c] - r.direct[c])));
+      worst = Math.max(worst, err);
+      squares += err * err;
+      console.log(`n (${r.normal.map((v) => v.toFixed(2)).join(', ')}): E/pi direct ${grey(r.direct).toFixed(4)}, SH ${grey(r.sh).toFixed(4)}`);
+    }
+    const rms = Math.sqrt(squares / environment.irradiance.length);
+    console.log(`SH irradiance vs direct sum over 26 normals: max |difference| ${(worst / mean * 100).toFixed(2)} %, RMS ${(rms / mean * 100).toFixed(2)} % of the mean ${mean.toFixed(4)}`);
+    // Nine terms drop the bands from 3 up (Ramamoorthi and Hanrahan 2001: irradiance within a few per
+    // cent on average). The room's bright overhead panel is sharper than most: up to 9 % of the mean
+    // along the axes (the even bands 4, 6, ...), the odd band 1 exact.
+    expect(worst).toBeLessThan(0.1 * mean);
+    expect(rms).toBeLessThan(0.06 * mean);
+    // Orientation: the room's light is overhead, so an upward normal receives more than a downward one.
+    const up = environment.irradiance.find((r) => r.normal[1] > 0.99)!, down = environment.irradiance.find((r) => r.normal[1] < -0.99)!;
+    expect(grey(up.direct)).toBeGreaterThan(1.5 * grey(down.direct));
   });
 
   it('adds light to the anisotropic, sheened velvet, and stays finite', () => {

@@ -35,6 +35,8 @@ export interface FugitiveUniforms {
   /** Issue 18: the PMREM cube map of the gallery room (read under the `environment` feature) and its tint x intensity. */
   envMap: { value: Texture | null };
   environmentColour: { value: Vector3 };
+  /** Issue 18: the room's diffuse light E(n)/pi as 9 SH coefficients (vec3[9]), tint x intensity folded in (roomSh.ts). */
+  environmentDiffuseSh: { value: Float32Array };
   // Region slots (MAX_REGIONS each).
   regionLabel: { value: Int32Array };
   regionMockupLayer: { value: Int32Array };
@@ -96,6 +98,7 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     sheenAlbedoTable: { value: SHEEN_ALBEDO_TABLE_F32 },
     envMap: { value: null },
     environmentColour: { value: new Vector3() },
+    environmentDiffuseSh: { value: new Float32Array(27) },
     regionLabel: { value: new Int32Array(MAX_REGIONS) },
     regionMockupLayer: { value: new Int32Array(MAX_REGIONS).fill(-1) },
     regionUvRepeat: { value: new Float32Array(MAX_REGIONS * 2).fill(1) },

@@ -4,14 +4,17 @@
 // CPU. Then the gallery environment: the mean radiance of the room as a white diffuser sees it, and
 // an anisotropic, sheened scene with it on (no NaN, brighter than without).
 import {
-  DataTexture, FloatType, Mesh, NearestFilter, NoColorSpace, PerspectiveCamera, PlaneGeometry, RGBAFormat, Scene,
-  SphereGeometry, SRGBColorSpace, UnsignedByteType, WebGLRenderer, WebGLRenderTarget,
+  CubeCamera, DataTexture, FloatType, Mesh, NearestFilter, NoColorSpace, NoToneMapping, PerspectiveCamera, PlaneGeometry, RGBAFormat, Scene,
+  SphereGeometry, SRGBColorSpace, UnsignedByteType, WebGLCubeRenderTarget, WebGLRenderer, WebGLRenderTarget,
 } from 'three';
+import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
+import { LightProbeGenerator } from 'three/addons/lights/LightProbeGenerator.js';
 import {
   FugitiveMaterial, packMockupTextures, bindMockupTextures, setLights, setRegion, setFibreSheen, whiteBalanceMatrix,
   type FugitiveDebugOutput, type FugitiveMode, type LightParams,
 } from '../../../src/render/material';
 import { createGalleryEnvironment, setEnvironment } from '../../../src/render/galleryEnvironment';
+import { evalShDiffuse, ROOM_RADIANCE_SH, shDiffuseCoefficients } from '../../../src/render/roomSh';
 
 const WIDTH = 160;
 const HEIGHT = 120;
@@ -92,6 +95,10 @@ export interface EnvironmentResult {
   withEnvironmentMean: number;
   withoutEnvironmentMean: number;
   nonFinite: number;
+  /** The room's radiance SH as three.js's LightProbeGenerator projects it here, 9 x RGB. */
+  roomSh: number[][];
+  /** Per test normal: E(n)/pi summed directly over the cube's texels, and from the shipped ROOM_RADIANCE_SH. */
+  irradiance: { normal: number[]; direct: number[]; sh: number[] }[];
 }
 
 declare global {
@@ -114,7 +121,67 @@ function base64(bytes: Uint8Array): string {
   return btoa(s);
 }
 
-function run(): void {
+/**
+ * The room's diffuse light, two independent ways: three.js's LightProbeGenerator (its SH projection)
+ * and a direct cosine-weighted sum over every texel of the same cube render, with each texel's
+ * direction and solid angle from the OpenGL ES cube-map rules (spec 3.8.10: major axis, then
+ * s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2), not from three.js.
+ */
+async function roomDiffuse(renderer: WebGLRenderer): Promise<Pick<EnvironmentResult, 'roomSh' | 'irradiance'>> {
+  const size = 64;
+  const room = new RoomEnvironment();
+  const target = new WebGLCubeRenderTarget(size, { type: FloatType, format: RGBAFormat });
+  const cubeCamera = new CubeCamera(0.1, 100, target); // PMREMGenerator.fromScene's near and far
+  const toneMapping = renderer.toneMapping;
+  renderer.toneMapping = NoToneMapping;
+  cubeCamera.update(renderer, room);
+  renderer.toneMapping = toneMapping;
+  const probe = await LightProbeGenerator.fromCubeRenderTarget(renderer, target);
+  const roomSh = probe.sh.coefficients.map((v) => [v.x, v.y, v.z]);
+  // Texel (i, j) of face f: s = (i + 0.5) / size, t = (j + 0.5) / size (readPixels row 0 is t = 0).
+  const dirOf = (f: number, sc: number, tc: number): number[] => {
+    switch (f) {
+      case 0: return [1, -tc, -sc];
+      case 1: return [-1, -tc, sc];
+      case 2: return [sc, 1, tc];
+      case 3: return [sc, -1, -tc];
+      case 4: return [sc, -tc, 1];
+      default: return [-sc, -tc, -1];
+    }
+  };
+  const normals: number[][] = [];
+  for (const x of [-1, 0, 1]) for (const y of [-1, 0, 1]) for (const z of [-1, 0, 1]) {
+    if (x === 0 && y === 0 && z === 0) continue;
+    const l = Math.hypot(x, y, z);
+    normals.push([x / l, y / l, z / l]);
+  }
+  const sums = normals.map(() => [0, 0, 0]);
+  const px = new Float32Array(size * size * 4);
+  for (let f = 0; f < 6; f++) {
+    renderer.readRenderTargetPixels(target, 0, 0, size, size, px, f);
+    for (let j = 0; j < size; j++) {
+      for (let i = 0; i < size; i++) {
+        const d = dirOf(f, ((i + 0.5) / size) * 2 - 1, ((j + 0.5) / size) * 2 - 1);
+        const l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], l = Math.sqrt(l2);
+        const dOmega = (4 / (size * size)) / (l2 * l); // solid angle of the texel on the unit cube face
+        const o = (j * size + i) * 4;
+        for (let k = 0; k < normals.length; k++) {
+          const n = normals[k];
+          const c = (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / l;
+          if (c <= 0) continue;
+          const w = c * dOmega / Math.PI;
+          for (let ch = 0; ch < 3; ch++) sums[k][ch] += px[o + ch] * w;
+        }
+      }
+    }
+  }
+  target.dispose();
+  room.dispose();
+  const coefficients = shDiffuseCoefficients(ROOM_RADIANCE_SH);
+  return { roomSh, irradiance: normals.map((normal, k) => ({ normal, direct: sums[k], sh: evalShDiffuse(coefficients, normal) })) };
+}
+
+function run(): { renderer: WebGLRenderer; environment: Omit<EnvironmentResult, 'roomSh' | 'irradiance'>; results: SheenSceneResult[] } {
   const canvas = document.getElementById('canvas') as HTMLCanvasElement;
   const renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
   renderer.setPixelRatio(1);
@@ -224,12 +291,13 @@ function run(): void {
   setEnvironment(material, null, [1, 1, 1], 0);
   const withoutEnvironmentMean = meanBytes();
   renderer.setRenderTarget(null);
-  window.sheenTest = { scenes: results, environment: { maxLod: env.maxLod, whiteDiffuserMean: mean, withEnvironmentMean, withoutEnvironmentMean, nonFinite } };
+  return { renderer, results, environment: { maxLod: env.maxLod, whiteDiffuserMean: mean, withEnvironmentMean, withoutEnvironmentMean, nonFinite } };
 }
 
-setTimeout(() => {
+setTimeout(async () => {
   try {
-    run();
+    const { renderer, results, environment } = run();
+    window.sheenTest = { scenes: results, environment: { ...environment, ...(await roomDiffuse(renderer)) } };
     document.documentElement.dataset.state = 'ready';
   } catch (e) {
     document.getElementById('alert')!.textContent = String((e as Error).stack ?? e);

@@ -3,7 +3,7 @@
 // Lambertian base under a white sheen from reflecting more than it receives.
 import { describe, expect, it } from 'vitest';
 import {
-  dCharlie, integrateSheenAlbedo, sheenAlbedo, sheenAlbedoScaling, sheenAlpha, sheenLobe,
+  dCharlie, integrateSheenAlbedo, sheenAlbedo, sheenAlpha, sheenLobe, sheenScaling, vNeubelt,
   MIN_SHEEN_ROUGHNESS, SHEEN_ALBEDO_TABLE, SHEEN_E_MU, SHEEN_E_R,
 } from '../../../src/render/sheenReference';
 import { evalBrdf } from '../../../src/render/brdfReference';
@@ -58,7 +58,7 @@ describe('Charlie sheen (Estevez and Kulla 2017)', () => {
     }
   });
 
-  it('energy: white Lambert under a white sheen reflects at most what it receives, and without the scaling it would not', () => {
+  it('energy: white Lambert under a white sheen reflects what it receives (within the table\'s interpolation), and without the scaling it would reflect more', () => {
     const params = (r: number) => ({ diffuseLinear: [1, 1, 1], specularLinear: [0, 0, 0], f0: 0, alphaX: 0.5, alphaY: 0.5, sheen: { colour: [1, 1, 1], roughness: r } });
     const n = [0, 0, 1], t = [1, 0, 0], b = [0, 1, 0];
     for (const r of [0.3, 0.6, 1]) {
@@ -68,16 +68,24 @@ describe('Charlie sheen (Estevez and Kulla 2017)', () => {
         const total = hemisphere((x, y, z) => evalBrdf(params(r), [x, y, z], wo, n, t, b, f as [number, number, number])[0] * z, 200);
         const unscaled = 1 + sheenAlbedo(mu, r);
         console.log(`roughness ${r}, mu ${mu}: albedo with scaling ${total.toFixed(3)}, without ${unscaled.toFixed(3)}`);
-        expect(total).toBeLessThanOrEqual(1.01);
-        expect(total).toBeGreaterThan(0.75);
+        // The base loses exactly the sheen's albedo towards the viewer, so the sum is 1 up to the
+        // table's bilinear interpolation across roughness (1.1 % at roughness 0.3, between two nodes).
+        expect(Math.abs(total - 1)).toBeLessThan(0.015);
         expect(unscaled).toBeGreaterThan(1);
       }
     }
   });
 
-  it('the scaling is 1 without sheen and min over both directions with it', () => {
-    expect(sheenAlbedoScaling({ colour: [0, 0, 0], roughness: 0.5 }, 0.3, 0.8)).toBe(1);
+  it('the scaling is 1 without sheen and 1 - max3(c) E(NoV) with it (the viewer\'s direction only)', () => {
+    expect(sheenScaling({ colour: [0, 0, 0], roughness: 0.5 }, 0.3)).toBe(1);
     const s = { colour: [0.2, 0.5, 0.1], roughness: 0.4 };
-    expect(sheenAlbedoScaling(s, 0.3, 0.8)).toBeCloseTo(Math.min(1 - 0.5 * sheenAlbedo(0.3, 0.4), 1 - 0.5 * sheenAlbedo(0.8, 0.4)), 12);
+    expect(sheenScaling(s, 0.3)).toBeCloseTo(1 - 0.5 * sheenAlbedo(0.3, 0.4), 12);
+  });
+
+  it('the visibility is Neubelt and Pettineo 2013 (1 / 4(l + v - lv), at most 1): published forms at hand-computed points', () => {
+    expect(vNeubelt(1, 1)).toBeCloseTo(0.25, 12);
+    expect(vNeubelt(0.5, 0.5)).toBeCloseTo(1 / 3, 12);
+    expect(vNeubelt(0.1, 0.05)).toBe(1); // 1 / (4 * 0.145) = 1.72, clamped as Filament and three.js clamp it
+    expect(vNeubelt(0.3, 0.8)).toBeCloseTo(vNeubelt(0.8, 0.3), 12); // symmetric in the two directions
   });
 });
