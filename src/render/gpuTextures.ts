@@ -22,6 +22,7 @@ import { inflateBounded } from '../segmentation';
 import { activeBudget } from './budgetState';
 import { fetchBytes } from './imagePixels';
 import { textureBytes } from './stats';
+import { softwareRendererName } from './softwareRenderer';
 
 export type GpuFormat = keyof GpuCopies;
 
@@ -36,9 +37,15 @@ const KHR_SUPERCOMPRESSION_ZLIB = 3;
 /** Which GPU copies to use: the best this GPU samples, none, or only one format (tests, diagnosis). */
 export type GpuCopyPreference = 'auto' | 'off' | GpuFormat;
 
-/** The GPU-copy formats this renderer samples under `preference`, best first (ASTC: UASTC maps to it losslessly). */
+/**
+ * The GPU-copy formats this renderer samples under `preference`, best first (ASTC: UASTC maps to it
+ * losslessly). 'auto' takes none on a software rasteriser: it decodes every block on the CPU at
+ * upload (SwiftShader: the dress's first frame 8.8 s with its ASTC copies, 1.1 s with its images)
+ * and its "GPU memory" is system memory, so there the copies cost seconds and save little. Asking for a format by name still gets it there (diagnosis, tests).
+ */
 function usableFormats(renderer: WebGLRenderer, preference: GpuCopyPreference): GpuFormat[] {
   if (preference === 'off') return [];
+  if (preference === 'auto' && softwareRendererName(renderer)) return [];
   const wanted: GpuFormat[] = preference === 'auto' ? ['astc4x4', 'bc7'] : [preference];
   return wanted.filter((f) => renderer.extensions.has(FORMATS[f].extension));
 }

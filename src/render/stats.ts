@@ -3,6 +3,7 @@
 import type { BufferGeometry, Mesh, Texture } from 'three';
 import type { Viewer } from './viewer';
 import type { QualityReport } from './adaptiveQuality';
+import { softwareRendererName } from './softwareRenderer';
 
 export interface RenderStats {
   frameMs: number;
@@ -14,6 +15,8 @@ export interface RenderStats {
   jsHeapBytes: number | null;
   /** Adaptive resolution: the setting, the scale moving frames use, the budget and the measured median period. */
   quality: QualityReport & { pixelRatio: number };
+  /** The renderer's name when it is a software rasteriser (SwiftShader, llvmpipe), else null: then 'auto' samples images, not GPU copies. */
+  softwareRenderer: string | null;
 }
 
 const BYTES_PER_TEXEL_RGBA8 = 4;
@@ -95,5 +98,6 @@ export function collectStats(viewer: Viewer): RenderStats {
     gpuBytesEstimate: gpuBytes,
     jsHeapBytes: memory ? memory.usedJSHeapSize : null,
     quality: { ...viewer.quality.report(), pixelRatio: viewer.pixelRatio },
+    softwareRenderer: softwareRendererName(viewer.renderer),
   };
 }

@@ -88,10 +88,22 @@ async function open(query: string): Promise<{ page: Page; log: Awaited<ReturnTyp
 }
 
 describe('GPU copies (ASTC 4x4, BC7)', () => {
-  it('the kimono samples its ASTC copies, BC7 when asked, and renders as its PNGs do in every texture the modes use', async () => {
+  it('on a software renderer (this SwiftShader) the default samples the images: no GPU copy is fetched, and stats() says why', async () => {
+    const { page, log } = await open('object=kimono');
+    const stats = await page.evaluate(() => window.fadeatlas.stats());
+    console.log(`renderer: ${stats.softwareRenderer}`);
+    expect(stats.softwareRenderer).toMatch(/SwiftShader/i);
+    expect(log.requests.filter((u) => u.endsWith('.ktx2'))).toEqual([]);
+    const atlas = (await textures(page)).find((t) => /^atlas /.test(t.name));
+    expect(atlas?.name).toBe('atlas atlas.png');
+    expect(log.errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('the kimono samples its ASTC copies (and BC7) when asked, and renders as its PNGs do in every texture the modes use', async () => {
     const results: Record<string, { original: Shot; mockup: Shot; textures: TextureReport[] }> = {};
-    for (const choice of ['auto', 'bc7', 'off'] as const) {
-      const { page, log } = await open(`object=kimono${choice === 'auto' ? '' : `&gpuCopies=${choice}`}`);
+    for (const choice of ['astc4x4', 'bc7', 'off'] as const) {
+      const { page, log } = await open(`object=kimono&gpuCopies=${choice}`);
       const original = await shot(page, `${choice}-original`);
       await page.evaluate(() => window.fadeatlas.setMode('mockup'));
       const mockup = await shot(page, `${choice}-mockup`);
@@ -101,25 +113,25 @@ describe('GPU copies (ASTC 4x4, BC7)', () => {
       expect(log.requests.filter((u) => u.includes('decoders/basis/'))).toEqual([]);
       const ktx2 = log.requests.filter((u) => u.endsWith('.ktx2')).map((u) => u.slice(u.lastIndexOf('/') + 1));
       if (choice === 'off') expect(ktx2).toEqual([]);
-      else expect(ktx2).toContain(choice === 'auto' ? 'atlas.astc4x4.ktx2' : 'atlas.bc7.ktx2');
+      else expect(ktx2).toContain(`atlas.${choice}.ktx2`);
       const alert = await page.locator('[role="alert"]').first().textContent().catch(() => '');
       expect(alert ?? '', 'no fallback note').not.toMatch(/compressed texture/);
       await page.context().close();
     }
     const byName = (choice: string, re: RegExp) => results[choice].textures.find((t) => re.test(t.name));
-    expect(byName('auto', /^atlas .*\(astc4x4\)$/), 'the atlas is the ASTC copy').toBeTruthy();
+    expect(byName('astc4x4', /^atlas .*\(astc4x4\)$/), 'the atlas is the ASTC copy').toBeTruthy();
     expect(byName('bc7', /^atlas .*\(bc7\)$/), 'the atlas is the BC7 copy').toBeTruthy();
     expect(byName('off', /^atlas atlas\.png$/), 'the atlas is the PNG').toBeTruthy();
     for (const role of ['diffuse', 'specular', 'roughness']) {
-      expect(byName('auto', new RegExp(`^mockups ${role} .*GPU copy`)), role).toBeTruthy();
+      expect(byName('astc4x4', new RegExp(`^mockups ${role} .*GPU copy`)), role).toBeTruthy();
       expect(byName('off', new RegExp(`^mockups ${role} \\(3 layers\\)$`)), role).toBeTruthy();
     }
     // A quarter of the GPU memory: 1 byte per texel against 4 (both with full mip chains).
-    const atlasAuto = byName('auto', /^atlas /)!.bytes;
+    const atlasAuto = byName('astc4x4', /^atlas /)!.bytes;
     const atlasPng = byName('off', /^atlas /)!.bytes;
     expect(atlasAuto / atlasPng).toBeCloseTo(0.25, 2);
     // Visitor mode keeps no CPU pixels of any texture once it is on the GPU.
-    for (const choice of ['auto', 'off'] as const) {
+    for (const choice of ['astc4x4', 'off'] as const) {
       for (const t of results[choice].textures) {
         expect(t.cpuBytes, `${choice}: ${t.name} CPU bytes`).toBe(0);
         // Drawn on the GPU (the gallery environment's PMREM, issue 18): never had CPU pixels to release.
@@ -128,7 +140,7 @@ describe('GPU copies (ASTC 4x4, BC7)', () => {
         expect(t.bytes, `${choice}: ${t.name} keeps its GPU estimate`).toBeGreaterThan(0);
       }
     }
-    for (const choice of ['auto', 'bc7'] as const) {
+    for (const choice of ['astc4x4', 'bc7'] as const) {
       for (const mode of ['original', 'mockup'] as const) {
         const d = difference(results.off[mode], results[choice][mode]);
         console.log(`${choice} vs PNG, ${mode}: mean |Δ| ${d.meanAbs.toFixed(3)}/255, pixels off by >24: ${(100 * d.farShare).toFixed(3)} %`);
@@ -148,7 +160,8 @@ describe('GPU copies (ASTC 4x4, BC7)', () => {
     const folder = join(temp, 'kimono-broken-copy');
     cpSync(new URL('kimono', datasets), folder, { recursive: true });
     writeFileSync(join(folder, 'atlas.astc4x4.ktx2'), new Uint8Array(300).fill(7));
-    const { page, log } = await open('object=dress');
+    // Asked for by name: on this software renderer the default would not fetch a copy at all.
+    const { page, log } = await open('object=dress&gpuCopies=astc4x4');
     await page.setInputFiles('#open-files', folder);
     await page.waitForFunction(() => window.fadeatlas.getState().objectId === 'kimono' && window.fadeatlas.getState().state === 'ready', undefined, { timeout: 60_000 });
     const alert = (await page.locator('[role="alert"]').first().textContent()) ?? '';

@@ -97,7 +97,8 @@ beforeAll(async () => {
   });
   writeObject('space-escape', (m) => (((m.model as Json).atlas as Json).path = ' ../escape/atlas.png'));
   browser = await launchChromium();
-  ({ page } = await openPage(browser, `${baseUrl}?object=${PREVIOUS}`, { width: 480, height: 320 }));
+  // gpuCopies by name: on a software renderer (this SwiftShader) the default fetches no GPU copy.
+  ({ page } = await openPage(browser, `${baseUrl}?object=${PREVIOUS}&gpuCopies=astc4x4`, { width: 480, height: 320 }));
   page.on('request', (r) => requests.push(r.url()));
   await waitForReady(page);
   cdp = await page.context().newCDPSession(page);
