@@ -1,6 +1,8 @@
 // The CLI on bad folders: `validate` and `bake` exit non-zero with a message naming the field or
-// file at fault (and zero on the same tiny object without its defect). Spawns `tsx tools/cli.ts`
-// as a user would run it; the folders are written to a temporary directory.
+// file at fault (and zero on the same tiny object without its defect). The intact objects and the
+// bad options spawn `tsx tools/cli.ts` as a user would run it (exit code and all); the refused
+// folders run the CLI's main() one after another in one spawned child (tests/support/cliCases.ts):
+// one process start instead of twenty (about 2 s each). The folders are written to a temporary directory.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFile } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -70,6 +72,25 @@ const REFUSED: [string, string, string][] = [
   ['bake', 'dye-csv-nan', 'spectra/dye-a.csv'],
 ];
 
+/** Every REFUSED run, in one child process, by `${command}:${id}`. */
+let batch: Promise<Map<string, Run>> | undefined;
+function refusedRuns(): Promise<Map<string, Run>> {
+  batch ??= new Promise((ok, fail) => {
+    const runs = REFUSED.map(([command, id]) => ({ id: `${command}:${id}`, args: [command, folderOf(id)] }));
+    execFile(tsx, ['tests/support/cliCases.ts', JSON.stringify(runs)], { cwd: repo, timeout: 300_000, maxBuffer: 1 << 24 }, (error, stdout, stderr) => {
+      const out = new Map<string, Run>();
+      for (const line of String(stdout).split('\n')) {
+        if (!line.trim()) continue;
+        const r = JSON.parse(line) as { id: string; code: number; stderr: string };
+        out.set(r.id, { code: r.code, stderr: r.stderr });
+      }
+      if (out.size !== runs.length) fail(new Error(`the batch child ended after ${out.size} of ${runs.length} runs (${error?.message ?? 'no error'}): ${String(stderr).slice(-2000)}`));
+      else ok(out);
+    });
+  });
+  return batch;
+}
+
 describe('fadeatlas CLI on bad folders', () => {
   it('accepts the intact tiny objects (validate, and bake writes the segmentation atlas)', async () => {
     const [v, b, s] = await Promise.all([
@@ -93,7 +114,7 @@ describe('fadeatlas CLI on bad folders', () => {
 
   it.each(REFUSED)('%s bad-%s exits non-zero naming %s', async (command, id, names) => {
     byId(id); // the case exists
-    const r = await cli([command, folderOf(id)]);
+    const r = (await refusedRuns()).get(`${command}:${id}`)!;
     expect(r.code, r.stderr).not.toBe(0);
     expect(r.stderr).toMatch(/^error: /m);
     expect(r.stderr).toContain(names);
