@@ -205,7 +205,9 @@ export async function runInit(modelPath: string, options: InitOptions, log: (lin
   if (options.metresPerUnit === undefined && kind === 'obj') warn('an OBJ states no unit: metresPerUnit is 1; check it (--metres-per-unit)');
   const sizeM = 2 * radius * metresPerUnit;
   if (sizeM < 0.2 || sizeM > 3) warn(`the model is ${sizeM.toPrecision(3)} m across at metresPerUnit ${metresPerUnit}; a garment is 0.2-3 m: check metresPerUnit`);
-  const at = (dx: number, dy: number, dz: number): [number, number, number] => [centre[0] + dx * radius, centre[1] + dy * radius, centre[2] + dz * radius].map((v) => +v.toPrecision(6)) as [number, number, number];
+  // The app scales the model by metresPerUnit (objectScene.ts), so the camera and lights are in metres too.
+  const at = (dx: number, dy: number, dz: number): [number, number, number] =>
+    [centre[0] + dx * radius, centre[1] + dy * radius, centre[2] + dz * radius].map((v) => +(v * metresPerUnit).toPrecision(6)) as [number, number, number];
 
   const manifest: ObjectManifest = {
     format: 'fadeatlas/1',

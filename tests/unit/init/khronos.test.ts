@@ -104,5 +104,10 @@ describe.skipIf(!present)('fadeatlas init on the Khronos samples', () => {
     expect(d).toBeLessThan(2);
     expect(r.warnings.join('\n')).toMatch(/0\.109 m across at metresPerUnit 1; a garment is 0\.2-3 m/);
     expect(await main(['validate', r.folder])).toBe(0);
+    // At --metres-per-unit 10 the camera and lights are in metres as the app scales the model: ten
+    // times as far from the origin (before, they stayed in file units, inside the enlarged cloth).
+    const big = await runInit(cloth, opts(join(tmp(), 'cloth10'), { metresPerUnit: 10 }), () => {});
+    const cam = (f: string): number[] => (JSON.parse(readFileSync(join(f, 'object.json'), 'utf8')) as { camera: { position: number[] } }).camera.position;
+    cam(big.folder).forEach((v, k) => expect(v).toBeCloseTo(10 * cam(r.folder)[k], 3));
   }, 60000);
 });
