@@ -1,7 +1,8 @@
 // The ambient term (issue 18): the hemisphere ambient of lights.glsl and, under USE_ENVIRONMENT, a
 // gallery room (three.js RoomEnvironment: its specular prefiltered by PMREMGenerator, a mipmapped cube
-// map; its diffuse as spherical harmonics) tinted by the key light's colour. Sheen layers over both (the scaling of sheen.glsl). The CPU twin
-// (brdfReference.shadePixel) evaluates the hemisphere part; the environment is checked by eye and bench.
+// map; its diffuse as spherical harmonics) tinted by the key light's colour. Sheen layers over both
+// (the scaling of sheen.glsl). The CPU twin (brdfReference.shadePixel) evaluates the hemisphere part;
+// the environment is checked in tests/e2e/sheen.test.ts (calibration, SH against the room) and by eye.
 #include <common>
 #include <lights>
 #include <sheen>

@@ -41,7 +41,8 @@ export type GpuCopyPreference = 'auto' | 'off' | GpuFormat;
  * The GPU-copy formats this renderer samples under `preference`, best first (ASTC: UASTC maps to it
  * losslessly). 'auto' takes none on a software rasteriser: it decodes every block on the CPU at
  * upload (SwiftShader: the dress's first frame 8.8 s with its ASTC copies, 1.1 s with its images)
- * and its "GPU memory" is system memory, so there the copies cost seconds and save little. Asking for a format by name still gets it there (diagnosis, tests).
+ * and its "GPU memory" is system memory, so there the copies cost seconds and save little. Asking
+ * for a format by name still gets it there (diagnosis, tests).
  */
 function usableFormats(renderer: WebGLRenderer, preference: GpuCopyPreference): GpuFormat[] {
   if (preference === 'off') return [];
