@@ -42,7 +42,8 @@ export function setEnvironment(material: FugitiveMaterial, env: GalleryEnvironme
   const on = env !== null && intensity > 0;
   const k = on ? intensity / ROOM_MEAN_RADIANCE : 0;
   material.uniforms.envMap.value = on ? env.texture : null;
-  material.uniforms.environmentColour.value.set(colourLinear[0] * k, colourLinear[1] * k, colourLinear[2] * k);
-  shDiffuseCoefficients(ROOM_RADIANCE_SH, [colourLinear[0] * k, colourLinear[1] * k, colourLinear[2] * k], material.uniforms.environmentDiffuseSh.value);
+  const tint = [colourLinear[0] * k, colourLinear[1] * k, colourLinear[2] * k];
+  material.uniforms.environmentColour.value.fromArray(tint);
+  shDiffuseCoefficients(ROOM_RADIANCE_SH, tint, material.uniforms.environmentDiffuseSh.value);
   material.setFeatures({ environmentMaxLod: on ? env.maxLod : 0 });
 }

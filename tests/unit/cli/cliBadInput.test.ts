@@ -11,6 +11,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { badAssetCases, badManifestCases, badSpectralCases, goodCases, type BadCase } from '../../fixtures/bad/badObjects';
 import { writeCase } from '../../fixtures/bad/writeBadObjects';
+import { runCliBatch } from '../../support/cliBatch';
 
 const repo = fileURLToPath(new URL('../../../', import.meta.url));
 const tsx = join(repo, 'node_modules/.bin/tsx');
@@ -75,19 +76,8 @@ const REFUSED: [string, string, string][] = [
 /** Every REFUSED run, in one child process, by `${command}:${id}`. */
 let batch: Promise<Map<string, Run>> | undefined;
 function refusedRuns(): Promise<Map<string, Run>> {
-  batch ??= new Promise((ok, fail) => {
-    const runs = REFUSED.map(([command, id]) => ({ id: `${command}:${id}`, args: [command, folderOf(id)] }));
-    execFile(tsx, ['tests/support/cliCases.ts', JSON.stringify(runs)], { cwd: repo, timeout: 300_000, maxBuffer: 1 << 24 }, (error, stdout, stderr) => {
-      const out = new Map<string, Run>();
-      for (const line of String(stdout).split('\n')) {
-        if (!line.trim()) continue;
-        const r = JSON.parse(line) as { id: string; code: number; stderr: string };
-        out.set(r.id, { code: r.code, stderr: r.stderr });
-      }
-      if (out.size !== runs.length) fail(new Error(`the batch child ended after ${out.size} of ${runs.length} runs (${error?.message ?? 'no error'}): ${String(stderr).slice(-2000)}`));
-      else ok(out);
-    });
-  });
+  batch ??= runCliBatch(REFUSED.map(([command, id]) => ({ id: `${command}:${id}`, args: [command, folderOf(id)] })), 300_000)
+    .then((results) => new Map(results.map((r) => [r.id, { code: r.code, stderr: r.stderr }])));
   return batch;
 }
 

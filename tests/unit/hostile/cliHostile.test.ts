@@ -3,26 +3,16 @@
 // must be refused by name within a second or two, in a child process whose peak RSS stays a few
 // hundred MB, and nothing outside the object's folder may be read or written.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { execFile, execFileSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { tinyManifest, tinyObjectFiles } from '../../fixtures/bad/badObjects';
 import { glbBinClaim, glbHugeAccessor, gltfWithBufferUri, writePngBomb } from '../../fixtures/bad/bombs';
+import { runCliBatch, type CliCaseResult } from '../../support/cliBatch';
 
-const repo = fileURLToPath(new URL('../../../', import.meta.url));
-const tsx = join(repo, 'node_modules/.bin/tsx');
 let root: string;
 let outside: string;
-
-interface Result {
-  id: string;
-  code: number;
-  ms: number;
-  maxRssMB: number;
-  stderr: string;
-}
 
 /** [id, command, what the refusal must say] */
 const CASES: [string, 'validate' | 'bake', RegExp][] = [
@@ -85,14 +75,8 @@ afterAll(() => {
   rmSync(root, { recursive: true, force: true });
 });
 
-function runAll(): Promise<Result[]> {
-  const runs = CASES.map(([id, command]) => ({ id, args: [command, join(root, 'objects', id), ...(command === 'bake' ? ['--no-ktx2', '--no-unmix'] : [])] }));
-  return new Promise((ok, fail) => {
-    execFile(tsx, ['tests/support/cliCases.ts', JSON.stringify(runs)], { cwd: repo, timeout: 120_000, maxBuffer: 1 << 24 }, (error, stdout, stderr) => {
-      if (error) return fail(new Error(`${error.message}\n${stderr}`));
-      ok(String(stdout).trim().split('\n').map((l) => JSON.parse(l) as Result));
-    });
-  });
+function runAll(): Promise<CliCaseResult[]> {
+  return runCliBatch(CASES.map(([id, command]) => ({ id, args: [command, join(root, 'objects', id), ...(command === 'bake' ? ['--no-ktx2', '--no-unmix'] : [])] })));
 }
 
 describe('the CLI on hostile folders', () => {
