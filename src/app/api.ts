@@ -51,6 +51,8 @@ export interface DebugHooks {
   (): { renderer: unknown; scene: unknown; camera: unknown; controls: unknown; objectRoot: unknown; contextLosses: number; contextRestores: number };
   /** Swaps the object's FugitiveMaterial for three.js's MeshPhysicalMaterial with anisotropy (the benchmark's baseline). */
   useReferenceMaterial(on: boolean): Promise<void>;
+  /** Draws the next frame at full resolution and returns its pixels (RGBA, rows from the top, base64). */
+  pixels(): Promise<{ width: number; height: number; rgbaBase64: string }>;
   /** GPU bytes per live texture and geometry (as memory()). */
   gpuAssets(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
   /** Live subscriptions: to the app state, to the viewer's frames and to object changes (teardown tests). */

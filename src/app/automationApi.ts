@@ -11,7 +11,7 @@ import type { ObjectSession } from './objectSession';
 import type { ReferenceSwitch } from './referenceMaterial';
 import { setAdaptation, setCompareFromApi, setLightFromApi, setModeFromApi, setTimeFromApi } from './actions';
 import { formatUrlState, type UrlState } from './urlState';
-import { frameColourfulness } from './readBack';
+import { frameColourfulness, nextFramePixels } from './readBack';
 import type { Stage } from './stage';
 
 export interface ApiParts {
@@ -90,6 +90,7 @@ export function createAutomationApi(p: ApiParts): FadeatlasApi {
         viewer.requestRender();
       },
       gpuAssets: () => gpuBreakdown(viewer),
+      pixels: () => nextFramePixels(viewer),
       subscriptions: () => ({ store: store.subscriberCount, frame: viewer.frameListenerCount, object: session.objectListenerCount }),
       mountCurator: () => p.curator.mount(),
       unmountCurator: () => p.curator.unmount(),
@@ -139,7 +140,7 @@ export function unavailableApi(errors: string[]): FadeatlasApi {
     camera: { position: [0, 0, 0], target: [0, 0, 0], fovDeg: 35 },
     errors,
   };
-  const debug = Object.assign(fail, { useReferenceMaterial: fail, gpuAssets: fail, subscriptions: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
+  const debug = Object.assign(fail, { useReferenceMaterial: fail, pixels: fail, gpuAssets: fail, subscriptions: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
   return {
     ready,
     getState: () => ({ ...snapshot, errors: [...errors] }),

@@ -13,6 +13,27 @@ export function readCanvas(viewer: Viewer): { data: Uint8Array; width: number; h
   return { data, width, height };
 }
 
+/**
+ * The next frame's pixels, read in the same task as it is drawn (the drawing buffer is not kept
+ * after that), rows from the top as a screenshot has them, RGBA base64 (one string crosses to a
+ * test driver far faster than an array of numbers). Drawn at full resolution.
+ */
+export function nextFramePixels(viewer: Viewer): Promise<{ width: number; height: number; rgbaBase64: string }> {
+  return new Promise((resolve) => {
+    const off = viewer.onFrame(() => {
+      off();
+      const { data, width, height } = readCanvas(viewer);
+      const row = width * 4;
+      const flipped = new Uint8Array(data.length);
+      for (let y = 0; y < height; y++) flipped.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+      let text = '';
+      for (let i = 0; i < flipped.length; i += 0x8000) text += String.fromCharCode(...flipped.subarray(i, i + 0x8000));
+      resolve({ width, height, rgbaBase64: btoa(text) });
+    });
+    viewer.requestStillFrame();
+  });
+}
+
 const maskMaterial = new MeshBasicMaterial({ color: 0xffffff });
 
 /** Hasler & Süsstrunk colourfulness of the object (everything but `hidden`) and of the frame. */

@@ -239,6 +239,12 @@ export class Viewer {
     return () => this.frameListeners.delete(fn);
   }
 
+  /** Schedules a frame drawn at full resolution whatever the motion. */
+  requestStillFrame(): void {
+    this.stillRequested = true;
+    this.requestRender();
+  }
+
   /** Resolves after the next frame has been drawn; `still` draws it at full resolution whatever the motion. */
   nextFrame(options: { still?: boolean } = {}): Promise<void> {
     return new Promise((ok) => {

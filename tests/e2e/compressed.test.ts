@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { decode } from 'fast-png';
-import { drawnFraction } from './pixels';
+import { canvasRgba, drawnFraction, pngOf } from './pixels';
 import { openPage, waitForReady, useChromium } from './chromium';
 import { COMPRESSION_EXTENSION, compressGlb, type GlbCompression } from './fixtures/compressGlb';
 
@@ -49,11 +49,9 @@ async function compressedDress(method: GlbCompression): Promise<{ folder: string
 }
 
 async function canvasShot(page: Page, name: string): Promise<{ data: Uint8Array; width: number; height: number; channels: number }> {
-  await page.evaluate(() => window.fadeatlas.frame());
-  const png = await page.locator('#canvas').screenshot();
-  writeFileSync(new URL(`compressed-${name}.png`, resultsDir), png);
-  const img = decode(new Uint8Array(png));
-  return { data: img.data as Uint8Array, width: img.width, height: img.height, channels: img.channels };
+  const img = await canvasRgba(page);
+  writeFileSync(new URL(`compressed-${name}.png`, resultsDir), pngOf(img));
+  return img;
 }
 
 type Shot = Awaited<ReturnType<typeof canvasShot>>;

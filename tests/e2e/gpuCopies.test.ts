@@ -7,7 +7,7 @@ import { cpSync, mkdtempSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { decode } from 'fast-png';
+import { canvasRgba, pngOf } from './pixels';
 import { openPage, waitForReady, useChromium } from './chromium';
 
 const baseUrl = inject('baseUrl');
@@ -28,11 +28,9 @@ afterAll(async () => {
 type Shot = { data: Uint8Array; channels: number };
 
 async function shot(page: Page, name: string): Promise<Shot> {
-  await page.evaluate(() => window.fadeatlas.frame());
-  const png = await page.locator('#canvas').screenshot();
-  writeFileSync(new URL(`gpu-${name}.png`, resultsDir), png);
-  const img = decode(new Uint8Array(png));
-  return { data: img.data as Uint8Array, channels: img.channels };
+  const s = await canvasRgba(page);
+  writeFileSync(new URL(`gpu-${name}.png`, resultsDir), pngOf(s));
+  return s;
 }
 
 /** Mean |Δ| per RGB channel (0..255) and the share of pixels off by more than 24 in any channel. */

@@ -11,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
-import { decode } from 'fast-png';
+import { canvasRgba } from './pixels';
 import { readEnvi, writeEnvi } from '../../src/spectral';
 import type { ObjectManifest } from '../../src/dataset';
 import { bakeUnmixing } from '../../tools/bakeUnmixing';
@@ -63,10 +63,8 @@ async function spectralShot(page: Page): Promise<{ data: Uint8Array; channels: n
   await page.evaluate(async () => {
     window.fadeatlas.setMode('spectral');
     window.fadeatlas.setTime(-20);
-    await window.fadeatlas.frame();
   });
-  const img = decode(new Uint8Array(await page.locator('#canvas').screenshot()));
-  return { data: img.data as Uint8Array, channels: img.channels, width: img.width, height: img.height };
+  return canvasRgba(page);
 }
 
 const notes = async (page: Page): Promise<string> => (await page.locator('.about').textContent()) ?? '';

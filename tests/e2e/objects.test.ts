@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { decode } from 'fast-png';
+import { canvasRgba } from './pixels';
 import { DataTexture, FloatType, RGBAFormat } from 'three';
 import { EXRExporter } from 'three/addons/exporters/EXRExporter.js';
 import { srgbToLinear } from '../../src/colour';
@@ -32,9 +33,8 @@ async function open(query: string): Promise<Page> {
 
 /** Share of canvas pixels that differ from the top-left (background) pixel, from a screenshot. */
 async function drawn(page: Page): Promise<number> {
-  await page.evaluate(() => window.fadeatlas.frame());
-  const img = decode(new Uint8Array(await page.locator('#canvas').screenshot()));
-  const d = img.data as Uint8Array;
+  const img = await canvasRgba(page);
+  const d = img.data;
   const ch = img.channels;
   let n = 0;
   for (let i = 0; i < img.width * img.height; i++) {
@@ -133,8 +133,7 @@ describe('objects in the browser', () => {
         window.fadeatlas.setMode('mockup', { mockupVariant: 'replace' });
         window.fadeatlas.setTime(-1000); // the unaged mockup, mockups[0]
       });
-      await page.evaluate(() => window.fadeatlas.frame());
-      return decode(new Uint8Array(await page.locator('#canvas').screenshot()));
+      return canvasRgba(page);
     };
     const reference = await show(copyObject('dress', (j) => (j.id = 'png-dress')), 'png-dress');
     let converted = '';
@@ -174,8 +173,7 @@ describe('objects in the browser', () => {
     writeFileSync(join(mapDir, 'normal.hdr'), writeRgbe(png('normal')));
     const formats = await show(folder, 'formats-dress');
     await page.evaluate(() => window.fadeatlas.setMode('original'));
-    await page.evaluate(() => window.fadeatlas.frame());
-    const today = decode(new Uint8Array(await page.locator('#canvas').screenshot()));
+    const today = await canvasRgba(page);
     let diffRef = 0;
     let diffToday = 0;
     const n = reference.width * reference.height;

@@ -1,5 +1,5 @@
 // Pixel measures the browser tests share.
-import { decode } from 'fast-png';
+import { decode, encode } from 'fast-png';
 import type { Page } from 'playwright-core';
 
 export interface DecodedShot {
@@ -30,17 +30,23 @@ export interface RgbaShot {
   height: number;
 }
 
-/** The canvas as RGBA bytes, after one frame is drawn. */
-export async function canvasRgba(page: Page): Promise<RgbaShot> {
-  await page.evaluate(() => window.fadeatlas.frame());
-  const img = decode(new Uint8Array(await page.locator('#canvas').screenshot()));
-  const rgba = new Uint8Array(img.width * img.height * 4);
-  const src = img.data as Uint8Array;
-  for (let i = 0; i < img.width * img.height; i++) {
-    for (let c = 0; c < 3; c++) rgba[i * 4 + c] = src[i * img.channels + c];
-    rgba[i * 4 + 3] = 255;
-  }
-  return { data: rgba, width: img.width, height: img.height };
+/**
+ * The next frame, drawn at full resolution and read from the drawing buffer in the same task
+ * (window.fadeatlas.debug.pixels()): RGBA, rows from the top, alpha forced to 255 as a
+ * screenshot of the opaque canvas has it. A Playwright screenshot of the canvas costs about one
+ * more frame on SwiftShader (it composites the page again); tests that check what the page
+ * composites (shell, offline) still take real screenshots.
+ */
+export async function canvasRgba(page: Page): Promise<RgbaShot & { channels: 4 }> {
+  const { width, height, rgbaBase64 } = await page.evaluate(() => window.fadeatlas.debug.pixels());
+  const data = new Uint8Array(Buffer.from(rgbaBase64, 'base64'));
+  for (let i = 3; i < data.length; i += 4) data[i] = 255;
+  return { data, width, height, channels: 4 };
+}
+
+/** A shot as PNG bytes, for test-results/ where a person looks. */
+export function pngOf(shot: RgbaShot): Uint8Array {
+  return encode({ width: shot.width, height: shot.height, data: shot.data, channels: 4, depth: 8 });
 }
 
 /** Pixels whose R+G+B differ by more than `threshold` levels between two shots of the same size. */

@@ -8,7 +8,7 @@ import { inject } from 'vitest';
 import { cpSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { decode } from 'fast-png';
+import { canvasRgba, pngOf } from './pixels';
 import type { Page } from 'playwright-core';
 import { waitForReady, useChromium } from './chromium';
 import { bake, DEFAULT_BAKE_OPTIONS } from '../../tools/cli';
@@ -63,13 +63,11 @@ interface Rgb {
 }
 
 async function shot(page: Page, name?: string): Promise<Rgb> {
-  await page.evaluate(() => window.fadeatlas.frame());
-  const png = new Uint8Array(await page.locator('#canvas').screenshot());
-  if (name) writeFileSync(new URL(`${name}.png`, outDir), png);
-  const img = decode(png);
+  const img = await canvasRgba(page);
+  if (name) writeFileSync(new URL(`${name}.png`, outDir), pngOf(img));
   const rgb = new Uint8Array(img.width * img.height * 3);
   for (let i = 0; i < img.width * img.height; i++) {
-    for (let c = 0; c < 3; c++) rgb[i * 3 + c] = (img.data as Uint8Array)[i * img.channels + c];
+    for (let c = 0; c < 3; c++) rgb[i * 3 + c] = img.data[i * 4 + c];
   }
   return { data: rgb, width: img.width, height: img.height };
 }

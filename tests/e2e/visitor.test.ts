@@ -5,10 +5,9 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { decode } from 'fast-png';
 import type { Page } from 'playwright-core';
 import { waitForReady, useChromium } from './chromium';
-import { changed, fugitiveRegionMask } from './pixels';
+import { canvasRgba, changed, fugitiveRegionMask, pngOf } from './pixels';
 
 const baseUrl = inject('baseUrl');
 const VIEW = { width: 640, height: 480 };
@@ -23,8 +22,29 @@ interface Shot {
   data: Uint8Array;
   width: number;
   height: number;
-  png: Uint8Array;
 }
+
+/**
+ * One page per demo object for the tests that only need it open: a page open costs about 6 s on
+ * SwiftShader and each mode's shader variant another 1.4 s, so tests share it and each starts by
+ * putting back the state it relies on (original mode, today, no compare, the default light, focus
+ * on the page). Tests that need their own URL (kiosk, a share link) or a fresh page open one.
+ */
+const sharedPages = new Map<string, Promise<Page>>();
+async function sharedPage(id: 'kimono' | 'dress'): Promise<Page> {
+  if (!sharedPages.has(id)) sharedPages.set(id, open(`object=${id}`));
+  const page = await sharedPages.get(id)!;
+  await page.evaluate(() => {
+    window.fadeatlas.setCompare(null);
+    window.fadeatlas.setMode('original', { diffuseOnly: false, overlay: false });
+    window.fadeatlas.setTime(0);
+    (document.activeElement as HTMLElement | null)?.blur();
+  });
+  return page;
+}
+afterAll(async () => {
+  for (const page of sharedPages.values()) await (await page).context().close();
+});
 
 async function open(query: string): Promise<Page> {
   const context = await chromium.browser.newContext({ viewport: VIEW, deviceScaleFactor: 1 });
@@ -38,16 +58,9 @@ async function open(query: string): Promise<Page> {
 }
 
 async function shot(page: Page, name?: string): Promise<Shot> {
-  await page.evaluate(() => window.fadeatlas.frame());
-  const png = new Uint8Array(await page.locator('#canvas').screenshot());
-  if (name) writeFileSync(new URL(`${name}.png`, outDir), png);
-  const img = decode(png);
-  const rgba = new Uint8Array(img.width * img.height * 4);
-  for (let i = 0; i < img.width * img.height; i++) {
-    for (let c = 0; c < 3; c++) rgba[i * 4 + c] = (img.data as Uint8Array)[i * img.channels + c];
-    rgba[i * 4 + 3] = 255;
-  }
-  return { data: rgba, width: img.width, height: img.height, png };
+  const s = await canvasRgba(page);
+  if (name) writeFileSync(new URL(`${name}.png`, outDir), pngOf(s));
+  return s;
 }
 
 function dilate(mask: Uint8Array, w: number, h: number, r: number): Uint8Array {
@@ -72,7 +85,7 @@ const fugitiveMask = (page: Page): Promise<Uint8Array> => fugitiveRegionMask(pag
 
 describe.each(['kimono', 'dress'])('visitor modes on %s', (id) => {
   it('each mode changes the fugitive region and only it; diffuse-only differs from lit', async () => {
-    const page = await open(`object=${id}`);
+    const page = await sharedPage(id as 'kimono' | 'dress');
     const mask = await fugitiveMask(page);
     const { width, height } = VIEW;
     const region = count(mask);
@@ -116,13 +129,12 @@ describe.each(['kimono', 'dress'])('visitor modes on %s', (id) => {
     const flat = await shot(page, `${id}-diffuse-only`);
     expect(count(changed(lit, flat)), 'diffuse-only differs from lit over most of the region').toBeGreaterThan(0.5 * region);
     expect((page as unknown as { errors: string[] }).errors).toEqual([]);
-    await page.context().close();
   });
 });
 
 describe('timeline', () => {
   it('on the dress, colourfulness falls monotonically from the restored past to the future', async () => {
-    const page = await open('object=dress');
+    const page = await sharedPage('dress');
     const span = await page.evaluate(() => {
       const input = document.getElementById('timeline') as HTMLInputElement;
       return { min: Number(input.min), max: Number(input.max) };
@@ -143,34 +155,39 @@ describe('timeline', () => {
     }
     for (let i = 1; i < values.length; i++) expect(values[i], `step ${i} of ${JSON.stringify(values)}`).toBeLessThanOrEqual(values[i - 1] + 1e-6);
     expect(values[0] - values[values.length - 1], 'the past is clearly more colourful than the future').toBeGreaterThan(1);
-    await page.context().close();
   });
 });
 
 describe('display conditions', () => {
   it('doubling the display illuminance halves the years back to "made" (same dose, read at twice the rate)', async () => {
-    const page = await open('object=dress');
+    const page = await sharedPage('dress');
+    // The object's own display conditions, put back afterwards for the tests sharing the page.
+    const own = await page.evaluate(async () => (await (await fetch('datasets/dress/object.json')).json()).ageing.display);
+    expect(own.illuminanceLux, 'the dress states 50 lx').toBe(50);
     const span = () => page.evaluate(() => Number((document.getElementById('timeline') as HTMLInputElement).min));
-    const before = await span();
-    await page.evaluate(() => window.fadeatlas.setDisplay({ illuminanceLux: 100, hoursPerDay: 8, daysPerYear: 300 }));
-    const after = await span();
-    expect(after / before).toBeCloseTo(0.5, 1);
-    const bad = await page.evaluate(() => {
-      try {
-        window.fadeatlas.setDisplay({ illuminanceLux: -5, hoursPerDay: 8, daysPerYear: 300 });
-        return '';
-      } catch (e) {
-        return String((e as Error).message);
-      }
-    });
-    expect(bad).toContain('illuminanceLux');
-    await page.context().close();
+    try {
+      const before = await span();
+      await page.evaluate((d) => window.fadeatlas.setDisplay({ ...d, illuminanceLux: 2 * d.illuminanceLux }), own);
+      const after = await span();
+      expect(after / before).toBeCloseTo(0.5, 1);
+      const bad = await page.evaluate(() => {
+        try {
+          window.fadeatlas.setDisplay({ illuminanceLux: -5, hoursPerDay: 8, daysPerYear: 300 });
+          return '';
+        } catch (e) {
+          return String((e as Error).message);
+        }
+      });
+      expect(bad).toContain('illuminanceLux');
+    } finally {
+      await page.evaluate((d) => window.fadeatlas.setDisplay(d), own);
+    }
   });
 });
 
 describe('compare, URL and keyboard', () => {
   it('the split wipe shows two different states either side, each equal to its own full render', async () => {
-    const page = await open('object=dress');
+    const page = await sharedPage('dress');
     const { width } = VIEW;
     await page.evaluate(() => {
       window.fadeatlas.setMode('mockup');
@@ -206,11 +223,10 @@ describe('compare, URL and keyboard', () => {
     expect(leftDiff, 'left of the wipe = the current state').toBeLessThan(50);
     // The handle (a 44 px strip with its label) sits on the wipe; the right side beyond it is the compare state.
     expect(rightDiff, 'right of the wipe = the compared state').toBeLessThan(400);
-    await page.context().close();
   });
 
   it('the shareable link reopens the same state', async () => {
-    const page = await open('object=kimono');
+    const page = await sharedPage('kimono');
     await page.evaluate(() => {
       window.fadeatlas.setMode('mockup');
       window.fadeatlas.setTime(-12.5);
@@ -230,12 +246,11 @@ describe('compare, URL and keyboard', () => {
       expect(after.camera.position[k]).toBeCloseTo(before.camera.position[k], 2);
       expect(after.camera.target[k]).toBeCloseTo(before.camera.target[k], 2);
     }
-    await page.context().close();
     await page2.context().close();
   });
 
   it('every visitor control is reachable by keyboard, with visible focus; arrows move the timeline', async () => {
-    const page = await open('object=dress');
+    const page = await sharedPage('dress');
     const reached = new Set<string>();
     for (let i = 0; i < 40; i++) {
       await page.keyboard.press('Tab');
@@ -262,7 +277,6 @@ describe('compare, URL and keyboard', () => {
     await page.keyboard.press('ArrowRight');
     const t1 = await page.evaluate(() => window.fadeatlas.getState().timeYears);
     expect(t1).toBeGreaterThan(t0);
-    await page.context().close();
   });
 });
 
@@ -286,7 +300,7 @@ describe('kiosk', () => {
   });
 
   it('recovers from WebGL context loss and draws again', async () => {
-    const page = await open('object=kimono');
+    const page = await sharedPage('kimono');
     // Mockup mode samples every texture: the atlas, the labels and the four mockup arrays.
     await page.evaluate(() => window.fadeatlas.setMode('mockup'));
     const before = await shot(page);
@@ -322,6 +336,5 @@ describe('kiosk', () => {
     expect(diff, 'the restored frame matches the one before the loss').toBeLessThan(0.01 * VIEW.width * VIEW.height);
     const gpu = await page.evaluate(() => window.fadeatlas.stats().gpuBytesEstimate);
     expect(gpu, 'the released textures keep their GPU size estimate').toBeGreaterThan(10e6);
-    await page.context().close();
   });
 });
