@@ -68,6 +68,8 @@ export async function boot(): Promise<void> {
     gpuCopies,
     onClose: (scene) => reference.release(scene),
     frame: resetView,
+    // The manifest is valid: the GPU prefilters the room while the object's files are read.
+    willOpen: () => stage.prepare(store.get().appearance.light),
   });
   const act = (fn: Parameters<typeof store.update>[0]): void => store.update(fn);
   const panel = createVisitorPanel(page.controls, {

@@ -28,6 +28,8 @@ export interface ObjectSessionOptions {
   onClose(scene: ObjectScene): void;
   /** Frames the camera on the newly opened object. */
   frame(scene: ObjectScene): void;
+  /** Called once an object's manifest is read and valid, before its files are fetched and decoded. */
+  willOpen?(): void;
 }
 
 export interface ObjectSession {
@@ -90,6 +92,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
     try {
       const { manifest, baseUrl, pickerValue } = await prepare();
       update((s) => ({ ...s, loadingTitle: manifest.title }));
+      o.willOpen?.();
       const scene = await openObjectScene(manifest, baseUrl, viewer.renderer, { editable: o.editable, gpuCopies: o.gpuCopies });
       const { object, notes } = await build(scene, pickerValue);
       if (mine !== generation) {

@@ -15,6 +15,12 @@ export interface Stage {
   shadow: ContactShadow;
   /** Follows the key light's colour temperature and intensity; lights the object's materials with the environment. */
   sync(light: LightSetting, scene?: ObjectScene): void;
+  /**
+   * Prefilters the gallery environment now if `light` has one: called once an object's manifest is
+   * read, before its files are, so the GPU works on it while the page reads and decodes them (the
+   * first frame waits for it otherwise).
+   */
+  prepare(light: LightSetting): void;
 }
 
 const PLINTH_RADIUS = 0.6;
@@ -31,7 +37,8 @@ export function createStage(viewer: Viewer): Stage {
   // A child of the plinth, so whatever hides the plinth (read-back masks) hides its shadow too.
   shadow.plane.position.y -= plinth.position.y;
   plinth.add(shadow.plane);
-  // The room is prefiltered once (a few ms); after a lost context its render target is gone.
+  // The room is prefiltered once (on a GPU a few ms, on SwiftShader most of a page open's GPU time);
+  // after a lost context its render target is gone.
   let environment: GalleryEnvironment | null = null;
   let last: { light: LightSetting; scene?: ObjectScene } | null = null;
   // Rebuilt once the viewer can draw again (viewer.contextLost false), before its first frame. A
@@ -43,13 +50,17 @@ export function createStage(viewer: Viewer): Stage {
     if (last) apply(last.light, last.scene, true);
   });
 
+  function prepare(light: LightSetting): void {
+    if (environmentOf(light) > 0 && !environment && !viewer.contextLost) environment = createGalleryEnvironment(viewer.renderer);
+  }
+
   function apply(light: LightSetting, scene: ObjectScene | undefined, forceShadow: boolean): void {
     // The same spectrum at the same luminance as the object's key light.
     const [r, g, b] = lightLinearSrgb(lightSourceOf(light));
     spot.color.setRGB(r, g, b);
     spot.intensity = 13 * light.intensity;
     const intensity = environmentOf(light);
-    if (intensity > 0 && !environment && !viewer.contextLost) environment = createGalleryEnvironment(viewer.renderer);
+    prepare(light);
     if (scene) {
       for (const m of [...scene.materials, ...scene.compareMaterials]) setEnvironment(m, environment, [r, g, b], intensity);
     }
@@ -71,5 +82,6 @@ export function createStage(viewer: Viewer): Stage {
       last = { light, scene };
       apply(light, scene, false);
     },
+    prepare,
   };
 }

@@ -22,14 +22,36 @@ export interface GalleryEnvironment {
   dispose(): void;
 }
 
+/**
+ * The PMREM's face size. three.js prefilters at 256 px at least; fabrics sample the room at
+ * roughness 0.2 and above (silk's smoother axis), where a 128 px chain is as good: its levels are
+ * 128 px (mirror), 64 px (GGX, roughness 0.13), then 32, 16 and 8 px (integrated, 0.29, 0.5, 1).
+ * Prefiltering is most of a page open's GPU time on a software rasteriser: at 128 px it costs
+ * about 0.4 of the 256 px chain (measured in one page, alternating, SwiftShader on 2 cores).
+ */
+export const GALLERY_ENVIRONMENT_SIZE = 128;
+/** Its last mip level: log2(size) - 3 (three.js keeps levels down to 8 px). */
+export const GALLERY_ENVIRONMENT_MAX_LOD = Math.log2(GALLERY_ENVIRONMENT_SIZE) - 3;
+
+/** PMREMGenerator at a face size below three.js's 256 px floor (its private _setSize is the one place it applies the floor). */
+class GalleryPmremGenerator extends PMREMGenerator {
+  _setSize(): void {
+    (this as unknown as { _cubeSize: number })._cubeSize = GALLERY_ENVIRONMENT_SIZE;
+  }
+}
+
 export function createGalleryEnvironment(renderer: WebGLRenderer): GalleryEnvironment {
-  const pmrem = new PMREMGenerator(renderer);
+  const pmrem = new GalleryPmremGenerator(renderer);
   const room = new RoomEnvironment();
   // sigma 0.04: the blur three.js's own examples use, so the room's light panels have soft edges.
-  const target = pmrem.fromScene(room, 0.04);
+  const target = pmrem.fromScene(room, 0.04, 0.1, 100, { size: GALLERY_ENVIRONMENT_SIZE });
   room.dispose();
   pmrem.dispose();
   const texture = target.texture;
+  if (target.width !== GALLERY_ENVIRONMENT_SIZE) {
+    // A three.js that applies its floor elsewhere: still correct, only slower (and maxLod follows).
+    console.warn(`gallery environment: PMREM is ${target.width} px, not ${GALLERY_ENVIRONMENT_SIZE}`);
+  }
   return { texture, maxLod: Math.max(1, texture.mipmaps.length - 1), dispose: () => target.dispose() };
 }
 

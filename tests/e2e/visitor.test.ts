@@ -8,6 +8,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { waitForReady, useChromium } from './chromium';
 import { canvasRgba, changed, fugitiveRegionMask, pngOf } from './pixels';
+import { GALLERY_ENVIRONMENT_MAX_LOD } from '../../src/render/galleryEnvironment';
 
 const baseUrl = inject('baseUrl');
 const VIEW = { width: 640, height: 480 };
@@ -316,6 +317,8 @@ describe('kiosk', () => {
     const envBefore = await environments();
     expect(envBefore.length).toBeGreaterThan(0);
     expect(envBefore.every((e) => e.maxLod > 0 && e.map), 'the default light has the gallery environment').toBe(true);
+    // 128 px faces: levels 128, 64, 32, 16 and 8 px (not three.js's 256 px floor, which costs 2.5x to prefilter).
+    expect(envBefore.map((e) => e.maxLod), 'the PMREM chain of a 128 px cube').toEqual(envBefore.map(() => GALLERY_ENVIRONMENT_MAX_LOD));
     await page.evaluate(async () => {
       const gl = (window.fadeatlas.debug().renderer as { getContext(): WebGL2RenderingContext }).getContext();
       const ext = gl.getExtension('WEBGL_lose_context')!;
