@@ -50,6 +50,16 @@ describe('app shell', () => {
     });
     const size2 = await page.evaluate(() => (document.getElementById('canvas') as HTMLCanvasElement).width);
     expect(size2).toBeLessThan(size1.w);
+    // A phone held upright: nothing is wider than the screen (the object picker once was, by the
+    // longest title), so the page never scrolls sideways.
+    await page.setViewportSize({ width: 360, height: 740 });
+    const wide = await page.evaluate(() => ({
+      scroll: document.documentElement.scrollWidth,
+      client: document.documentElement.clientWidth,
+      past: [...document.querySelectorAll<HTMLElement>('body *')].filter((e) => e.getBoundingClientRect().right > document.documentElement.clientWidth + 1).map((e) => e.id || e.className || e.tagName),
+    }));
+    expect(wide.past, 'elements past the right edge at 360 px').toEqual([]);
+    expect(wide.scroll).toBeLessThanOrEqual(wide.client);
     await context.close();
   });
 });
