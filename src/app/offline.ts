@@ -1,7 +1,9 @@
 // Kiosk offline support: registers the service worker (built apps only: never under the dev
 // server, so HMR is untouched) and has it precache the chosen objects. Progress is published on
 // <html data-offline="…">: registering, caching, ready, error (with a console warning), or off.
-import { assetPaths, type ObjectManifest } from '../dataset';
+import { assetPaths, planDetailCube, type ObjectManifest } from '../dataset';
+import { activeBudget } from '../render/budgetState';
+import { fetchBytes } from '../render/imagePixels';
 import { fetchIndex, fetchManifest } from './objectSource';
 import type { PrecacheReply, PrecacheRequest } from '../sw/serviceWorker';
 
@@ -31,11 +33,22 @@ async function gltfDependencies(gltfUrl: URL): Promise<URL[]> {
 }
 
 async function objectUrls(manifest: ObjectManifest, baseUrl: URL, gpuFormat: OfflineOptions['gpuFormat']): Promise<URL[]> {
+  // A scan over the page's budget is never fetched by the page (it models the bake's sample), so it
+  // is not kept either: the sample and the bake's index are, as the page would read them.
+  const skipped = new Set<string>();
+  const extra: string[] = [];
+  for (const [i, h] of (manifest.hyperspectral ?? []).entries()) {
+    const plan = await planDetailCube(fetchBytes, baseUrl.href, manifest, h.id, activeBudget());
+    if (plan.whole) continue;
+    skipped.add(`hyperspectral[${i}].data`).add(`hyperspectral[${i}].tiff`);
+    extra.push(plan.files.index, plan.files.header, plan.files.data);
+  }
   // Of the GPU copies only the ones this GPU samples: the others would never be read here.
   const files = assetPaths(manifest)
+    .filter((a) => !skipped.has(a.field))
     .filter((a) => !/\.gpu\.[^.]+$/.test(a.field) || a.field.endsWith(`.gpu.${gpuFormat}`))
-    .map((a) => new URL(a.path, baseUrl));
-  return [...files, ...(await gltfDependencies(new URL(manifest.model.gltf, baseUrl)))];
+    .map((a) => a.path);
+  return [...[...files, ...extra].map((p) => new URL(p, baseUrl)), ...(await gltfDependencies(new URL(manifest.model.gltf, baseUrl)))];
 }
 
 function ask(worker: ServiceWorker, request: PrecacheRequest): Promise<PrecacheReply> {

@@ -25,8 +25,8 @@ export {
   loadObject, loadSpectraForObject, loadHyperspectral, OVER_BUDGET_HINT, missingSeriesColumns, pngSizePx, atlasSizeProblems,
 } from './load';
 export type { FetchBytes, LoadedObject, LoadedSpectra, LoadedSpectraSeries } from './load';
-export { loadDetailCube } from './loadDetailCube';
-export type { CubeSample, DetailCube } from './loadDetailCube';
+export { loadDetailCube, planDetailCube } from './loadDetailCube';
+export type { CubeSample, DetailCube, DetailCubePlan } from './loadDetailCube';
 export { assetPaths } from './assetPaths';
 export type { AssetReference } from './assetPaths';
 export { displayOf, DEFAULT_DISPLAY } from './display';

@@ -69,19 +69,25 @@ function parseIndex(bytes: Uint8Array, field: string, file: string): { width: nu
 }
 
 /**
- * The scan `id` when it fits `budget.maxCubeBytes` as Float32; else, where the bake wrote one
- * (`hyperspectral[].maps`), its sample; else the budget's refusal (which says to bake).
+ * What loadDetailCube reads for detail `id`: the scan itself (`whole`), or the bake's sample of it
+ * (its index, header and data, paths relative to the object folder). Reads only the small files
+ * that decide it (the ENVI header, the bake's index). The offline precache asks the same question,
+ * so a kiosk never keeps a scan the page would never fetch.
  */
-export async function loadDetailCube(
+export type DetailCubePlan =
+  | { whole: true }
+  | { whole: false; files: { index: string; header: string; data: string }; sample: SampleEntry; fullBytes: number; fullWidth: number; fullHeight: number };
+
+export async function planDetailCube(
   fetchBytes: FetchBytes, objectFolder: string, manifest: ObjectManifest, id: string, budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
-): Promise<DetailCube> {
+): Promise<DetailCubePlan> {
   const entries = manifest.hyperspectral ?? [];
   const i = entries.findIndex((h) => h.id === id);
   const entry = entries[i];
-  if (!entry?.maps) return { cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null };
+  const whole = { whole: true } as const;
+  if (!entry?.maps) return whole;
   const entryPath = indexPath('hyperspectral', i);
   const mapsField = keyPath(entryPath, 'maps');
-  const whole = async (): Promise<DetailCube> => ({ cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null });
   const readIndex = async () => parseIndex(await fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, entry.maps!), mapsField, entry.maps!), mapsField, entry.maps!);
   // A scan that fits is read whole (exact), and the bake's index is not needed to open the object
   // (offline, or a folder copied without bake/). The ENVI header is small: it says whether it fits.
@@ -95,37 +101,55 @@ export async function loadDetailCube(
     } catch (e) {
       throw new ManifestError([{ path: headerField, message: `${quote(entry.header)}: ${errorText(e)}` }], entry.header);
     }
-    if (scan.width * scan.height * scan.bands * 4 <= budget.maxCubeBytes) return whole();
+    if (scan.width * scan.height * scan.bands * 4 <= budget.maxCubeBytes) return whole;
   }
   // A TIFF's size is in the file: the index says it, and where the index cannot be read the TIFF
   // reader applies the budget itself.
   const index = scan ? await readIndex() : await readIndex().catch(() => null);
-  if (!index) return whole();
-  const stale = (what: string): never => {
-    throw new ManifestError([{ path: mapsField, message: `${quote(entry.maps!)} was baked from a ${index.width} x ${index.height} scan, but ${what}; run \`fadeatlas bake\` on the object again` }], entry.maps);
-  };
+  if (!index) return whole;
   const bands = scan?.bands ?? index.sample?.bands ?? 0;
   const fullBytes = (scan?.width ?? index.width) * (scan?.height ?? index.height) * bands * 4;
   // No sample (a bake before it had one): the whole read, whose refusal says to bake again.
-  if (!index.sample || fullBytes <= budget.maxCubeBytes) return whole();
+  if (!index.sample || fullBytes <= budget.maxCubeBytes) return whole;
   if (scan && (scan.width !== index.width || scan.height !== index.height || scan.bands !== index.sample.bands)) {
-    stale(`${quote(scan.header)} says ${scan.width} x ${scan.height} x ${scan.bands}`);
+    throw new ManifestError([{ path: mapsField, message: `${quote(entry.maps)} was baked from a ${index.width} x ${index.height} scan, but ${quote(scan.header)} says ${scan.width} x ${scan.height} x ${scan.bands}; run \`fadeatlas bake\` on the object again` }], entry.maps);
   }
-  const s = index.sample;
   const dir = entry.maps.slice(0, entry.maps.lastIndexOf('/') + 1);
+  return {
+    whole: false,
+    files: { index: entry.maps, header: dir + index.sample.header, data: dir + index.sample.data },
+    sample: index.sample,
+    fullBytes,
+    fullWidth: index.width,
+    fullHeight: index.height,
+  };
+}
+
+/**
+ * The scan `id` when it fits `budget.maxCubeBytes` as Float32; else, where the bake wrote one
+ * (`hyperspectral[].maps`), its sample; else the budget's refusal (which says to bake).
+ */
+export async function loadDetailCube(
+  fetchBytes: FetchBytes, objectFolder: string, manifest: ObjectManifest, id: string, budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
+): Promise<DetailCube> {
+  const plan = await planDetailCube(fetchBytes, objectFolder, manifest, id, budget);
+  if (plan.whole) return { cube: await loadHyperspectral(fetchBytes, objectFolder, manifest, id, budget), sample: null };
+  const i = (manifest.hyperspectral ?? []).findIndex((h) => h.id === id);
+  const mapsField = keyPath(indexPath('hyperspectral', i), 'maps');
+  const s = plan.sample;
   const sampleField = `${mapsField} (sample)`;
   const [headerBytes, dataBytes] = await Promise.all([
-    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, dir + s.header), sampleField, dir + s.header),
-    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, dir + s.data), sampleField, dir + s.data),
+    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, plan.files.header), sampleField, plan.files.header),
+    fetchOrThrow(fetchBytes, resolveAssetPath(objectFolder, plan.files.data), sampleField, plan.files.data),
   ]);
   let cube: HyperCube;
   try {
-    cube = readEnvi(decodeUtf8(headerBytes, sampleField, dir + s.header), dataBytes, { maxBytes: budget.maxCubeBytes });
+    cube = readEnvi(decodeUtf8(headerBytes, sampleField, plan.files.header), dataBytes, { maxBytes: budget.maxCubeBytes });
   } catch (e) {
-    throw new ManifestError([{ path: sampleField, message: `${quote(dir + s.header)}: ${errorText(e)}` }], dir + s.header);
+    throw new ManifestError([{ path: sampleField, message: `${quote(plan.files.header)}: ${errorText(e)}` }], plan.files.header);
   }
   if (cube.width !== s.width || cube.height !== s.height || cube.bands !== s.bands) {
-    stale(`its sample ${quote(dir + s.header)} is ${cube.width} x ${cube.height} x ${cube.bands}, not ${s.width} x ${s.height} x ${s.bands}`);
+    throw new ManifestError([{ path: mapsField, message: `${quote(plan.files.index)} was baked from a ${plan.fullWidth} x ${plan.fullHeight} scan, but its sample ${quote(plan.files.header)} is ${cube.width} x ${cube.height} x ${cube.bands}, not ${s.width} x ${s.height} x ${s.bands}; run \`fadeatlas bake\` on the object again` }], plan.files.index);
   }
-  return { cube, sample: { stride: s.stride, fullWidth: index.width, fullHeight: index.height, fullBytes } };
+  return { cube, sample: { stride: s.stride, fullWidth: plan.fullWidth, fullHeight: plan.fullHeight, fullBytes: plan.fullBytes } };
 }

@@ -12,7 +12,7 @@ import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'nod
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { deltaE2000 } from '../../../src/colour';
-import { ManifestError, loadDetailCube, resolveBudget, type FetchBytes, type ObjectManifest } from '../../../src/dataset';
+import { ManifestError, loadDetailCube, planDetailCube, resolveBudget, type FetchBytes, type ObjectManifest } from '../../../src/dataset';
 import { writeEnvi, type HyperCube } from '../../../src/spectral';
 import { buildSpectralModelFromObject, buildTimeline, detailColourStats, type SpectralModel } from '../../../src/spectral/timeline';
 import { bakeUnmixing } from '../../../tools/bakeUnmixing';
@@ -112,5 +112,23 @@ describe('a scan over the budget', () => {
     const e2 = await loadDetailCube(fsFetch(root + '/').fetchBytes, root + '/', stale, 'detail', budget).then(() => null, (e: unknown) => e);
     expect((e2 as ManifestError).problems[0].path).toBe('hyperspectral[0].maps');
     expect((e2 as Error).message).toMatch(/baked from a 312 x 408 scan, but "stale.hdr" says 312 x 400 x 128; run `fadeatlas bake`/);
+  });
+
+  it('plans the same reads for the offline precache, reading only the header and the bake index', async () => {
+    // The kiosk's precache keeps what the page would fetch: over the budget the sample, not the scan.
+    const over = fsFetch(root + '/');
+    const plan = await planDetailCube(over.fetchBytes, root + '/', manifest, 'detail', budget);
+    expect(plan.whole).toBe(false);
+    if (plan.whole) return;
+    expect(plan.files).toEqual({ index: 'bake/detail/unmixing.json', header: 'bake/detail/sample.hdr', data: 'bake/detail/sample.f32' });
+    expect(over.requested.sort()).toEqual([hsi(manifest).header, 'bake/detail/unmixing.json'].sort());
+    // What loadDetailCube then reads is exactly those files and the header it decided on.
+    const load = fsFetch(root + '/');
+    await loadDetailCube(load.fetchBytes, root + '/', manifest, 'detail', budget);
+    expect(new Set(load.requested)).toEqual(new Set([hsi(manifest).header, plan.files.index, plan.files.header, plan.files.data]));
+    // Within the budget: the scan itself, decided from its header alone.
+    const fits = fsFetch(root + '/');
+    expect(await planDetailCube(fits.fetchBytes, root + '/', manifest, 'detail', resolveBudget({}).budget)).toEqual({ whole: true });
+    expect(fits.requested).toEqual([hsi(manifest).header]);
   });
 });
