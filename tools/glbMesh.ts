@@ -1,8 +1,11 @@
 // Reads the triangles of a GLB/glTF in Node for the CLI: positions, texture coordinates and
-// indices of every primitive, merged, in model units. Uses @gltf-transform/core (a dev tool).
+// indices of every primitive, merged, in model units. Uses @gltf-transform/core with the tools'
+// one reader setup (modelIo.ts: every extension the app reads, Draco and meshopt decoded), so
+// `bake` and `validate` read a raw export (KHR_texture_transform, Draco, ...) as `init` and the app do.
 // The file passes the app's own checks first (inspectGltf, the path rule on its URIs), and its
 // external buffers are read by the caller's confined reader, never by gltf-transform from disk.
-import { NodeIO } from '@gltf-transform/core';
+import { getBounds } from '@gltf-transform/core';
+import { modelIo } from './modelIo';
 import { DEFAULT_BUDGET, formatProblems, gltfUriPath, gltfUriProblems, inspectGltf, isDataUri, type ResourceBudget } from '../src/dataset';
 
 export interface MeshData {
@@ -10,6 +13,8 @@ export interface MeshData {
   uvs: Float32Array;
   indices: Uint32Array;
   triangles: number;
+  /** The default scene's bounding box in model units, node transforms applied (every mesh, textured or not). */
+  bounds: { min: [number, number, number]; max: [number, number, number] } | null;
 }
 
 export class MeshReadError extends Error {
@@ -45,7 +50,7 @@ export async function readMeshData(bytes: Uint8Array, name = 'model', options: R
   }
   // Images play no part in the mesh: they are not read at all.
   for (const image of json.images ?? []) if (typeof image.uri === 'string' && !isDataUri(image.uri)) resources[image.uri] = new Uint8Array(0);
-  const io = new NodeIO();
+  const io = await modelIo();
   let doc;
   try {
     doc = await io.readJSON({ json: summary.json as never, resources: resources as Record<string, Uint8Array<ArrayBuffer>> });
@@ -76,7 +81,13 @@ export async function readMeshData(bytes: Uint8Array, name = 'model', options: R
   }
   if (!anyUv) throw new MeshReadError(name, 'has no texture coordinates (TEXCOORD_0), so it has no atlas to segment');
   const indices = concat(Uint32Array, idx);
+  const scene = doc.getRoot().getDefaultScene() ?? doc.getRoot().listScenes()[0];
+  const box = scene ? getBounds(scene) : null;
+  const bounds = box && box.min.every(Number.isFinite) && box.max.every(Number.isFinite)
+    ? { min: [...box.min] as [number, number, number], max: [...box.max] as [number, number, number] }
+    : null;
   return {
+    bounds,
     positions: concat(Float32Array, pos),
     uvs: concat(Float32Array, uv),
     indices,

@@ -70,6 +70,20 @@ export async function decodeBitmap(bytes: Uint8Array, type = 'image/png'): Promi
   }
 }
 
+/**
+ * A colour image (the atlas) as a bitmap: PNG, JPEG and WebP by the browser's decoder; OpenEXR and
+ * Radiance HDR through decodeImage as a colour map (linear floats clamped to 0..1, sRGB-encoded), the
+ * same decoder the CLI's bake runs (tools/atlasImage.ts), so both segment the same colours.
+ */
+export async function decodeColourBitmap(bytes: Uint8Array, name: string): Promise<ImageBitmap> {
+  const kind = imageKind(bytes, name);
+  if (kind !== 'exr' && kind !== 'hdr') return decodeBitmap(bytes, `image/${kind}`);
+  const image = await decodeImage(bytes, name, true);
+  const rgba = image.data as Uint8Array;
+  const pixels = new ImageData(new Uint8ClampedArray(rgba.buffer as ArrayBuffer, rgba.byteOffset, rgba.byteLength), image.width, image.height);
+  return createImageBitmap(pixels, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+}
+
 /** RGBA bytes of a bitmap (for statistics; the caller drops them once measured). */
 export function bitmapRgba(bitmap: ImageBitmap): Uint8Array {
   const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);

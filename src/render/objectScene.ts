@@ -17,7 +17,7 @@ import { regionRulesOf, TexelLedger, checkImageFile, type ObjectManifest } from 
 import { activeBudget } from './budgetState';
 import { readSegmentationPng, SEGMENTATION_DEFAULTS, type RegionRule } from '../segmentation';
 import { loadGltf, configureTexture } from './loaders';
-import { fetchBytes, decodeBitmap, bitmapRgba, imageKind } from './imagePixels';
+import { fetchBytes, decodeColourBitmap, bitmapRgba } from './imagePixels';
 import { loadGpuCopy, pickGpuCopy, compressedArrayFromLayers, uploadAndRelease, restorePixels, type GpuFormat, type GpuCopyPreference } from './gpuTextures';
 import {
   FugitiveMaterial,
@@ -150,7 +150,7 @@ async function reloadPixels(
     put(atlas.texture, fresh);
   } else {
     const bytes = await fetchBytes(inside(baseUrl, atlasPath));
-    put(atlas.texture, await decodeBitmap(bytes, `image/${imageKind(bytes, atlasPath)}`));
+    put(atlas.texture, await decodeColourBitmap(bytes, atlasPath));
   }
   if (labels) put(labels, (await readSegmentationPng(await fetchBytes(inside(baseUrl, manifest.segmentation!.path)))).labels);
   if (arrays) {
@@ -204,14 +204,13 @@ export async function openObjectScene(
     guarded(modelPath, () => loadGltf(inside(baseUrl, modelPath), renderer)),
     guarded(atlasPath, async () => {
       const bytes = await fetchBytes(inside(baseUrl, atlasPath));
-      const kind = imageKind(bytes, atlasPath);
-      if (kind === 'exr' || kind === 'hdr') throw new Error('an atlas must be an 8-bit sRGB image (PNG, JPEG or WebP), not a float image');
+      // OpenEXR and Radiance HDR atlases are read as colour maps (clamped, sRGB-encoded), as bake reads them.
       const header = checkImageFile(bytes, budget, 'the atlas');
       if (header.width !== widthPx || header.height !== heightPx) {
         throw new Error(`is ${header.width} x ${header.height} px but object.json says ${widthPx} x ${heightPx}`);
       }
       ledger.add(header.width * header.height, 'the atlas');
-      const [bitmap, digest] = await Promise.all([decodeBitmap(bytes, `image/${kind}`), digestOf(bytes)]);
+      const [bitmap, digest] = await Promise.all([decodeColourBitmap(bytes, atlasPath), digestOf(bytes)]);
       return { bitmap, digest };
     }),
     atlasCopy

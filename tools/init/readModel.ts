@@ -1,34 +1,15 @@
 // Reads a model for `fadeatlas init` into one glTF-Transform Document, whatever it came as: GLB,
 // glTF (+ .bin + images) or OBJ (+ .mtl + images), with every extension the browser path reads
 // (texture transform, Draco, meshopt, materials variants, sheen, ...), decoders registered.
-import { createRequire } from 'node:module';
 import { readFile } from 'node:fs/promises';
 import { extname } from 'node:path';
-import { Logger, NodeIO, type Document } from '@gltf-transform/core';
-import { ALL_EXTENSIONS, KHRDracoMeshCompression, EXTMeshoptCompression } from '@gltf-transform/extensions';
-import { MeshoptDecoder } from 'meshoptimizer';
+import type { Document } from '@gltf-transform/core';
+import { KHRDracoMeshCompression, EXTMeshoptCompression } from '@gltf-transform/extensions';
+import { modelIo } from '../modelIo';
 import { readObj } from './readObj';
 import { InitError } from './initError';
 
-// draco3dgltf is CommonJS without type declarations; only the decoder factory is used.
-const draco3d = createRequire(import.meta.url)('draco3dgltf') as { createDecoderModule(): Promise<unknown> };
-
-let io: Promise<NodeIO> | undefined;
-
-/** One NodeIO for the process: the Draco decoder is a WASM module worth instantiating once. */
-export function modelIo(): Promise<NodeIO> {
-  io ??= (async () => {
-    await MeshoptDecoder.ready;
-    return new NodeIO()
-      .setLogger(new Logger(Logger.Verbosity.ERROR))
-      .registerExtensions(ALL_EXTENSIONS)
-      .registerDependencies({
-        'draco3d.decoder': await draco3d.createDecoderModule(),
-        'meshopt.decoder': MeshoptDecoder,
-      });
-  })();
-  return io;
-}
+export { modelIo } from '../modelIo';
 
 export type ModelKind = 'glb' | 'gltf' | 'obj';
 

@@ -5,9 +5,10 @@ import { describe, expect, it } from 'vitest';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { Document, NodeIO } from '@gltf-transform/core';
+import { NodeIO } from '@gltf-transform/core';
 import { KHRTextureTransform } from '@gltf-transform/extensions';
-import { encode, decode } from 'fast-png';
+import { decode } from 'fast-png';
+import { solidPng, quad, newDoc, writeGlb } from '../../support/modelFixtures';
 import sharp from 'sharp';
 import { runInit, InitError, type InitOptions } from '../../../tools/init';
 import { main } from '../../../tools/cli';
@@ -18,40 +19,6 @@ import { deltaE2000, srgb8ToLab, srgbToLinear, linearToSrgb } from '../../../src
 const opts = (out: string, extra: Partial<InitOptions> = {}): InitOptions => ({ out, atlasSize: 64, fugitive: [], gutterPx: 2, seed: 1, ...extra });
 const tmp = (): string => mkdtempSync(join(tmpdir(), 'fadeatlas-init-'));
 const quiet = (): void => {};
-
-function solidPng(w: number, h: number, rgb: (x: number, y: number) => [number, number, number]): Uint8Array {
-  const data = new Uint8Array(w * h * 4);
-  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
-    const c = rgb(x, y);
-    data.set([c[0], c[1], c[2], 255], 4 * (y * w + x));
-  }
-  return encode({ width: w, height: h, data, channels: 4, depth: 8 });
-}
-
-/** A quad in UV [u0, u1] x [v0, v1] (a second UV set optional), flat in z = 0. */
-function quad(doc: Document, u0: number, u1: number, v0: number, v1: number, uv1?: number[]) {
-  const buf = doc.getRoot().listBuffers()[0] ?? doc.createBuffer();
-  const p = doc.createPrimitive()
-    .setAttribute('POSITION', doc.createAccessor().setType('VEC3').setBuffer(buf).setArray(new Float32Array([u0, -v0, 0, u1, -v0, 0, u1, -v1, 0, u0, -v1, 0])))
-    .setAttribute('TEXCOORD_0', doc.createAccessor().setType('VEC2').setBuffer(buf).setArray(new Float32Array([u0, v0, u1, v0, u1, v1, u0, v1])))
-    .setIndices(doc.createAccessor().setType('SCALAR').setBuffer(buf).setArray(new Uint32Array([0, 1, 2, 0, 2, 3])));
-  if (uv1) p.setAttribute('TEXCOORD_1', doc.createAccessor().setType('VEC2').setBuffer(buf).setArray(new Float32Array(uv1)));
-  return p;
-}
-
-function newDoc(): { doc: Document; mesh: ReturnType<Document['createMesh']> } {
-  const doc = new Document();
-  doc.createBuffer();
-  const mesh = doc.createMesh('m');
-  doc.createScene().addChild(doc.createNode('n').setMesh(mesh));
-  return { doc, mesh };
-}
-
-async function writeGlb(doc: Document, dir: string, name = 'model.glb'): Promise<string> {
-  const path = join(dir, name);
-  writeFileSync(path, await new NodeIO().registerExtensions([KHRTextureTransform]).writeBinary(doc));
-  return path;
-}
 
 /** Mean sRGB8 (averaged in linear light) of the atlas texels whose centre lies in the UV box. */
 function meanIn(rgba: Uint8Array, w: number, h: number, u0: number, u1: number, v0: number, v1: number): [number, number, number] {
