@@ -5,10 +5,9 @@ import { existsSync, statSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { basename, dirname, posix, relative, resolve, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { decode } from 'fast-png';
 import {
-  BudgetError, DEFAULT_BUDGET, FileHeaderError, checkImageFile, loadObject, formatProblems, pngDecodedBytes, checkBudget, resolveBudget,
-  serializeObject, ManifestError, regionRulesOf, RegionRulesError, type ObjectManifest, type ResourceBudget,
+  BudgetError, DEFAULT_BUDGET, FileHeaderError, checkImageFile, loadObject, formatProblems, checkBudget, resolveBudget,
+  serializeObject, ManifestError, regionRulesOf, RegionRulesError, gpuCopyWarning, type ObjectManifest, type Problem, type ResourceBudget,
 } from '../src/dataset';
 import {
   encodeSegmentationPng,
@@ -20,9 +19,11 @@ import {
 import { readMeshData } from './glbMesh';
 import { bakeUnmixing } from './bakeUnmixing';
 import { bakeGpuTextures } from './bakeGpuTextures';
-import { rgba8OfPng } from './pngRgba';
+import { readAtlasRgba, AtlasReadError } from './atlasImage';
 import { FolderAccessError, ObjectFolder } from './objectFolder';
 import { initCommand, INIT_USAGE, InitError } from './init';
+import { detailWarnings, modelWarnings } from './plausibility';
+import { decodeSegmentationPng } from '../src/segmentation';
 
 export class CliError extends Error {
   constructor(message: string) {
@@ -35,7 +36,8 @@ const USAGE = `usage: fadeatlas <command> [options]
 
 commands:
 ${INIT_USAGE}
-  validate <object-folder | object.json>   check object.json and list every problem
+  validate <object-folder | object.json>   check object.json and the files it names, list every problem
+                                           and the plausibility warnings (--json: one JSON object on stdout)
   bake <object-folder | object.json>       write the segmentation atlas (and, with a hyperspectral
                                            detail, the abundance maps), then update object.json
       --open R         opening radius in texels (default ${SEGMENTATION_DEFAULTS.openRadius})
@@ -104,42 +106,7 @@ function progressPrinter(label: string): (fraction: number, stage?: string) => v
   };
 }
 
-/** RGBA bytes of a decoded 8-bit PNG atlas, whatever its channel count (the atlas may be RGB). */
-export function toRgba8(png: ReturnType<typeof decode>): Uint8Array {
-  const rgba = rgba8OfPng(png);
-  if (!rgba) throw new CliError(`the atlas is a ${png.depth}-bit PNG; an 8-bit sRGB atlas is needed`);
-  return rgba;
-}
-
-export async function readAtlasRgba(
-  folder: ObjectFolder, manifest: ObjectManifest, budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
-): Promise<{ rgba: Uint8Array; width: number; height: number }> {
-  const bytes = await folder.read(manifest.model.atlas.path, 'model.atlas.path');
-  const { widthPx: declaredWidth, heightPx: declaredHeight } = manifest.model.atlas;
-  // The header first, as the app does: size against the budget and object.json before decoding.
-  try {
-    const header = checkImageFile(bytes, budget, `the atlas ${manifest.model.atlas.path}`);
-    if (header.format !== 'png') throw new CliError(`model.atlas.path: ${manifest.model.atlas.path} is a ${header.format} image; bake reads PNG atlases`);
-    if (header.width !== declaredWidth || header.height !== declaredHeight) {
-      throw new CliError(`model.atlas: ${manifest.model.atlas.path} is ${header.width} x ${header.height} px but object.json says ${declaredWidth} x ${declaredHeight}`);
-    }
-    checkBudget(budget, 'maxDecompressedBytes', pngDecodedBytes(bytes), `the atlas ${manifest.model.atlas.path} decoded`);
-  } catch (e) {
-    if (e instanceof CliError) throw e;
-    throw new CliError(`model.atlas.path: ${manifest.model.atlas.path} ${e instanceof BudgetError ? `refused: ${e.message}` : (e as Error).message}`);
-  }
-  let png;
-  try {
-    png = decode(bytes);
-  } catch (e) {
-    throw new CliError(`model.atlas.path: ${manifest.model.atlas.path} is not a readable PNG (${(e as Error).message})`);
-  }
-  const { widthPx, heightPx } = manifest.model.atlas;
-  if ((widthPx && png.width !== widthPx) || (heightPx && png.height !== heightPx)) {
-    throw new CliError(`model.atlas: ${manifest.model.atlas.path} is ${png.width} x ${png.height} px but object.json says ${widthPx} x ${heightPx}`);
-  }
-  return { rgba: toRgba8(png), width: png.width, height: png.height };
-}
+export { readAtlasRgba } from './atlasImage';
 
 /** The regions' rules (the app's and the curator's: src/dataset/regionRules.ts), refusals as CLI errors. */
 export function rulesOf(manifest: ObjectManifest): RegionRule[] {
@@ -162,7 +129,7 @@ async function readModel(access: ObjectFolder, manifest: ObjectManifest, budget:
   });
 }
 
-export async function bake(objectJson: string, options: BakeOptions): Promise<void> {
+export async function bake(objectJson: string, options: BakeOptions): Promise<{ warnings: Problem[] }> {
   const started = performance.now();
   const folder = dirname(objectJson);
   const budget = options.budget ?? DEFAULT_BUDGET;
@@ -192,6 +159,8 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<vo
     const a = areas[i];
     log(`  ${r.id.padEnd(16)} ${String(a.texels).padStart(9)} texels  ${(100 * a.surfaceFraction).toFixed(1).padStart(5)} % of the surface`);
   }
+  // Plausibility (src/dataset/plausibility.ts): warnings, printed and returned; the bake goes on.
+  const warnings: Problem[] = [...modelWarnings(mesh, manifest), ...(await detailWarnings(access, objectJson, manifest, rgba, result.labels, budget))];
   let updated: ObjectManifest = { ...manifest, segmentation: { path: segPath, encoding: 'label-ids' } };
   if (options.unmix && manifest.hyperspectral?.length) {
     updated = await bakeUnmixing(folder, updated, progressPrinter('unmixing'), log, budget, {
@@ -201,10 +170,14 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<vo
   }
   if (options.ktx2) {
     log(`GPU copies (ASTC 4x4 + BC7 KTX2 from UASTC level ${options.ktx2Level}, with mipmaps):`);
-    updated = (await bakeGpuTextures(folder, updated, { rgba, width, height }, { level: options.ktx2Level, log })).manifest;
+    const gpu = await bakeGpuTextures(folder, updated, { rgba, width, height }, { level: options.ktx2Level, log });
+    updated = gpu.manifest;
+    for (const [field, q] of Object.entries(gpu.quality)) if (q.deltaE) warnings.push(...[gpuCopyWarning(field, q.deltaE)].filter((w) => w !== null));
   }
+  for (const w of warnings) log(`warning: ${w.path}: ${w.message}`);
   await access.write(basename(objectJson), serializeObject(updated), 'object.json');
   log(`wrote ${segPath}${options.ktx2 ? ', the KTX2 copies' : ''} and updated object.json in ${((performance.now() - started) / 1000).toFixed(1)} s`);
+  return { warnings };
 }
 
 /** `--budget <file.json>`: a JSON object of budget limits over the defaults, checked by name. */
@@ -225,8 +198,8 @@ async function budgetOption(args: string[]): Promise<Readonly<ResourceBudget>> {
 }
 
 /** Reads the model and every image object.json names, by the same header checks as the app. */
-async function checkFiles(access: ObjectFolder, manifest: ObjectManifest, budget: Readonly<ResourceBudget>): Promise<void> {
-  await readModel(access, manifest, budget);
+async function checkFiles(access: ObjectFolder, manifest: ObjectManifest, budget: Readonly<ResourceBudget>): Promise<Awaited<ReturnType<typeof readModel>>> {
+  const mesh = await readModel(access, manifest, budget);
   const images: [string, string][] = [['model.atlas.path', manifest.model.atlas.path]];
   if (manifest.segmentation) images.push(['segmentation.path', manifest.segmentation.path]);
   manifest.mockups?.forEach((m, i) => {
@@ -244,6 +217,18 @@ async function checkFiles(access: ObjectFolder, manifest: ObjectManifest, budget
     }
   }
   checkBudget(budget, 'maxTotalTexels', texels, "the object's textures");
+  return mesh;
+}
+
+/** validate's plausibility warnings: the model's, and (once a segmentation is baked) each hyperspectral detail's colour. */
+async function validateWarnings(access: ObjectFolder, file: string, manifest: ObjectManifest, mesh: Awaited<ReturnType<typeof readModel>>, budget: Readonly<ResourceBudget>): Promise<Problem[]> {
+  const warnings = modelWarnings(mesh, manifest);
+  if (manifest.hyperspectral?.length && manifest.segmentation) {
+    const { rgba } = await readAtlasRgba(access, manifest, budget);
+    const { labels } = decodeSegmentationPng(await access.read(manifest.segmentation.path, 'segmentation.path'));
+    if (labels.length * 4 === rgba.length) warnings.push(...(await detailWarnings(access, file, manifest, rgba, labels, budget)));
+  }
+  return warnings;
 }
 
 const S = SEGMENTATION_DEFAULTS;
@@ -293,17 +278,21 @@ function parseBakeOptions(args: string[]): { target?: string; options: BakeOptio
 
 export async function main(argv: string[]): Promise<number> {
   const [command, ...rest] = argv;
+  let json = false;
   try {
     switch (command) {
       case 'validate': {
+        json = rest.includes('--json');
         const budget = await budgetOption(rest);
-        const file = objectJsonPathOf(rest.filter((a, i) => a !== '--budget' && rest[i - 1] !== '--budget')[0]);
+        const file = objectJsonPathOf(rest.filter((a, i) => a !== '--budget' && a !== '--json' && rest[i - 1] !== '--budget')[0]);
         const access = await openObjectFolder(file, budget);
         const { manifest, warnings } = await loadObject(access.fetcher(), file);
         // The files object.json names must be readable inside the folder and within the budget too.
-        await checkFiles(access, manifest, budget);
+        const mesh = await checkFiles(access, manifest, budget);
+        warnings.push(...(await validateWarnings(access, file, manifest, mesh, budget)));
         for (const w of warnings) log(`warning: ${w.path}: ${w.message}`);
         log(`${manifest.id}: object.json is valid`);
+        if (json) process.stdout.write(JSON.stringify({ id: manifest.id, valid: true, problems: [], warnings }) + '\n');
         return 0;
       }
       case 'init':
@@ -324,8 +313,12 @@ export async function main(argv: string[]): Promise<number> {
         return 2;
     }
   } catch (e) {
+    if (json) {
+      const problems: Problem[] = e instanceof ManifestError ? e.problems : [{ path: '', message: (e as Error)?.message ?? String(e) }];
+      process.stdout.write(JSON.stringify({ valid: false, problems, warnings: [] }) + '\n');
+    }
     if (e instanceof ManifestError) log(`error: object.json has problems:\n${formatProblems(e.problems)}`);
-    else if (e instanceof CliError || e instanceof FolderAccessError || e instanceof InitError) log(`error: ${e.message}`);
+    else if (e instanceof CliError || e instanceof FolderAccessError || e instanceof InitError || e instanceof AtlasReadError) log(`error: ${e.message}`);
     else if (e instanceof BudgetError || e instanceof FileHeaderError) log(`error: refused: ${e.message}`);
     else log(`error: ${(e as Error)?.message ?? e}`);
     return 1;

@@ -6,7 +6,7 @@ import { basename, extname, join, relative, resolve } from 'node:path';
 import { existsSync } from 'node:fs';
 import { encode } from 'fast-png';
 import { getBounds, type Primitive } from '@gltf-transform/core';
-import { loadObject, serializeObject, validateObject, formatProblems, ManifestError, type ObjectManifest } from '../../src/dataset';
+import { loadObject, serializeObject, validateObject, formatProblems, ManifestError, modelSizeWarning, type ObjectManifest } from '../../src/dataset';
 import { readModel, modelIo } from './readModel';
 import { baseColourSource, variantNames, type BaseColourSource } from './baseColourSource';
 import { uvSetsOf, uvSetStats, chooseUvSet, fits, type UvSetStats } from './uvSets';
@@ -203,8 +203,11 @@ export async function runInit(modelPath: string, options: InitOptions, log: (lin
   const radius = Math.max(1e-6, Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2);
   const metresPerUnit = options.metresPerUnit ?? 1;
   if (options.metresPerUnit === undefined && kind === 'obj') warn('an OBJ states no unit: metresPerUnit is 1; check it (--metres-per-unit)');
-  const sizeM = 2 * radius * metresPerUnit;
-  if (sizeM < 0.2 || sizeM > 3) warn(`the model is ${sizeM.toPrecision(3)} m across at metresPerUnit ${metresPerUnit}; a garment is 0.2-3 m: check metresPerUnit`);
+  const extent = [0, 1, 2].map((k) => max[k] - min[k]);
+  const sizeM = Math.max(...extent) * metresPerUnit;
+  // The same check (and wording) as validate and bake: src/dataset/plausibility.ts.
+  const size = modelSizeWarning(extent, metresPerUnit);
+  if (size) warn(`${size.path}: ${size.message}`);
   // The app scales the model by metresPerUnit (objectScene.ts), so the camera and lights are in metres too.
   const at = (dx: number, dy: number, dz: number): [number, number, number] =>
     [centre[0] + dx * radius, centre[1] + dy * radius, centre[2] + dz * radius].map((v) => +(v * metresPerUnit).toPrecision(6)) as [number, number, number];
@@ -242,7 +245,7 @@ export async function runInit(modelPath: string, options: InitOptions, log: (lin
   log(`wrote ${rel}/object.json, atlas.png, model.glb (UV set ${set} as TEXCOORD_0)`);
   log('check next:');
   log(`  - model.captureIlluminant: the capture light is unknown (read as D65); state it if the scan's light is known`);
-  log(`  - model.metresPerUnit: ${metresPerUnit} (the model is ${sizeM.toPrecision(3)} m across)`);
+  log(`  - model.metresPerUnit: ${metresPerUnit} (the model is ${sizeM.toPrecision(3)} m across, its bounding box's largest side)`);
   log(`  - regions: none is fugitive${fugitive.size ? ` except ${[...fugitive].join(', ')}` : ''}; tune them in the curator (?curator=1) or re-run with --fugitive c1,c2`);
   log(`  - then: npm run fadeatlas -- validate ${rel} && npm run bake -- ${rel}`);
   return { folder, objectJson, manifest, atlas: atlasMode, uvSet: set, uvStats, proposal, coverage, rgba, warnings };

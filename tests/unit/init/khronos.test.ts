@@ -102,7 +102,7 @@ describe.skipIf(!present)('fadeatlas init on the Khronos samples', () => {
     const d = dE(got, want);
     console.log(`SheenCloth: atlas mean ${got} vs texture mean ${want}, ΔE00 ${d.toFixed(2)}`);
     expect(d).toBeLessThan(2);
-    expect(r.warnings.join('\n')).toMatch(/0\.109 m across at metresPerUnit 1; a garment is 0\.2-3 m/);
+    expect(r.warnings.join('\n')).toMatch(/model\.metresPerUnit: the model is 0\.0721 m across \(0\.0721 file units x metresPerUnit 1\); a garment is 0\.2-3 m/);
     expect(await main(['validate', r.folder])).toBe(0);
     // At --metres-per-unit 10 the camera and lights are in metres as the app scales the model: ten
     // times as far from the origin (before, they stayed in file units, inside the enlarged cloth).
