@@ -3,11 +3,9 @@
 // bounds and UVs, the hyperspectral detail's mean reflectance, its region's texels in the atlas.
 import { dirname } from 'node:path';
 import {
-  detailColourWarning, loadDetailCube, modelSizeWarning, plausibilityWarnings, uvRangeWarning,
+  cubeMeanLab, detailColourWarning, loadDetailCube, modelSizeWarning, plausibilityWarnings, uvRangeWarning,
   type ObjectManifest, type Problem, type ResourceBudget,
 } from '../src/dataset';
-import { spectrumToXyz, xyzToLab, type Vec3 } from '../src/colour';
-import type { HyperCube } from '../src/spectral';
 import { regionLabStatsPair } from '../src/render/colourTransfer';
 import { whiteBalanceMatrix, type CaptureIlluminant } from '../src/render/material/whiteBalance';
 import type { MeshData } from './glbMesh';
@@ -18,15 +16,6 @@ export function modelWarnings(mesh: MeshData, manifest: ObjectManifest): Problem
   const b = mesh.bounds;
   const extent = b ? [b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]] : [0, 0, 0];
   return plausibilityWarnings(modelSizeWarning(extent, manifest.model.metresPerUnit ?? 1), uvRangeWarning(mesh.uvs));
-}
-
-/** CIELAB (D65) of a cube's mean reflectance under D65 (every pixel, every band). */
-export function cubeMeanLab(cube: HyperCube): Vec3 {
-  const mean = new Float64Array(cube.bands);
-  const n = cube.width * cube.height;
-  for (let p = 0; p < n; p++) for (let b = 0; b < cube.bands; b++) mean[b] += cube.data[p * cube.bands + b];
-  for (let b = 0; b < cube.bands; b++) mean[b] /= n;
-  return xyzToLab(spectrumToXyz(cube.wavelengths, mean)); // both on Y = 100 (WHITE_D65_XYZ)
 }
 
 /**

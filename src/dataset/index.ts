@@ -37,4 +37,4 @@ export type { ImageFormat, ImageHeader, Ktx2Summary, GltfSummary } from './fileH
 export {
   FileHeaderError, sniffImageFormat, imageHeader, exrHeader, pngDecodedBytes, checkImageFile, checkKtx2File, inspectGltf,
 } from './fileHeaders';
-export { GARMENT_MIN_M, GARMENT_MAX_M, UV_RANGE_EPSILON, DETAIL_COLOUR_MAX_DE00, GPU_COPY_MAX_MEAN_DE00, modelSizeWarning, uvsOutsideUnitSquare, uvRangeWarning, detailColourWarning, gpuCopyWarning, plausibilityWarnings, type DetailColourInput } from './plausibility';
+export { GARMENT_MIN_M, GARMENT_MAX_M, UV_RANGE_EPSILON, DETAIL_COLOUR_MAX_DE00, GPU_COPY_MAX_MEAN_DE00, modelSizeWarning, uvsOutsideUnitSquare, uvRangeWarning, cubeMeanLab, detailColourWarning, gpuCopyWarning, plausibilityWarnings, type DetailColourInput } from './plausibility';

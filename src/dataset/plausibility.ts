@@ -3,7 +3,8 @@
 // hyperspectral detail of some other object, a GPU copy that visibly changes the colours. Pure:
 // callers measure (the CLI from the files, the curator from what the browser loaded) and pass the
 // figures in; each check returns a warning with its object.json field, or null.
-import { deltaE2000, type Vec3Like } from '../colour';
+import { deltaE2000, spectrumToXyz, xyzToLab, type Vec3, type Vec3Like } from '../colour';
+import type { HyperCube } from '../spectral';
 import type { Problem } from './types';
 
 /** A garment (or any textile the app shows) is 0.2..3 m across: its bounding box's largest side. */
@@ -95,6 +96,18 @@ export interface DetailColourInput {
   detailLab: Vec3Like;
   /** The region's mean colour in the atlas, white-balanced to D65, CIELAB (D65). */
   regionLab: Vec3Like;
+}
+
+/**
+ * The detail's colour today, as both the CLI and the curator compare it: CIELAB (D65) of the cube's
+ * mean reflectance (every pixel, every band) under D65, CIE 1931 2°.
+ */
+export function cubeMeanLab(cube: HyperCube): Vec3 {
+  const mean = new Float64Array(cube.bands);
+  const n = cube.width * cube.height;
+  for (let p = 0; p < n; p++) for (let b = 0; b < cube.bands; b++) mean[b] += cube.data[p * cube.bands + b];
+  for (let b = 0; b < cube.bands; b++) mean[b] /= n;
+  return xyzToLab(spectrumToXyz(cube.wavelengths, mean)); // both on Y = 100 (WHITE_D65_XYZ)
 }
 
 /** The hyperspectral detail's colour today against its region's colour in the atlas (CIEDE2000 of the means). */

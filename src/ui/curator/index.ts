@@ -21,6 +21,7 @@ import { mountExportView } from './exportView';
 import { boxProxy } from './boxProxy';
 import { fnv1a, type CuratorDebug } from './curatorDebug';
 import { mountReadouts } from './readouts';
+import { mountPlausibility } from './plausibilityPanel';
 import { mountChart } from './colourfulnessChart';
 import { injectLilGuiStyles } from './lilGuiStyles';
 import { regionAreaStats } from '../../segmentation';
@@ -361,6 +362,7 @@ export function mountCurator(host: CuratorPort): () => void {
   const unmountAppearance = mountAppearanceFolders(gui, host);
   const unmixPanel = mountUnmixPanel(gui, host);
   mountReadouts(gui, host, () => scene);
+  const unmountPlausibility = mountPlausibility(gui, host);
   const unmountChart = mountChart(gui, host, {
     beforeRun: () => preview.detach(),
     afterRun: () => syncPreview(),
@@ -436,6 +438,7 @@ export function mountCurator(host: CuratorPort): () => void {
     offObject();
     unmountAppearance();
     unmountChart();
+    unmountPlausibility();
     unmixPanel.dispose();
     unmountExportView();
     canvas.removeEventListener('pointerdown', onPointerDown);
