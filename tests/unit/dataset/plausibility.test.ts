@@ -124,6 +124,27 @@ describe('the CLI prints the warnings (exit 0)', () => {
     expect(b.err).toContain('warning: model.gltf: 2 of 4 texture coordinates');
   }, 60_000);
 
+  it('bake flags a GPU copy that costs the atlas its colours (random noise), not one of smooth colour', async () => {
+    let seed = 1;
+    const rand = (): number => (seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff;
+    const bakeWith = async (pixel: () => [number, number, number]): Promise<string> => {
+      const dir = tmp();
+      const { doc, mesh } = newDoc();
+      mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(doc.createMaterial('m').setBaseColorTexture(doc.createTexture('t').setImage(solidPng(64, 64, pixel)).setMimeType('image/png'))));
+      const folder = join(dir, 'obj');
+      await runInit(await writeGlb(doc, dir), { out: folder, atlasSize: 64, fugitive: [], gutterPx: 2, seed: 1 }, () => {});
+      const b = await cli(['bake', folder, '--ktx2-level', '0']);
+      expect(b.code, b.err).toBe(0);
+      return b.err;
+    };
+    // 4 x 4 blocks cannot hold 16 unrelated colours: UASTC level 0 costs this atlas ΔE00 ~20 on average
+    const noisy = await bakeWith(() => [rand() * 255, rand() * 255, rand() * 255].map(Math.floor) as [number, number, number]);
+    expect(noisy).toMatch(/warning: model\.atlas\.gpu: the GPU copies cost CIEDE2000 mean \d+\.\d\d \(p99 \d+\.\d\d\) against the image, more than 1/);
+    const smooth = await bakeWith(() => [180, 120, 60]);
+    expect(smooth).toMatch(/atlas: atlas\.astc4x4\.ktx2, atlas\.bc7\.ktx2/); // the copies were made
+    expect(smooth).not.toMatch(/warning:/);
+  }, 60_000);
+
   it('a hyperspectral detail of another object (the kimono\'s cube in the dress) is flagged by validate', async () => {
     const folder = join(tmp(), 'dress');
     cpSync(demo('dress'), folder, { recursive: true });
