@@ -23,7 +23,8 @@ export const UV_RANGE_EPSILON = 1e-4;
  * region's mean colour in the atlas (white-balanced to D65) above which the detail is flagged. A
  * detail of the object's own region differs by the capture (lighting, camera, where the patch lies:
  * the demo objects' details differ from their regions by 6.0, dress, and 5.9, kimono); a cube of
- * another object's fabric differs by tens (an orange region against an olive detail: 36, the unit test).
+ * another object's fabric differs by tens (the kimono's cube in the dress: 20.5; an orange region
+ * against an olive detail: 32).
  */
 export const DETAIL_COLOUR_MAX_DE00 = 10;
 
