@@ -160,7 +160,7 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<{ 
     log(`  ${r.id.padEnd(16)} ${String(a.texels).padStart(9)} texels  ${(100 * a.surfaceFraction).toFixed(1).padStart(5)} % of the surface`);
   }
   // Plausibility (src/dataset/plausibility.ts): warnings, printed and returned; the bake goes on.
-  const warnings: Problem[] = [...modelWarnings(mesh, manifest), ...(await detailWarnings(access, objectJson, manifest, rgba, result.labels, budget))];
+  const warnings: Problem[] = modelWarnings(mesh, manifest);
   let updated: ObjectManifest = { ...manifest, segmentation: { path: segPath, encoding: 'label-ids' } };
   if (options.unmix && manifest.hyperspectral?.length) {
     updated = await bakeUnmixing(folder, updated, progressPrinter('unmixing'), log, budget, {
@@ -168,6 +168,8 @@ export async function bake(objectJson: string, options: BakeOptions): Promise<{ 
       blockBytes: options.blockMb * 1024 * 1024,
     });
   }
+  // After the unmixing: a scan over the budget is compared through the sample it wrote, never read whole.
+  warnings.push(...(await detailWarnings(access, objectJson, updated, rgba, result.labels, budget, log)));
   if (options.ktx2) {
     log(`GPU copies (ASTC 4x4 + BC7 KTX2 from UASTC level ${options.ktx2Level}, with mipmaps):`);
     const gpu = await bakeGpuTextures(folder, updated, { rgba, width, height }, { level: options.ktx2Level, log });
@@ -226,7 +228,7 @@ async function validateWarnings(access: ObjectFolder, file: string, manifest: Ob
   if (manifest.hyperspectral?.length && manifest.segmentation) {
     const { rgba } = await readAtlasRgba(access, manifest, budget);
     const { labels } = decodeSegmentationPng(await access.read(manifest.segmentation.path, 'segmentation.path'));
-    if (labels.length * 4 === rgba.length) warnings.push(...(await detailWarnings(access, file, manifest, rgba, labels, budget)));
+    if (labels.length * 4 === rgba.length) warnings.push(...(await detailWarnings(access, file, manifest, rgba, labels, budget, log)));
   }
   return warnings;
 }
