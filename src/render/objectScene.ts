@@ -17,7 +17,7 @@ import { regionRulesOf, TexelLedger, checkImageFile, type ObjectManifest } from 
 import { activeBudget } from './budgetState';
 import { readSegmentationPng, SEGMENTATION_DEFAULTS, type RegionRule } from '../segmentation';
 import { loadGltf, configureTexture } from './loaders';
-import { fetchBytes, decodeColourBitmap, bitmapRgba } from './imagePixels';
+import { fetchBytes, decodeColourBitmap, bitmapRgba, imageKind } from './imagePixels';
 import { loadGpuCopy, pickGpuCopy, compressedArrayFromLayers, uploadAndRelease, restorePixels, type GpuFormat, type GpuCopyPreference } from './gpuTextures';
 import {
   FugitiveMaterial,
@@ -204,7 +204,9 @@ export async function openObjectScene(
     guarded(modelPath, () => loadGltf(inside(baseUrl, modelPath), renderer)),
     guarded(atlasPath, async () => {
       const bytes = await fetchBytes(inside(baseUrl, atlasPath));
-      // OpenEXR and Radiance HDR atlases are read as colour maps (clamped, sRGB-encoded), as bake reads them.
+      // Any image format the app reads (an unknown one refused by its signature and name). OpenEXR and
+      // Radiance HDR atlases are read as colour maps (clamped, sRGB-encoded), as bake reads them.
+      imageKind(bytes, atlasPath);
       const header = checkImageFile(bytes, budget, 'the atlas');
       if (header.width !== widthPx || header.height !== heightPx) {
         throw new Error(`is ${header.width} x ${header.height} px but object.json says ${widthPx} x ${heightPx}`);
