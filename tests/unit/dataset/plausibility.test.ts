@@ -124,6 +124,20 @@ describe('the CLI prints the warnings (exit 0)', () => {
     expect(b.err).toContain('warning: model.gltf: 2 of 4 texture coordinates');
   }, 60_000);
 
+  it('validate --json reports problems too (exit 1), each with its field', async () => {
+    const folder = tmp();
+    cpSync(join(demo('kimono'), 'object.json'), join(folder, 'object.json'));
+    const j = JSON.parse(readFileSync(join(folder, 'object.json'), 'utf8'));
+    j.model.metresPerUnit = -1;
+    writeFileSync(join(folder, 'object.json'), JSON.stringify(j));
+    const r = await cli(['validate', folder, '--json']);
+    expect(r.code).toBe(1);
+    const report = JSON.parse(r.out) as { valid: boolean; problems: { path: string }[]; warnings: unknown[] };
+    expect(report.valid).toBe(false);
+    expect(report.problems.map((p) => p.path)).toContain('model.metresPerUnit');
+    expect(report.warnings).toEqual([]);
+  });
+
   it('bake flags a GPU copy that costs the atlas its colours (random noise), not one of smooth colour', async () => {
     let seed = 1;
     const rand = (): number => (seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff;
