@@ -52,7 +52,7 @@ describe('the curator shows plausibility warnings', () => {
     expect(swapped).not.toContain('model.metresPerUnit');
     const plain = await plausibilityText(null);
     expect(plain).toBe('no plausibility warnings');
-  });
+  }, 300_000); // three curator page opens, each reading the dress's cube again: 160 s measured on 2 busy cores
 });
 
 // Also here, as this file's other half of issue 15 (item 2, "the CLI reads what the app reads"): the
