@@ -2,6 +2,8 @@
 // order and its required keys. The validator, the serializer and the schema-agreement test all read
 // this one table, so a field added here is known to all three at once.
 
+import { ILLUMINANT_NAMES as CIE_ILLUMINANT_NAMES, type IlluminantName } from '../colour';
+
 export interface ShapeDef {
   /** Every known key, in the order docs/object-format.md shows (the serializer writes this order). */
   readonly keys: readonly string[];
@@ -19,7 +21,11 @@ export const SIDES = ['front', 'reverse'] as const;
 export const LIGHT_TYPES = ['spot', 'directional', 'point', 'ambient', 'hemisphere'] as const;
 export const COLOUR_SPACES = ['srgb', 'linear'] as const;
 export const LOCI = ['planckian', 'daylight'] as const;
-export const ILLUMINANT_NAMES = ['D65', 'A', 'E'] as const;
+/**
+ * Issue 14: a capture light may be any CIE illuminant the lights accept (D65, A, E, the D series, the FL
+ * and LED series: src/colour/namedIlluminantSpd.ts), in its CIE spelling; white balance from its SPD.
+ */
+export const ILLUMINANT_NAMES: readonly IlluminantName[] = CIE_ILLUMINANT_NAMES;
 export const SEGMENTATION_ENCODINGS = ['label-ids'] as const;
 export const NORMAL_ENCODINGS = ['unorm-tangent'] as const;
 export const SPECTRA_QUANTITIES = ['reflectance'] as const;

@@ -4,6 +4,7 @@
 //
 // SECURITY NOTE: every text field (title, description, credits, label, date, ...) is untrusted plain
 // text. UIs must put it on the page with `textContent` (or a text node) only, never `innerHTML`.
+import type { IlluminantName } from '../colour';
 
 /** Units are in the names: Mm millimetres, Nm nanometres, Lux, Hours, Deg, Kelvin, Px pixels. */
 export type Vec2 = [number, number];
@@ -87,7 +88,8 @@ export interface CctIlluminant {
   locus: 'planckian' | 'daylight';
 }
 export interface NamedIlluminant {
-  name: 'D65' | 'A' | 'E';
+  /** A CIE illuminant in its CIE spelling: D65, A, E, D50 …, FL1 … FL12 …, LED-B1 … LED-V2 (issue 14). */
+  name: IlluminantName;
 }
 
 /** `label-ids`: 8-bit greyscale PNG in atlas UV space; 0 = not fugitive, i (1-based) = regions[i-1]. */

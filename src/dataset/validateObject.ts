@@ -3,6 +3,7 @@
 // a manifest in one go and the app never builds a scene from data it cannot use.
 
 import { DEFAULT_BUDGET } from './budget';
+import { canonicalIlluminantName } from '../colour';
 import {
   Sink, checkUniqueIds, cloneJsonValue, describeType, expectArray, expectBoolean, expectEnum, expectId, expectInteger,
   expectNumber, expectNumberTuple, expectRelativePath, expectShape, expectString, hasOwn, indexPath, keyPath, quote,
@@ -134,7 +135,12 @@ function validateIlluminant(sink: Sink, path: string, value: unknown): void {
   const illuminant = expectShape(sink, path, value, kind);
   if (!illuminant) return;
   if (kind === 'NamedIlluminant') {
-    field(illuminant, path, 'name', (p, v) => expectEnum(sink, p, v, ILLUMINANT_NAMES));
+    field(illuminant, path, 'name', (p, v) => {
+      // A CIE name in another case ('led-b2') is named with its spelling; anything else lists every name.
+      const spelt = typeof v === 'string' && !ILLUMINANT_NAMES.includes(v as never) ? canonicalIlluminantName(v) : undefined;
+      if (spelt) sink.error(p, `must be spelt as the CIE does: "${spelt}", got ${quote(v as string)}`);
+      else expectEnum(sink, p, v, ILLUMINANT_NAMES);
+    });
     return;
   }
   validateKelvinWithLocus(sink, path, illuminant);

@@ -1,9 +1,12 @@
 // The atlas's capture illuminant balanced out: a linear-sRGB 3x3 matrix (Bradford adaptation from
 // the capture white to D65, the sRGB white) computed on the CPU for the shader's atlasWhiteBalance.
+// A named capture light is any CIE table the lights accept (issue 14: LED-B1 …, FL1 …, D50 …); its
+// white is its SPD integrated against the CIE 1931 observer, as the lights' own white is.
 import { Matrix3 } from 'three';
 import {
   adaptBradford,
   cctToXy,
+  lightWhiteXyz,
   linearSrgbToXyz,
   WHITE_A_XYZ,
   WHITE_D65_XYZ,
@@ -11,15 +14,20 @@ import {
   xyToXyz,
   xyzToLinearSrgb,
   type CctLocus,
+  type IlluminantName,
   type Vec3Like,
 } from '../../colour';
 
-export type CaptureIlluminant = { kelvin: number; locus: CctLocus } | { name: 'D65' | 'A' | 'E' };
+export type CaptureIlluminant = { kelvin: number; locus: CctLocus } | { name: IlluminantName };
 
 /** White XYZ (Y = 100) of object.json's model.captureIlluminant. */
 export function captureWhiteXyz(illuminant: CaptureIlluminant): Vec3Like {
   if ('name' in illuminant) {
-    return illuminant.name === 'D65' ? WHITE_D65_XYZ : illuminant.name === 'A' ? WHITE_A_XYZ : WHITE_E_XYZ;
+    // D65, A and E by their standard whites (D65 exactly the sRGB white: no balance); any other CIE table by its SPD.
+    if (illuminant.name === 'D65') return WHITE_D65_XYZ;
+    if (illuminant.name === 'A') return WHITE_A_XYZ;
+    if (illuminant.name === 'E') return WHITE_E_XYZ;
+    return lightWhiteXyz({ name: illuminant.name });
   }
   return xyToXyz(cctToXy(illuminant.kelvin, illuminant.locus), 100);
 }

@@ -17,6 +17,10 @@ const errors: { name: string; mutate: (m: Json) => void; path: string; reason: s
   { name: 'mockup daylight below 4000 K', mutate: (m) => { m.mockups[1].captureIlluminant = { kelvin: 3000, locus: 'daylight' }; }, path: 'mockups[1].captureIlluminant.kelvin', reason: 'daylight locus' },
   { name: 'mockup locus missing', mutate: (m) => { m.mockups[0].captureIlluminant = { kelvin: 5000 }; }, path: 'mockups[0].captureIlluminant.locus', reason: 'missing required field' },
   { name: 'mockup unknown name', mutate: (m) => { m.mockups[0].captureIlluminant = { name: 'F11' }; }, path: 'mockups[0].captureIlluminant.name', reason: 'must be one of "D65", "A", "E"' },
+  // Issue 14: the CIE LED and FL names are accepted (below); a name in another case is given its spelling.
+  { name: 'mockup LED name in lower case', mutate: (m) => { m.mockups[0].captureIlluminant = { name: 'led-b2' }; }, path: 'mockups[0].captureIlluminant.name', reason: 'must be spelt as the CIE does: "LED-B2", got "led-b2"' },
+  { name: 'photo unknown LED name lists every name', mutate: (m) => { m.photos[0].captureIlluminant = { name: 'LED-B9' }; }, path: 'photos[0].captureIlluminant.name', reason: '"FL2", "FL3", "FL4"' },
+  { name: 'model unknown name', mutate: (m) => { m.model.captureIlluminant = { name: 'LED' }; }, path: 'model.captureIlluminant.name', reason: '"LED-B1", "LED-B2", "LED-B3", "LED-B4", "LED-B5", "LED-BH1", "LED-RGB1", "LED-V1", "LED-V2", got "LED"' },
   { name: 'mockup capture light a string', mutate: (m) => { m.mockups[0].captureIlluminant = '5000K'; }, path: 'mockups[0].captureIlluminant', reason: 'expected an object, got string' },
   { name: 'grey card reflectance 0', mutate: (m) => { m.photos[0].greyCardReflectance = 0; }, path: 'photos[0].greyCardReflectance', reason: 'must be greater than 0' },
   { name: 'grey card reflectance 18 (a percentage)', mutate: (m) => { m.photos[0].greyCardReflectance = 18; }, path: 'photos[0].greyCardReflectance', reason: 'got 18' },
@@ -31,6 +35,17 @@ describe('capture illuminants of mockups and photos', () => {
     const hit = problems.find((p) => p.path === path);
     expect(hit, `${path} in ${JSON.stringify(problems)}`).toBeDefined();
     expect(hit!.message).toContain(reason);
+  });
+
+  it('accepts every CIE illuminant the lights accept as a capture light (LED and FL series, D50) for the atlas, a mockup and a photo', () => {
+    for (const name of ['LED-B2', 'LED-BH1', 'LED-V2', 'FL2', 'FL3.15', 'FL11', 'D50']) {
+      const r = result((m) => {
+        m.model.captureIlluminant = { name };
+        m.mockups[0].captureIlluminant = { name };
+        m.photos[0].captureIlluminant = { name };
+      });
+      expect(r, name).toEqual({ problems: [], warnings: [] });
+    }
   });
 
   it('names a mockup without its capture light (a warning: the object still opens, read as D65)', () => {

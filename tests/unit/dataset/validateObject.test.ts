@@ -38,7 +38,7 @@ const cases: Case[] = [
   { name: 'capture kelvin too low', mutate: (m) => { m.model.captureIlluminant.kelvin = 500; }, path: 'model.captureIlluminant.kelvin', reason: 'must be within 1000..25000' },
   { name: 'daylight below 4000 K', mutate: (m) => { m.model.captureIlluminant.kelvin = 3000; }, path: 'model.captureIlluminant.kelvin', reason: 'daylight locus' },
   { name: 'unknown locus', mutate: (m) => { m.model.captureIlluminant.locus = 'led'; }, path: 'model.captureIlluminant.locus', reason: 'must be one of "planckian", "daylight"' },
-  { name: 'unknown illuminant name', mutate: (m) => { m.model.captureIlluminant = { name: 'D50' }; }, path: 'model.captureIlluminant.name', reason: 'must be one of "D65", "A", "E"' },
+  { name: 'unknown illuminant name', mutate: (m) => { m.model.captureIlluminant = { name: 'D93' }; }, path: 'model.captureIlluminant.name', reason: 'must be one of "D65", "A", "E"' },
   { name: 'illuminant both forms', mutate: (m) => { m.model.captureIlluminant.name = 'D65'; }, path: 'model.captureIlluminant', reason: 'not both' },
   { name: 'segmentation encoding', mutate: (m) => { m.segmentation.encoding = 'rgb'; }, path: 'segmentation.encoding', reason: 'must be one of "label-ids"' },
   { name: 'segmentation https URL', mutate: (m) => { m.segmentation.path = 'https://evil.example/seg.png'; }, path: 'segmentation.path', reason: 'not a URL (scheme "https:")' },
