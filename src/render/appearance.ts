@@ -6,6 +6,7 @@ import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, M
 import { viewAdaptationMatrixRgb, type LightSource, type ViewAdaptation } from '../colour';
 import { DEFAULT_DISPLAY } from '../spectral';
 import type { LabStats } from './colourTransfer';
+import { relitLabStats } from './regionSamples';
 import type { MockupEntry, ObjectScene } from './objectScene';
 import { DEFAULT_KEY_LIGHT, degreeOfAdaptation, environmentOf, lightSourceOf, type AppearanceState, type LightSetting } from './modes';
 import { MODE_REGISTRY } from './modeRegistry';
@@ -26,6 +27,17 @@ export interface TargetProvider {
 }
 
 const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+// The relit statistics per sample (a region of the scan, a mockup map) and relighting matrix
+// (spectral.ts keeps one matrix object per light, so a light met again costs nothing).
+const relitStatsMemo = new WeakMap<ArrayLike<number>, WeakMap<Float32Array, LabStats>>();
+function relitScanStats(sample: Float32Array, matrix: ArrayLike<number>): LabStats {
+  let byMatrix = relitStatsMemo.get(matrix);
+  if (!byMatrix) relitStatsMemo.set(matrix, (byMatrix = new WeakMap()));
+  let stats = byMatrix.get(sample);
+  if (!stats) byMatrix.set(sample, (stats = relitLabStats(sample, matrix)));
+  return stats;
+}
 
 function mul3(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
   const out = new Array<number>(9);
@@ -177,13 +189,24 @@ export function applyAppearance(
         const relight = (): ArrayLike<number> => targets.relight?.(ri, keySource) ?? IDENTITY3;
         if (kind === 'mockup') {
           mockup = fixedMockup ?? targets.mockupAt(ri, state.timeYears);
-          if (mockup && state.mockupVariant === 'keepPattern') target = mockup.diffuseStats;
-          // Replace: the mockup's own map, from its capture light: through the region's spectra where
-          // they are known (white balance and relighting in one fit), else Bradford then per channel.
           const capture = mockup?.spec.captureIlluminant;
-          albedoMatrix = mockup && state.mockupVariant !== 'keepPattern'
-            ? (capture ? targets.relight?.(ri, keySource, capture) : null) ?? mul3(relight(), mockup.whiteBalance)
-            : relight();
+          if (mockup && state.mockupVariant === 'keepPattern') {
+            // Keep pattern: the map's statistics relit through the region's spectra from its capture
+            // light (D65 if none is stated) to the key light, already the albedo under it; without
+            // spectra, the Bradford-balanced map's statistics, relit per channel.
+            const m = targets.relight?.(ri, keySource, capture) ?? null;
+            if (m && mockup.diffuseSample) target = relitScanStats(mockup.diffuseSample, m);
+            else {
+              target = mockup.diffuseStats;
+              albedoMatrix = relight();
+            }
+          } else {
+            // Replace: the mockup's own map, from its capture light: through the region's spectra where
+            // they are known (white balance and relighting in one fit), else Bradford then per channel.
+            albedoMatrix = mockup
+              ? (capture ? targets.relight?.(ri, keySource, capture) : null) ?? mul3(relight(), mockup.whiteBalance)
+              : relight();
+          }
         } else if (kind === 'spectral') {
           const spectral = targets.spectral(ri, state.timeYears, state.light);
           if (spectral) target = withSpreadFloor(spectral, source);

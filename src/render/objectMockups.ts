@@ -18,6 +18,7 @@ import {
 } from './material';
 import { regionLabStats, type RegionLabStats } from './colourTransfer';
 import { fibreDefaultsFrom } from './fibreDefaults';
+import { regionSamples } from './regionSamples';
 import { AssetError, guarded } from './assetError';
 import { captureWhiteXyz, whiteBalanceLinearSrgb } from './material/whiteBalance';
 import { applyMatrix3ToRgba8 } from './whiteBalancePixels';
@@ -27,8 +28,14 @@ export interface MockupEntry {
   spec: MockupSpec;
   layer: number;
   uvRepeat: [number, number];
-  /** CIELAB statistics of its diffuse map, white-balanced from its capture light (the "keep pattern" target). */
+  /** CIELAB statistics of its diffuse map, white-balanced from its capture light by Bradford (the "keep pattern" target where no spectra are known). */
   diffuseStats: RegionLabStats;
+  /**
+   * Issue 14: an even sample of its diffuse map as captured (linear RGB, 3 floats a texel, regionSamples.ts):
+   * where the region's spectra are known the "keep pattern" statistics are those of this sample relit
+   * through them from the capture light to the key light, not of the Bradford-balanced map.
+   */
+  diffuseSample: Float32Array | null;
   /**
    * Row-major linear-sRGB 3x3 from the map's capture light to D65 (Bradford; identity when none is
    * stated): the shader applies it to the mockup's diffuse through the region's albedo matrix.
@@ -156,12 +163,15 @@ export function buildMockups(
     const whiteBalance = mockupWhiteBalance(spec);
     // The statistics of the balanced map, as the shader shows it after the same matrix.
     const rgba = spec.captureIlluminant ? applyMatrix3ToRgba8(toRgba8(img), columnMajor(whiteBalance)) : toRgba8(img);
-    const stats = regionLabStats(rgba, new Uint8Array(img.width * img.height).fill(1), 1)[1];
+    const everyTexel = new Uint8Array(img.width * img.height).fill(1);
+    const stats = regionLabStats(rgba, everyTexel, 1)[1];
+    const diffuseSample = regionSamples(toRgba8(img), everyTexel, 1, IDENTITY)[1];
     return {
       spec,
       layer,
       uvRepeat: uvRepeatForPhysicalSize(mesh.positions, mesh.uvs, mesh.indices, metresPerUnit, spec.sizeMm),
       diffuseStats: stats,
+      diffuseSample,
       whiteBalance,
     };
   });
