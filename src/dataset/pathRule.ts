@@ -106,6 +106,9 @@ export function isDataUri(uri: string): boolean {
  */
 export function gltfUriPath(uri: string): { path: string } | { problem: string } {
   if (uri.length > LIMITS.pathMaxLength) return { problem: `must be at most ${LIMITS.pathMaxLength} characters long` };
+  // One leading "./" names the same file (exporters write it: the Khronos SheenChair does); any
+  // other "." segment is still refused.
+  if (uri.startsWith('./')) uri = uri.slice(2);
   // Checked before decoding too: "%20../" must not become a whitespace-edged or escaping path,
   // and a raw space at either end is what the browser would trim.
   const raw = relativePathProblem(uri.replace(/%/g, 'x'));

@@ -19,7 +19,9 @@ import { srgbToLinear } from '../../../src/colour';
 
 const data = fileURLToPath(new URL('../../../../shared/data/', import.meta.url));
 const cloth = join(data, 'gltf-sheencloth', 'SheenCloth.gltf');
+const chair = join(data, 'gltf-sheenchair', 'SheenChair.gltf');
 // The one test that reads ../shared/data (as tests/unit/init/khronos.test.ts does): it needs a real export.
+if (!existsSync(chair)) console.log(`skipping the SheenChair bake test: ${chair} is absent (the Khronos sample lives in ../shared/data)`);
 if (!existsSync(cloth)) console.log(`skipping the SheenCloth bake test: ${cloth} is absent (the Khronos sample lives in ../shared/data)`);
 
 const tmp = (): string => mkdtempSync(join(tmpdir(), 'fadeatlas-bakeraw-'));
@@ -69,6 +71,29 @@ describe('bake reads models as exported', () => {
     expect(labelled(viaGlb)).toBeGreaterThan(1000);
     // init moved no UV set (TEXCOORD_0 is the cloth's only one), so both models carry the same UVs.
     expect(agreement(raw, viaGlb)).toBe(1);
+  }, 60_000);
+
+  it.skipIf(!existsSync(chair))('SheenChair.gltf itself ("./" image URIs, tiled TEXCOORD_0) is read by bake, which warns that its UVs leave 0..1', async () => {
+    const folder = join(tmp(), 'chair');
+    await runInit(chair, opts(folder, { atlasSize: 64 }), quiet);
+    const source = join(data, 'gltf-sheenchair');
+    for (const f of readdirSync(source)) if (/\.(gltf|bin|png)$/.test(f)) copyFileSync(join(source, f), join(folder, f));
+    expect(readFileSync(join(folder, 'SheenChair.gltf'), 'utf8')).toContain('"./chair_fabric_albedo.png"');
+    setJson(folder, (j) => {
+      j.model.gltf = 'SheenChair.gltf';
+      j.regions.forEach((r, i) => (r.fugitive = i === 0));
+    });
+    const lines: string[] = [];
+    const write = process.stderr.write;
+    process.stderr.write = ((t: string) => (lines.push(String(t)), true)) as typeof process.stderr.write;
+    let code: number;
+    try {
+      code = await main(['bake', folder, '--no-ktx2']);
+    } finally {
+      process.stderr.write = write;
+    }
+    expect(code, lines.join('')).toBe(0);
+    expect(lines.join('')).toMatch(/warning: model\.gltf: \d+ of \d+ texture coordinates \(TEXCOORD_0, [\d.]+ %\) lie outside 0\.\.1/);
   }, 60_000);
 
   it('a Draco-compressed GLB bakes to the labels of the plain one (within Draco\'s UV quantisation)', async () => {

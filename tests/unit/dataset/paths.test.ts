@@ -128,6 +128,12 @@ describe('the path rule on a glTF\'s own URIs (gltfUriProblems, gltfUriPath)', (
   it('accepts relative URIs (percent-decoded, as RFC 3986 references) and embedded data: URIs', () => {
     expect(gltfUriPath('model.bin')).toEqual({ path: 'model.bin' });
     expect(gltfUriPath('tex/my%20file.png')).toEqual({ path: 'tex/my file.png' });
+    // One leading './' is the same file (the Khronos SheenChair names its images so); other '.' segments are not.
+    expect(gltfUriPath('./chair_label.png')).toEqual({ path: 'chair_label.png' });
+    expect(gltfUriPath('./tex/a%20b.png')).toEqual({ path: 'tex/a b.png' });
+    expect(gltfUriPath('././x.png')).toEqual({ problem: expect.stringContaining('"." segments') });
+    expect(gltfUriPath('tex/./x.png')).toEqual({ problem: expect.stringContaining('"." segments') });
+    expect(gltfUriPath('./../x.png')).toEqual({ problem: expect.stringContaining('".."') });
     expect(gltfUriProblems({
       buffers: [{ uri: 'model.bin' }, { byteLength: 4 }, { uri: 'data:application/octet-stream;base64,AAAA' }],
       images: [{ uri: 'tex/a%20b.png' }, { bufferView: 0, mimeType: 'image/png' }],
