@@ -95,7 +95,9 @@ describe('curator teardown', () => {
     // Mounted once more it works as before (its panel and debug hook are back).
     await page.evaluate(() => window.fadeatlas.debug.mountCurator());
     expect(await page.evaluate(() => window.fadeatlasCurator?.regions().length ?? 0)).toBeGreaterThan(0);
-    expect(await counts(page)).toEqual(mounted);
+    // Parts of the workbench finish mounting after mountCurator() resolves (lazily read files, the
+    // plausibility check): on a loaded machine the count right after it can still be short.
+    await expect.poll(() => counts(page), { timeout: 60_000 }).toEqual(mounted);
     expect(errorsOf(page)).toEqual([]);
     await page.context().close();
   });

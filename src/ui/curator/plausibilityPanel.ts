@@ -44,6 +44,19 @@ export function modelPlausibility(scene: ObjectScene): { warnings: Problem[]; fi
   };
 }
 
+// One check per open object: the cube is read again only for a new object (or "check again"), not
+// every time the workbench mounts.
+const detailChecks = new WeakMap<ObjectScene, Promise<{ warnings: Problem[]; figures: string[] }>>();
+function detailPlausibilityOnce(scene: ObjectScene, again: boolean): Promise<{ warnings: Problem[]; figures: string[] }> {
+  let check = again ? undefined : detailChecks.get(scene);
+  if (!check) {
+    check = detailPlausibility(scene);
+    detailChecks.set(scene, check);
+    check.catch(() => detailChecks.delete(scene));
+  }
+  return check;
+}
+
 /** Each hyperspectral detail's colour today (its cube's mean under D65) against its region's atlas mean. */
 export async function detailPlausibility(scene: ObjectScene): Promise<{ warnings: Problem[]; figures: string[] }> {
   const manifest = scene.manifest;
@@ -74,7 +87,7 @@ export function mountPlausibility(gui: GUI, host: CuratorPort): () => void {
   figuresOut.className = 'curator-readout curator-plausibility-figures';
   const lines = (el: HTMLElement, texts: string[]): void => el.replaceChildren(...texts.map((t) => Object.assign(document.createElement('div'), { textContent: t })));
   let shown = 0;
-  const show = async (): Promise<void> => {
+  const show = async (again = false): Promise<void> => {
     const scene = host.current();
     if (!scene) return;
     const mine = ++shown;
@@ -89,13 +102,13 @@ export function mountPlausibility(gui: GUI, host: CuratorPort): () => void {
     lines(out, [...model.warnings.map((w) => `warning: ${w.path}: ${w.message}`), CHECKING_DETAIL]);
     lines(figuresOut, model.figures);
     try {
-      const detail = await detailPlausibility(scene);
+      const detail = await detailPlausibilityOnce(scene, again);
       render([...model.warnings, ...detail.warnings], [...model.figures, ...detail.figures]);
     } catch (e) {
       render(model.warnings, [...model.figures, `hyperspectral: the detail could not be read to compare its colour (${(e as Error)?.message ?? e})`]);
     }
   };
-  folder.add({ check: () => void show() }, 'check').name('check again');
+  folder.add({ check: () => void show(true) }, 'check').name('check again');
   folder.$children.append(out, figuresOut);
   const off = host.onObjectChange(() => void show());
   return off;
