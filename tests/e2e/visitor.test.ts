@@ -28,8 +28,9 @@ interface Shot {
 /**
  * One page per demo object for the tests that only need it open: a page open costs about 6 s on
  * SwiftShader and each mode's shader variant another 1.4 s, so tests share it and each starts by
- * putting back the state it relies on (original mode, today, no compare, the default light, focus
- * on the page). Tests that need their own URL (kiosk, a share link) or a fresh page open one.
+ * putting back the state it relies on (original mode, today, no compare, no focus; the light stays
+ * as the last test set it, which none of them depends on). Tests that need their own URL (kiosk, a
+ * share link) open their own page.
  */
 const sharedPages = new Map<string, Promise<Page>>();
 async function sharedPage(id: 'kimono' | 'dress'): Promise<Page> {
