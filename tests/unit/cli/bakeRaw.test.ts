@@ -35,18 +35,22 @@ function setJson(folder: string, edit: (j: { model: { gltf: string; atlas: { pat
   writeFileSync(file, JSON.stringify(j, null, 2));
 }
 
-/** bake (no GPU copies) and the label image it wrote. */
-async function bakeLabels(folder: string): Promise<Uint8Array> {
+/** bake (no GPU copies): its exit status and what it printed. */
+async function runBake(folder: string): Promise<{ code: number; output: string }> {
   const lines: string[] = [];
   const write = process.stderr.write;
   process.stderr.write = ((s: string) => (lines.push(String(s)), true)) as typeof process.stderr.write;
-  let code: number;
   try {
-    code = await main(['bake', folder, '--no-ktx2']);
+    return { code: await main(['bake', folder, '--no-ktx2']), output: lines.join('') };
   } finally {
     process.stderr.write = write;
   }
-  if (code !== 0) throw new Error(`bake ${folder} failed:\n${lines.join('')}`);
+}
+
+/** bake (no GPU copies) and the label image it wrote. */
+async function bakeLabels(folder: string): Promise<Uint8Array> {
+  const { code, output } = await runBake(folder);
+  if (code !== 0) throw new Error(`bake ${folder} failed:\n${output}`);
   return decodeSegmentationPng(new Uint8Array(readFileSync(join(folder, 'segmentation.png')))).labels;
 }
 
@@ -83,17 +87,9 @@ describe('bake reads models as exported', () => {
       j.model.gltf = 'SheenChair.gltf';
       j.regions.forEach((r, i) => (r.fugitive = i === 0));
     });
-    const lines: string[] = [];
-    const write = process.stderr.write;
-    process.stderr.write = ((t: string) => (lines.push(String(t)), true)) as typeof process.stderr.write;
-    let code: number;
-    try {
-      code = await main(['bake', folder, '--no-ktx2']);
-    } finally {
-      process.stderr.write = write;
-    }
-    expect(code, lines.join('')).toBe(0);
-    expect(lines.join('')).toMatch(/warning: model\.gltf: \d+ of \d+ texture coordinates \(TEXCOORD_0, [\d.]+ %\) lie outside 0\.\.1/);
+    const { code, output } = await runBake(folder);
+    expect(code, output).toBe(0);
+    expect(output).toMatch(/warning: model\.gltf: \d+ of \d+ texture coordinates \(TEXCOORD_0, [\d.]+ %\) lie outside 0\.\.1/);
   }, 60_000);
 
   it('a Draco-compressed GLB bakes to the labels of the plain one (within Draco\'s UV quantisation)', async () => {
