@@ -1,5 +1,6 @@
-// One `vitest run` runs both projects: `unit` (plain Node, pure modules and tools) and `e2e`
-// (builds the app, serves it on 127.0.0.1 and drives the system Chromium with playwright-core).
+// Two projects: `unit` (plain Node, pure modules and tools) and `e2e` (builds the app, serves it on
+// 127.0.0.1 and drives the system Chromium with playwright-core). `npm test` runs them as two
+// processes side by side (tools/runTests.ts); `vitest run` alone runs both in one process.
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
@@ -22,8 +23,9 @@ export default defineConfig({
           globalSetup: ['tests/e2e/globalSetup.ts'],
           testTimeout: 180_000,
           hookTimeout: 300_000,
-          // One file at a time. (Two at a time needs the unit project's maxWorkers to match, or
-          // Vitest refuses to run both projects in one run; not measured to pay on 2 cores yet.)
+          // One file at a time: one Chromium on SwiftShader keeps 2 cores busy. Two e2e files at once
+          // took 369 s against 318 s one after the other (quality + gpuCopies, loaded machine), and
+          // a test timed out.
           fileParallelism: false,
           maxWorkers: 1,
         },

@@ -140,3 +140,67 @@ export function useChromium(
     },
   };
 }
+
+export interface SharedPage {
+  /**
+   * A page showing listed object `id`, ready, with no alert, in the view the page opened with
+   * (original mode, today, no comparison, the first light and adaptation). The first call opens
+   * it; later calls reuse it and switch objects with `loadObject`, which skips what every page
+   * open costs again (the gallery environment's prefiltering, shader compiles, the app's boot).
+   */
+  get(id: string): Promise<Page>;
+  /** Closes the page now (tests that must see a fresh page open do not use this helper). */
+  close(): Promise<void>;
+}
+
+/**
+ * One page for a file's tests that only need a demo object open and put back what they change
+ * (or leave only what `get` resets). Register it after useChromium; it closes in afterAll.
+ */
+export function useSharedPage(
+  session: ChromiumSession,
+  hooks: { afterAll(fn: () => Promise<void>): void },
+  options: { viewport?: { width: number; height: number }; query?: string } = {},
+): SharedPage {
+  let opened: Promise<{ page: Page; initial: { light: unknown; adaptation: unknown } }> | undefined;
+  const close = async (): Promise<void> => {
+    const o = opened;
+    opened = undefined;
+    if (o) await (await o).page.context().close();
+  };
+  hooks.afterAll(close);
+  return {
+    async get(id) {
+      if (!opened) {
+        opened = (async () => {
+          const page = await session.open(`object=${encodeURIComponent(id)}${options.query ? `&${options.query}` : ''}`, { viewport: options.viewport });
+          const initial = await page.evaluate(() => {
+            const s = window.fadeatlas.getState();
+            return { light: s.light, adaptation: s.adaptation };
+          });
+          return { page, initial };
+        })();
+      }
+      const { page, initial } = await opened;
+      await page.evaluate(async ({ id, initial }) => {
+        const api = window.fadeatlas;
+        const alert = document.getElementById('alert');
+        const s = api.getState();
+        if (s.objectId !== id || s.state !== 'ready' || (alert && !alert.hidden)) await api.loadObject(id);
+        api.setCompare(null);
+        api.setMode('original', { diffuseOnly: false, overlay: false });
+        api.setTime(0);
+        api.setLight(initial.light as Parameters<typeof api.setLight>[0]);
+        api.setAdaptation(initial.adaptation as Parameters<typeof api.setAdaptation>[0]);
+        (document.activeElement as HTMLElement | null)?.blur();
+        await api.frame();
+      }, { id, initial });
+      const state = await page.evaluate(() => ({ ...window.fadeatlas.getState(), alert: !document.getElementById('alert')?.hidden }));
+      if (state.objectId !== id || state.state !== 'ready' || state.alert) {
+        throw new Error(`shared page: ${id} is not shown ready (${state.objectId}, ${state.state}, ${state.errors.join('; ')})`);
+      }
+      return page;
+    },
+    close,
+  };
+}

@@ -2,7 +2,6 @@
 // files (the "bring your own object" path) renders too; a broken manifest lists its problems in the
 // alert element and leaves the object that was open on screen.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { inject } from 'vitest';
 import { cpSync, mkdtempSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -12,9 +11,8 @@ import { canvasRgba } from './pixels';
 import { DataTexture, FloatType, RGBAFormat } from 'three';
 import { EXRExporter } from 'three/addons/exporters/EXRExporter.js';
 import { srgbToLinear } from '../../src/colour';
-import { waitForReady, useChromium } from './chromium';
+import { useChromium, useSharedPage } from './chromium';
 
-const baseUrl = inject('baseUrl');
 const datasets = new URL('../../public/datasets/', import.meta.url);
 const chromium = useChromium({ beforeAll, afterAll });
 const temp: string[] = [];
@@ -23,13 +21,8 @@ afterAll(async () => {
   for (const t of temp) rmSync(t, { recursive: true, force: true });
 });
 
-async function open(query: string): Promise<Page> {
-  const context = await chromium.browser.newContext({ viewport: { width: 640, height: 480 }, deviceScaleFactor: 1 });
-  const page = await context.newPage();
-  await page.goto(`${baseUrl}?${query}`);
-  await waitForReady(page);
-  return page;
-}
+// One page for the file: each test asks for the object it starts from (loadObject switches it).
+const shared = useSharedPage(chromium, { afterAll }, { viewport: { width: 640, height: 480 } });
 
 /** Share of canvas pixels that differ from the top-left (background) pixel, from a screenshot. */
 async function drawn(page: Page): Promise<number> {
@@ -102,17 +95,16 @@ function writeRgbe(png: Uint8Array): Uint8Array {
 
 describe('objects in the browser', () => {
   it.each(['kimono', 'dress'])('%s loads and renders', async (id) => {
-    const page = await open(`object=${id}`);
+    const page = await shared.get(id);
     const state = await page.evaluate(() => window.fadeatlas.getState());
     expect(state.objectId).toBe(id);
     expect(await drawn(page)).toBeGreaterThan(0.05);
     const stats = await page.evaluate(() => window.fadeatlas.stats());
     expect(stats.triangles).toBeGreaterThan(20_000);
-    await page.context().close();
   });
 
   it('opens an object folder from the user\'s files', async () => {
-    const page = await open('object=kimono');
+    const page = await shared.get('kimono');
     const folder = copyObject('dress', (j) => {
       j.id = 'my-dress';
       j.title = 'A museum\'s own dress';
@@ -121,11 +113,10 @@ describe('objects in the browser', () => {
     await page.waitForFunction(() => window.fadeatlas.getState().objectId === 'my-dress' && window.fadeatlas.getState().state === 'ready', undefined, { timeout: 60_000 });
     expect(await page.locator('#object-picker').evaluate((s: HTMLSelectElement) => s.selectedOptions[0].textContent)).toContain('A museum\'s own dress');
     expect(await drawn(page)).toBeGreaterThan(0.05);
-    await page.context().close();
   });
 
   it('reads mockup maps in JPEG, WebP, OpenEXR and Radiance HDR as it reads PNG', async () => {
-    const page = await open('object=dress');
+    const page = await shared.get('dress');
     const show = async (folder: string, id: string) => {
       await page.setInputFiles('#open-files', folder);
       await page.waitForFunction((i) => window.fadeatlas.getState().objectId === i && window.fadeatlas.getState().state === 'ready', id, { timeout: 60_000 });
@@ -188,11 +179,10 @@ describe('objects in the browser', () => {
     expect(diffRef / (3 * n), 'mean |formats - png| per channel').toBeLessThan(0.5);
     // …and the mockup really was applied (far from today's look).
     expect(diffToday / (3 * n)).toBeGreaterThan(3 * (diffRef / (3 * n)) + 1);
-    await page.context().close();
   });
 
   it('a broken manifest lists its problems and keeps the object that was open', async () => {
-    const page = await open('object=kimono');
+    const page = await shared.get('kimono');
     const before = await drawn(page);
     const folder = copyObject('dress', (j) => {
       j.format = 'fadeatlas/9';
@@ -210,17 +200,15 @@ describe('objects in the browser', () => {
     expect(state.state).toBe('ready');
     expect(state.objectId).toBe('kimono');
     expect(Math.abs((await drawn(page)) - before)).toBeLessThan(0.01);
-    await page.context().close();
   });
 
   it('a missing or undecodable asset is named, and the previous object stays', async () => {
-    const page = await open('object=dress');
+    const page = await shared.get('dress');
     const folder = copyObject('kimono');
     writeFileSync(join(folder, 'atlas.png'), 'not a png');
     await page.setInputFiles('#open-files', folder);
     await page.waitForFunction(() => !(document.getElementById('alert') as HTMLElement).hidden, undefined, { timeout: 30_000 });
     expect(await page.locator('[role="alert"]').textContent()).toContain('atlas.png');
     expect(await page.evaluate(() => window.fadeatlas.getState().objectId)).toBe('dress');
-    await page.context().close();
   });
 });

@@ -251,6 +251,24 @@ async function openFolder(page: Page, folder: string, id: string): Promise<void>
   });
 }
 
+/** One page for both views of the seam (each opens its folder in it): a page open is most of a test's set-up. */
+let opened: Promise<{ page: Page; errors: string[] }> | undefined;
+function seamPage(): Promise<{ page: Page; errors: string[] }> {
+  opened ??= (async () => {
+    const context = await chromium.browser.newContext({ viewport: VIEW, deviceScaleFactor: 1 });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(`${baseUrl}?object=dress`);
+    await waitForReady(page);
+    return { page, errors };
+  })();
+  return opened;
+}
+afterAll(async () => {
+  if (opened) await (await opened).page.context().close();
+});
+
 function table(rows: ViewResult[]): string {
   return rows
     .map((r) => `${r.name.padEnd(18)} quad ${r.quadHeightPx.toFixed(1).padStart(7)} px tall, ${r.texelsPerPx.toFixed(2).padStart(6)} texel/px (mip ${r.mipLevel.toFixed(1)}), tinted ${r.tinted}, left ${r.leftTinted}/${r.leftInside}, wrong side ${r.wrongSide} (max ${r.maxWrongDistancePx.toFixed(1)} px)`)
@@ -269,12 +287,7 @@ describe('segmentation overlay across a UV seam', () => {
   });
 
   it('no tint on the wrong side of the seam at any distance or angle; the left half is tinted', async () => {
-    const context = await chromium.browser.newContext({ viewport: VIEW, deviceScaleFactor: 1 });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(String(e)));
-    await page.goto(`${baseUrl}?object=dress`);
-    await waitForReady(page);
+    const { page, errors } = await seamPage();
     await openFolder(page, goodFolder, 'seam-good');
     const rows: ViewResult[] = [];
     for (const v of VIEWS) rows.push(await measure(page, v, 'seam'));
@@ -286,14 +299,10 @@ describe('segmentation overlay across a UV seam', () => {
     expect(rows[0].leftInside, 'the closest view shows the left half over many pixels').toBeGreaterThan(10_000);
     expect(Math.max(...rows.map((r) => r.mipLevel)), 'the far views reach mip level 5').toBeGreaterThanOrEqual(5);
     expect(errors).toEqual([]);
-    await context.close();
   });
 
   it('the same check catches a segmentation whose right-chart gutter carries the label', async () => {
-    const context = await chromium.browser.newContext({ viewport: VIEW, deviceScaleFactor: 1 });
-    const page = await context.newPage();
-    await page.goto(`${baseUrl}?object=dress`);
-    await waitForReady(page);
+    const { page } = await seamPage();
     await openFolder(page, badFolder, 'seam-bad');
     const rows: ViewResult[] = [];
     for (const v of VIEWS) rows.push(await measure(page, v, 'seam-bad'));
@@ -305,6 +314,5 @@ describe('segmentation overlay across a UV seam', () => {
       expect(r.wrongSide, `${r.name} (mip ${r.mipLevel.toFixed(1)}): tint on the wrong side`).toBeGreaterThan(0);
     }
     expect(rows[0].maxWrongDistancePx, 'closest view: how far right the tint reaches').toBeGreaterThan(3);
-    await context.close();
   });
 });
