@@ -8,6 +8,11 @@ uniform vec3 regionSourceMeanLab[MAX_REGIONS];
 uniform vec3 regionSourceSdLab[MAX_REGIONS];
 uniform vec3 regionTargetMeanLab[MAX_REGIONS];
 uniform vec3 regionTargetSdLab[MAX_REGIONS];
+// Issue 14: the atlas colour (as captured) is taken through this before the transfer: identity for
+// the reference and keep-pattern modes (the statistics are of the captured atlas), the white
+// balance and the region's relighting for the spectral modes (their statistics are of the relit scan,
+// so "today" there is today's mode exactly).
+uniform mat3 regionTransferMatrix[MAX_REGIONS];
 
 vec3 transferLab(vec3 lab, vec3 srcMean, vec3 srcSd, vec3 dstMean, vec3 dstSd) {
   return dstMean + (lab - srcMean) * dstSd / max(srcSd, vec3(1e-3));
@@ -33,7 +38,7 @@ vec3 labToLinearSrgbInGamut(vec3 lab) {
   return saturate(labToLinearSrgb(vec3(lab.x, lab.yz * lo)));
 }
 
-// The atlas colour (linear, as captured) moved to region slot s's target statistics; linear out.
+// The atlas colour (linear, through regionTransferMatrix) moved to region slot s's target statistics; linear out.
 vec3 transferRegionColour(vec3 atlasLinear, int s) {
   vec3 lab = linearSrgbToLab(atlasLinear);
   lab = transferLab(lab, regionSourceMeanLab[s], regionSourceSdLab[s], regionTargetMeanLab[s], regionTargetSdLab[s]);

@@ -2,6 +2,7 @@
 // region, blended at region edges), the paper's BRDF under our own lights, then the output stage.
 // Defines (set by FugitiveMaterial.ts, each flip recompiles once):
 //   FUGITIVE_MODE 0 today (scan colour, fibre defaults) | 1 mockup | 2 colour transfer (spectral, reference)
+//   RELIGHT_SCAN (today only): the scan's fugitive regions relit through their spectra (issue 14)
 //   TONE_MAPPING 0 none | 1 Khronos PBR Neutral;  USE_TANGENT;  DIFFUSE_ONLY;  OVERLAY;  USE_ENVIRONMENT (ENVMAP_MAX_LOD)
 //   DEBUG_OUTPUT 0 | 1 world position | 2 N | 3 T | 4 B (the UV frame before normal mapping) | 5 linear radiance
 precision highp float;
@@ -77,7 +78,26 @@ int nextRegionSlot(vec4 weights, int after) {
   }
   return MAX_REGIONS;
 }
+#endif
 
+#if FUGITIVE_MODE == 0 && defined(RELIGHT_SCAN)
+// Issue 14, today's mode: the scan's D65-referred diffuse colour in a region with known spectra relit
+// through them (regionAlbedoMatrix: D65-referred RGB -> albedo under the key light); the surface's
+// other channels stay the scan's. One nearest label texel per fragment, not regionWeights' 2x2 (the
+// relighting switches at the texel's edge, where the bilinear atlas sample already blends both sides):
+// the fugitive region is most of a garment, so this runs on nearly every fragment.
+vec3 relitScanDiffuse(vec3 diffuse, vec2 uv) {
+  ivec2 size = textureSize(segmentationMap, 0);
+  int label = labelAt(ivec2(clamp(uv, 0.0, 1.0) * vec2(size)), size);
+  vec3 c = diffuse;
+  for (int k = 0; k < MAX_REGIONS; k++) {
+    if (label != 0 && label == regionLabel[k]) c = regionAlbedoMatrix[k] * diffuse;
+  }
+  return c;
+}
+#endif
+
+#if FUGITIVE_MODE != 0
 // Region slot k's surface: its mockup's channels (or the scan's), its colour moved (transfer
 // modes), relit through its spectra.
 Surface regionSurface(Surface scan, vec3 atlasLinear, vec2 uv, vec2 uvDx, vec2 uvDy, int k) {
@@ -85,7 +105,7 @@ Surface regionSurface(Surface scan, vec3 atlasLinear, vec2 uv, vec2 uvDx, vec2 u
   if (regionMockupLayer[k] >= 0) r = mockupSurface(uv, uvDx, uvDy, k);
 #if FUGITIVE_MODE == 2
   // Spectral and reference modes change the colour only: the surface channels stay.
-  r.diffuse = transferRegionColour(atlasLinear, k);
+  r.diffuse = transferRegionColour(regionTransferMatrix[k] * atlasLinear, k);
 #endif
   // RGB albedo relit through the region's known spectra (identity: the per-channel product).
   r.diffuse = regionAlbedoMatrix[k] * r.diffuse;
@@ -99,6 +119,9 @@ Surface surfaceAt(vec2 uv, vec2 uvDx, vec2 uvDy, out vec4 weights) {
   vec3 atlasLinear = texture(atlasMap, uv).rgb;
   Surface s = fibreSurface(atlasWhiteBalance * atlasLinear);
   weights = vec4(0.0);
+#if FUGITIVE_MODE == 0 && defined(RELIGHT_SCAN)
+  s.diffuse = relitScanDiffuse(s.diffuse, uv);
+#endif
 #if FUGITIVE_MODE != 0 || defined(OVERLAY)
   weights = regionWeights(uv);
 #endif

@@ -13,8 +13,12 @@ import { MODE_REGISTRY } from './modeRegistry';
 
 /** Where the evidence-derived targets come from (the spectral model, the photos, the timeline). */
 export interface TargetProvider {
-  /** Target CIELAB statistics of region `regionIndex` at `tYears` under `light`, or null if the object has no spectral evidence for it. */
-  spectral(regionIndex: number, tYears: number, light: LightSetting): LabStats | null;
+  /**
+   * Target CIELAB statistics of region `regionIndex` at `tYears` under `light`, or null if the object has
+   * no spectral evidence for it: `scan` (default: the region's white-balanced statistics) moved by the
+   * model's change between today and t. Issue 14: the renderer passes the relit scan's statistics.
+   */
+  spectral(regionIndex: number, tYears: number, light: LightSetting, scan?: LabStats): LabStats | null;
   reference(photoId: string, regionIndex: number): LabStats | null;
   /** The mockup a region takes at `tYears` (unaged for the past, aged steps for the future). */
   mockupAt(regionIndex: number, tYears: number): MockupEntry | null;
@@ -27,6 +31,11 @@ export interface TargetProvider {
 }
 
 const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+/** three.js Matrix3 elements (column-major) as a row-major 3x3. */
+function rowMajorOf(columnMajor: ArrayLike<number>): number[] {
+  return [0, 1, 2].flatMap((r) => [columnMajor[r], columnMajor[3 + r], columnMajor[6 + r]]);
+}
 
 // The relit statistics per sample (a region of the scan, a mockup map) and relighting matrix
 // (spectral.ts keeps one matrix object per light, so a light met again costs nothing).
@@ -167,8 +176,12 @@ export function applyAppearance(
   const fixedMockup = state.mockupId ? scene.mockups.find((m) => m.spec.id === state.mockupId) ?? null : null;
   // The key light's spectrum, as lightsFor gave it to the shader: the light the albedo is relit for.
   const keySource = lights.find((l) => KEY_LIGHT_TYPES.has(l.type))?.source ?? lightSourceOf(state.light);
+  // Issue 14: today's mode relights the scan's regions whose spectra are known (RELIGHT_SCAN); an
+  // object with none compiles without it and pays nothing.
+  const relightScan = fmode === 'today' && slots.some((ri) => regions[ri].fugitive !== false && !!targets.relight?.(ri, keySource));
+  const balanceRowMajor = rowMajorOf(scene.whiteBalance);
   for (const mat of materials) {
-    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping, sheen: hasSheen(manifest) });
+    mat.setFeatures({ mode: fmode, diffuseOnly: state.diffuseOnly, overlay: state.overlay, toneMapping: state.toneMapping, sheen: hasSheen(manifest), relightScan });
     mat.setExposure(state.exposure);
     setLights(mat, lights);
     setViewAdaptation(mat, view);
@@ -177,17 +190,21 @@ export function applyAppearance(
     slots.forEach((ri, slot) => {
       const label = ri + 1;
       const fugitive = regions[ri].fugitive !== false;
-      const source = scene.capturedStats[label];
+      let source: LabStats & { count: number } = scene.capturedStats[label];
       // Without evidence a slot keeps the scan's colour (white-balanced, as outside the regions).
       let target: LabStats = scene.balancedStats[label];
       let mockup: MockupEntry | null = null;
       // One pipeline (issue 14): a D65-referred RGB albedo (the scan, a balanced mockup or photo) is
       // relit through the region's spectra; the spectral target is the albedo already.
       let albedoMatrix: ArrayLike<number> = IDENTITY3;
+      let transferMatrix: ArrayLike<number> = IDENTITY3;
       if (fugitive && source.count > 0) {
         const kind = MODE_REGISTRY[state.mode].target;
         const relight = (): ArrayLike<number> => targets.relight?.(ri, keySource) ?? IDENTITY3;
-        if (kind === 'mockup') {
+        if (kind === 'scan') {
+          // Today's mode: the balanced scan relit through the region's spectra (identity without them).
+          albedoMatrix = relight();
+        } else if (kind === 'mockup') {
           mockup = fixedMockup ?? targets.mockupAt(ri, state.timeYears);
           const capture = mockup?.spec.captureIlluminant;
           if (mockup && state.mockupVariant === 'keepPattern') {
@@ -208,8 +225,18 @@ export function applyAppearance(
               : relight();
           }
         } else if (kind === 'spectral') {
-          const spectral = targets.spectral(ri, state.timeYears, state.light);
-          if (spectral) target = withSpreadFloor(spectral, source);
+          // The relit scan (as today's mode draws it) moved by the model's change in the same albedo
+          // space: the transfer reads the atlas through the balance and the relighting, from the relit
+          // scan's statistics, so at "today" source and target are equal and the region is today's mode.
+          const m = targets.relight?.(ri, keySource) ?? null;
+          const sample = scene.scanSamples[label];
+          const relitScan = m && sample ? relitScanStats(sample, m) : null;
+          const spectral = targets.spectral(ri, state.timeYears, state.light, relitScan ?? undefined);
+          if (spectral && relitScan && m) {
+            transferMatrix = mul3(m, balanceRowMajor);
+            source = { count: source.count, meanLab: relitScan.meanLab as [number, number, number], sdLab: relitScan.sdLab as [number, number, number] };
+            target = withSpreadFloor(spectral, source);
+          } else if (spectral) target = withSpreadFloor(spectral, source);
           else albedoMatrix = relight();
         } else if (kind === 'reference' && photoId) {
           target = targets.reference(photoId, ri) ?? target;
@@ -224,6 +251,7 @@ export function applyAppearance(
         rotationRangeDeg: range ? [range[0], range[1]] : [0, 180],
         rotationEncoding: mockup ? roughnessRotationEncoding(mockup.spec.maps.roughness) : 'angle', // issue 14: doubled-angle maps
         albedoMatrix,
+        transferMatrix,
         source,
         target,
         // Issue 18: the mockup's sheen where it shows, else the region's, else the model's.

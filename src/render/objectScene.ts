@@ -31,6 +31,7 @@ import {
 } from './material';
 import { regionLabStatsPair, type RegionLabStats } from './colourTransfer';
 import { digestOf, recallStats, rememberStats, statsKey } from './statsMemo';
+import { regionSamples } from './regionSamples';
 import { AssetError, guarded } from './assetError';
 import { buildMockups, inside, loadMockupGpuRole, loadMockupLayers, loadMockups, type MockupEntry } from './objectMockups';
 
@@ -64,6 +65,8 @@ export interface ObjectScene {
   /** Statistics per label id (index 0, outside every region, is not measured: count 0): of the atlas as captured, and white-balanced. */
   capturedStats: RegionLabStats[];
   balancedStats: RegionLabStats[];
+  /** Issue 14: per label, an even sample of the region's white-balanced texels (linear RGB; regionSamples.ts), for its relit statistics. */
+  scanSamples: (Float32Array | null)[];
   mockups: MockupEntry[];
   /** Which mockup arrays come from GPU copies. */
   mockupSources: Partial<Record<MockupRole, TextureSource>>;
@@ -286,9 +289,10 @@ export async function openObjectScene(
       const job = segmentInWorker(rgba!.slice(), width, height, regionRulesOf(manifest, { requireSome: false }), mesh, options.onProgress);
       labels = (await job.promise).labels;
     }
-    const measured = recalled ?? regionLabStatsPair(rgba!, labels, regionCount, wb.elements, 1);
+    const measured = recalled ?? { ...regionLabStatsPair(rgba!, labels, regionCount, wb.elements, 1), samples: regionSamples(rgba!, labels, regionCount, wb.elements) };
     if (!recalled) rememberStats(key, measured);
     const { captured: capturedStats, balanced: balancedStats } = measured;
+    const scanSamples = measured.samples ?? regionSamples(rgba ?? bitmapRgba(atlasBitmap), labels, regionCount, wb.elements);
 
     let atlas: Texture;
     if (gpuAtlas) {
@@ -378,6 +382,7 @@ export async function openObjectScene(
       labels: { data: releasedLabels ? null : labels, texture: labelTex, baked },
       capturedStats,
       balancedStats,
+      scanSamples,
       mockups,
       mockupSources,
       mesh: editable ? mesh : null,
@@ -390,6 +395,7 @@ export async function openObjectScene(
         scene.labels.data.set(next);
         scene.labels.texture.needsUpdate = true;
         ({ captured: scene.capturedStats, balanced: scene.balancedStats } = regionLabStatsPair(scene.atlasRgba, next, regionCount, wb.elements, 1));
+        scene.scanSamples = regionSamples(scene.atlasRgba, next, regionCount, wb.elements);
       },
       uploadRest: () => {
         if (!editable && !disposed) for (const t of rest) if (!t.userData.released) renderer.initTexture(t);

@@ -7,6 +7,8 @@ import type { RegionLabStats } from './colourTransfer';
 export interface AtlasStats {
   captured: RegionLabStats[];
   balanced: RegionLabStats[];
+  /** Issue 14: each region's balanced texel sample (regionSamples.ts), shared (read only), not copied. */
+  samples?: (Float32Array | null)[];
 }
 
 const KEEP = 8;
@@ -35,12 +37,12 @@ export function recallStats(key: string | null): AtlasStats | null {
   memo.delete(key); // most recently used last
   memo.set(key, hit);
   // Copies: the caller may keep or replace its own (the curator re-measures after an edit).
-  return { captured: hit.captured.map(copyStats), balanced: hit.balanced.map(copyStats) };
+  return { captured: hit.captured.map(copyStats), balanced: hit.balanced.map(copyStats), ...(hit.samples ? { samples: hit.samples } : {}) };
 }
 
 export function rememberStats(key: string | null, stats: AtlasStats): void {
   if (!key) return;
-  memo.set(key, { captured: stats.captured.map(copyStats), balanced: stats.balanced.map(copyStats) });
+  memo.set(key, { captured: stats.captured.map(copyStats), balanced: stats.balanced.map(copyStats), ...(stats.samples ? { samples: stats.samples } : {}) });
   while (memo.size > KEEP) memo.delete(memo.keys().next().value!);
 }
 

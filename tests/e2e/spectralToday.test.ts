@@ -44,29 +44,31 @@ function compare(a: RgbaShot, b: RgbaShot, mask: Uint8Array): { meanDe: number; 
   return { meanDe: deltaE2000(meanA, meanB), p95De: des[Math.floor(0.95 * (n - 1))], pixels: n };
 }
 
-async function render(page: Page, mode: 'original' | 'spectral', kelvin: number): Promise<RgbaShot> {
+async function render(page: Page, mode: 'original' | 'spectral', light: number | string): Promise<RgbaShot> {
   await page.evaluate(
-    ({ mode, kelvin }) => {
-      window.fadeatlas.setLight({ kelvin });
+    ({ mode, light }) => {
+      window.fadeatlas.setLight(typeof light === 'number' ? { kelvin: light } : { spd: light });
       window.fadeatlas.setMode(mode);
       window.fadeatlas.setTime(0);
     },
-    { mode, kelvin },
+    { mode, light },
   );
   return canvasRgba(page);
 }
 
 describe.each(['kimono', 'dress'])('spectral mode today on %s', (id) => {
-  it('draws the region as the scan (within 0.5 CIEDE2000) at 3500 K and 6600 K', async () => {
+  // Issue 14: the original mode relights the region through its spectra (RELIGHT_SCAN), and the
+  // spectral mode moves that relit scan, so the two still agree under a warm light and an LED.
+  it('draws the region as the scan (within 0.5 CIEDE2000) at 3500 K, 6600 K and under LED-B2', async () => {
     const page = await chromium.open(`object=${id}`);
     const view = page.viewportSize()!;
     const mask = erode(await fugitiveRegionMask(page), view.width, view.height, 2);
     const results: string[] = [];
-    for (const kelvin of [3500, 6600]) {
-      const original = await render(page, 'original', kelvin);
-      const spectral = await render(page, 'spectral', kelvin);
+    for (const light of [3500, 6600, 'LED-B2']) {
+      const original = await render(page, 'original', light);
+      const spectral = await render(page, 'spectral', light);
       const r = compare(original, spectral, mask);
-      results.push(`${kelvin} K: region mean ΔE00 ${r.meanDe.toFixed(2)}, per-pixel p95 ${r.p95De.toFixed(2)} over ${r.pixels} px`);
+      results.push(`${typeof light === 'number' ? `${light} K` : light}: region mean ΔE00 ${r.meanDe.toFixed(2)}, per-pixel p95 ${r.p95De.toFixed(2)} over ${r.pixels} px`);
       expect(r.pixels).toBeGreaterThan(1000);
       expect(r.meanDe, results.join('; ')).toBeLessThan(0.5);
     }

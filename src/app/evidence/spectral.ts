@@ -148,7 +148,7 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
     const { evidence, unavailable } = await loadSpectralEvidence(scene);
     return { evidence, notes: unavailable ? [STRINGS.spectralUnavailable, unavailable] : [] };
   },
-  // Relative transfer: the scan's region (white-balanced to D65, as the original mode shows it) moved
+  // Relative transfer: the scan's region (white-balanced to D65 and relit, as the original mode shows it) moved
   // by the model's change between today and t, both in the shader's albedo space under the light
   // (issue 14: the unadapted product / the light's RGB, not a D65-adapted colour the shader re-tints),
   // so "today" in the spectral modes is the scan exactly, under every light, as the original mode.
@@ -158,9 +158,10 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
     const relit = new Map<string, number[]>();
     const spectra = evidence.model.endmembers.map((e) => e.values);
     return {
-      spectral: (regionIndex, tYears, light) => {
-        const scan = scene.balancedStats[regionIndex + 1];
-        if (!scan || scan.count === 0) return null;
+      spectral: (regionIndex, tYears, light, relitScan) => {
+        const balanced = scene.balancedStats[regionIndex + 1];
+        if (!balanced || balanced.count === 0) return null;
+        const scan = relitScan ?? balanced;
         const key = lightKey(light);
         let today = todayByLight.get(key);
         if (!today) {

@@ -38,6 +38,12 @@ export interface FugitiveFeatures {
   environmentMaxLod: number;
   /** Issue 18: evaluate the sheen layer (off when the object states no sheen anywhere: no cost). */
   sheen: boolean;
+  /**
+   * Issue 14, today's mode: relight the scan's fugitive regions through their spectra (the slots'
+   * albedo matrices), one nearest label texel per fragment; off (no cost)
+   * for an object without spectral evidence. Ignored in the other modes, which relight per region anyway.
+   */
+  relightScan: boolean;
 }
 
 const MODE_DEFINE: Record<FugitiveMode, number> = { today: 0, mockup: 1, transfer: 2 };
@@ -55,6 +61,7 @@ export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
   debugOutput: 'none',
   environmentMaxLod: 0,
   sheen: false,
+  relightScan: false,
 });
 
 function definesFor(f: FugitiveFeatures): Record<string, string | number> {
@@ -70,6 +77,7 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
   if (f.diffuseOnly) d.DIFFUSE_ONLY = '';
   if (f.overlay) d.OVERLAY = '';
   if (f.sheen) d.USE_SHEEN = '';
+  if (f.relightScan && f.mode === 'today') d.RELIGHT_SCAN = '';
   if (f.environmentMaxLod > 0) {
     d.USE_ENVIRONMENT = '';
     d.ENVMAP_MAX_LOD = f.environmentMaxLod.toFixed(1);

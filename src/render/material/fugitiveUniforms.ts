@@ -46,6 +46,8 @@ export interface FugitiveUniforms {
   regionRotationEncoding: { value: Int32Array };
   /** Per slot, column-major mat3: the region's RGB albedo relit for the key light (relightMatrix); identity by default. */
   regionAlbedoMatrix: { value: Float32Array };
+  /** Per slot, column-major mat3 applied to the captured atlas colour before the colour transfer; identity by default. */
+  regionTransferMatrix: { value: Float32Array };
   regionSourceMeanLab: { value: Float32Array };
   regionSourceSdLab: { value: Float32Array };
   regionTargetMeanLab: { value: Float32Array };
@@ -105,6 +107,7 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     regionRotationRangeDeg: { value: new Float32Array([0, 180, 0, 180, 0, 180, 0, 180]) },
     regionRotationEncoding: { value: new Int32Array(MAX_REGIONS) },
     regionAlbedoMatrix: { value: new Float32Array(Array.from({ length: MAX_REGIONS }, () => [1, 0, 0, 0, 1, 0, 0, 0, 1]).flat()) },
+    regionTransferMatrix: { value: new Float32Array(Array.from({ length: MAX_REGIONS }, () => [1, 0, 0, 0, 1, 0, 0, 0, 1]).flat()) },
     regionSourceMeanLab: { value: new Float32Array(MAX_REGIONS * 3) },
     regionSourceSdLab: { value: new Float32Array(MAX_REGIONS * 3).fill(1) },
     regionTargetMeanLab: { value: new Float32Array(MAX_REGIONS * 3) },

@@ -26,6 +26,12 @@ export interface RegionSlotParams {
    * spectra). Default identity: the per-channel product.
    */
   albedoMatrix?: ArrayLike<number>;
+  /**
+   * Issue 14: row-major 3×3 applied to the captured atlas colour before the colour transfer (transfer
+   * modes): the spectral modes pass the white balance and relighting, so their statistics are those of
+   * the relit scan and "today" is today's mode exactly. Default identity (statistics of the captured atlas).
+   */
+  transferMatrix?: ArrayLike<number>;
   /** Colour transfer: statistics of the region in today's atlas and of the target. */
   source?: LabStats;
   target?: LabStats;
@@ -33,6 +39,14 @@ export interface RegionSlotParams {
   sheen?: { colour: readonly [number, number, number]; roughness: number };
   /** Overlay tint, sRGB-encoded 0..1. */
   overlaySrgb?: readonly [number, number, number];
+}
+
+const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+/** A row-major 3×3 into slot `slot` of a GLSL mat3 array (column-major); absent: the identity. */
+function writeMat3(arr: Float32Array, slot: number, m: ArrayLike<number> = IDENTITY3, name: string): void {
+  if (m.length !== 9 || !Array.from(m).every(Number.isFinite)) throw new RangeError(`setRegion: ${name} must be 9 finite numbers (row-major)`);
+  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) arr[slot * 9 + c * 3 + r] = m[r * 3 + c];
 }
 
 function write3(arr: Float32Array, slot: number, v: ArrayLike<number>): void {
@@ -58,10 +72,8 @@ export function setRegion(material: { uniforms: FugitiveUniforms }, slot: number
   const encoding = p.rotationEncoding ?? 'angle';
   if (encoding !== 'angle' && encoding !== 'doubledAngle') throw new RangeError(`setRegion: rotationEncoding must be 'angle' or 'doubledAngle', got ${String(encoding)}`);
   u.regionRotationEncoding.value[slot] = encoding === 'doubledAngle' ? 1 : 0;
-  const m = p.albedoMatrix ?? [1, 0, 0, 0, 1, 0, 0, 0, 1];
-  if (m.length !== 9 || !Array.from(m).every(Number.isFinite)) throw new RangeError('setRegion: albedoMatrix must be 9 finite numbers (row-major)');
-  // GLSL mat3 arrays are column-major.
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) u.regionAlbedoMatrix.value[slot * 9 + c * 3 + r] = m[r * 3 + c];
+  writeMat3(u.regionAlbedoMatrix.value, slot, p.albedoMatrix, 'albedoMatrix');
+  writeMat3(u.regionTransferMatrix.value, slot, p.transferMatrix, 'transferMatrix');
   // Without statistics the transfer is the identity (same mean and spread).
   const src = p.source ?? { meanLab: [0, 0, 0], sdLab: [1, 1, 1] };
   const dst = p.target ?? src;
@@ -93,7 +105,8 @@ export function setFibreSheen(material: { uniforms: FugitiveUniforms }, sheen: R
 
 /** Empties a slot (label 0 never matches: the region shows as "not fugitive"). */
 export function clearRegion(material: { uniforms: FugitiveUniforms }, slot: number): void {
-  material.uniforms.regionAlbedoMatrix.value.set([1, 0, 0, 0, 1, 0, 0, 0, 1], slot * 9);
+  material.uniforms.regionAlbedoMatrix.value.set(IDENTITY3, slot * 9);
+  material.uniforms.regionTransferMatrix.value.set(IDENTITY3, slot * 9);
   material.uniforms.regionLabel.value[slot] = 0;
   material.uniforms.regionMockupLayer.value[slot] = -1;
   material.uniforms.regionSheen.value.fill(0, slot * 4, slot * 4 + 4);
