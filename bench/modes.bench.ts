@@ -13,7 +13,7 @@ import { startStaticServer } from '../tools/staticServer';
 import { launchChromium } from '../tests/e2e/chromium';
 import { type BenchRow, median } from './row';
 import { cpuMs, gpuPids } from './gpuProcess';
-import { setSheenAndEnvironment } from './sheenCase';
+import { setRelightScan, setSheenAndEnvironment } from './sheenCase';
 
 const root = resolve(import.meta.dirname, '..');
 const outDir = resolve(root, 'bench-results/dist-modes');
@@ -121,6 +121,10 @@ async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Se
       // A breakdown, run only when named in FADEATLAS_BENCH_CASES.
       { name: 'sheen-only', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, true, false); } },
       { name: 'environment-only', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, false, true); } },
+      // Issue 14: the original mode without RELIGHT_SCAN (main's shader before the relit scan) and with it
+      // set explicitly (a mode switch to the mode already shown changes nothing), run only when named.
+      { name: 'original-unrelit-only', apply: async (p) => { await setMode('original', false)(p); await setRelightScan(p, false); } },
+      { name: 'original-relit-only', apply: async (p) => { await setMode('original', false)(p); await setRelightScan(p, true); } },
     );
     const chosen = ONLY_CASES ? cases.filter((c) => ONLY_CASES.includes(c.name)) : cases.filter((c) => !c.name.endsWith('-only'));
     const t = await interleaved(page, chosen, ROUNDS, gpuPid);
@@ -143,6 +147,8 @@ async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Se
       rows.push({ name: `frame ${id} original without sheen or environment, GPU-process CPU`, median: median(plain.gpu), unit: 'ms', runs: ROUNDS });
       rows.push(...both(`frame ${id} original (sheen + environment) / original without them`, sheened, plain, 'goal <= 1.25'));
     }
+    const unrelit = t.get('original-unrelit-only'), relit = t.get('original-relit-only');
+    if (relit && unrelit) rows.push(...both(`frame ${id} original (relit regions) / original without RELIGHT_SCAN`, relit, unrelit, 'issue 14: the relit scan\'s cost'));
     for (const part of ['sheen-only', 'environment-only']) {
       if (plain && t.has(part)) rows.push(...both(`frame ${id} original (${part}) / original without sheen or environment`, t.get(part)!, plain, 'breakdown'));
     }

@@ -21,3 +21,15 @@ export async function setSheenAndEnvironment(page: Page, on: boolean, environmen
     });
   }, { on, environment });
 }
+
+/** Issue 14: today's mode with or without RELIGHT_SCAN, set on the materials after the state change (as above). */
+export async function setRelightScan(page: Page, on: boolean): Promise<void> {
+  await page.evaluate(async (on) => {
+    const api = window.fadeatlas as unknown as { frame(): Promise<void>; debug(): { objectRoot: { traverse(fn: (o: unknown) => void): void } | null } };
+    await api.frame();
+    api.debug().objectRoot?.traverse((o) => {
+      const m = (o as { material?: { isFugitiveMaterial?: boolean; setFeatures(f: { relightScan: boolean }): void } }).material;
+      if (m?.isFugitiveMaterial) m.setFeatures({ relightScan: on });
+    });
+  }, on);
+}
