@@ -1,9 +1,13 @@
-// Moves pixels' abundances from today to another time, allocation-free. Every pixel shifts by the
-// same dose as the object (dose(t) - D_today), starting from its own dose today and never going
-// below its own 0 ("as made"); a(t) = T a(today) with one state-transition matrix per dose group.
-// When restoring (a ratio above 1), the inverse on noisy data needs a clean-up: negative states to
-// 0, each dye capped at its unfaded amount (the excess returns to the state without that dye), and
-// the substrate takes the rest so the abundances still sum to 1.
+// Moves pixels' abundances from today to another time, allocation-free. Each pixel's dose scales
+// with the object's: a pixel that has had a share e of the object's dose by today (its own dose
+// today over the object's) gets the same share of the dose to come, and had it of the dose before
+// (it is the same light on the same place), so a(t) = T a(today) with one state-transition matrix
+// per dose group, every group reaching its own 0 ("as made") at the object's dose 0. (Until issue 13's
+// rich-world truth tests, every pixel shifted by the object's own dose change, so the protected part
+// of a detail faded as fast as the exposed part: the dress's future change came out 2.4-2.9 times the
+// truth's.) When restoring (a ratio above 1), the inverse on noisy data needs a clean-up: negative
+// states to 0, each dye capped at its unfaded amount (the excess returns to the state without that
+// dye), and the substrate takes the rest so the abundances still sum to 1.
 import { survivalAt } from './dyeFadingCurve';
 import { transitionMatrix } from './stateTransition';
 import type { SpectralModel } from './spectralModel';
@@ -56,7 +60,8 @@ export class AbundanceStepper {
     this.anyRestoring = false;
     for (let g = 0; g < this.groups; g++) {
       const from = groupDose[g];
-      const to = Math.max(0, from + shift);
+      // The pixel's share of the object's dose, kept; with no dose today every pixel takes the object's.
+      const to = todayDoseLuxHours > 0 ? from * (Math.max(0, doseLuxHours) / todayDoseLuxHours) : Math.max(0, from + shift);
       let restoring = 0;
       for (let d = 0; d < this.dyeCount; d++) {
         const now = survivalAt(dyes[d], from);

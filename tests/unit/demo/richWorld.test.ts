@@ -99,6 +99,29 @@ function shown(model: SpectralModel, truth: RichTruth, years: number): Lab {
   return truth.region.todayLab.map((v, i) => v + s.meanLab[i] - s.todayMeanLab[i]) as Lab;
 }
 
+/**
+ * The future colours the app shows against the truth's, at each of truth.json's times.
+ * Tolerance: what a curator should read from the timeline is the direction and rough size of the
+ * change (docs/science.md, section 6); within half the true change the size is right to a factor
+ * of 2 either way, and the +1 covers the noise and the transfer of the change onto the scan.
+ */
+function checkFuture(id: 'kimono' | 'dress'): void {
+  const { truth, given } = get(id);
+  const model = given();
+  const rows = truth.region.future.map((f) => {
+    const app = shown(model, truth, f.years);
+    const modelled = detailColourStats(model, f.years).deltaE00VsToday;
+    return { f, app, error: deltaE2000(app, f.lab), change: deltaE2000(truth.region.todayLab, f.lab), modelled };
+  });
+  for (const { f, app, error, change, modelled } of rows) {
+    console.log(
+      `[rich] ${id} +${f.years} y: shown ${fmt(app)}, truth ${fmt(f.lab)}: ΔE00 ${error.toFixed(2)} ` +
+        `(true change ${change.toFixed(2)} = the error of "no change", modelled change ${modelled.toFixed(2)}, tolerance ${(0.5 * change + 1).toFixed(2)})`,
+    );
+  }
+  for (const { error, change } of rows) expect(error).toBeLessThan(0.5 * change + 1);
+}
+
 describe('the rich demo world (item 7)', () => {
   it('kimono: indigo over a yellow fades from green to an olive brown, then pales to a yellowish beige', () => {
     const world = new RichWorld(kimonoRichSpec());
@@ -273,23 +296,13 @@ describe('the app against the rich world’s truth (item 8)', () => {
     expect(error).toBeLessThan(yellowing + 1);
   });
 
-  it.fails.each(['kimono', 'dress'] as const)('%s: the future colours the app shows within half the true change + 1 CIEDE2000, to 100 years', (id) => {
-    // Tolerance: what a curator should read from the timeline is the direction and rough size of the
-    // change (docs/science.md, section 6); within half the true change the size is right to a factor
-    // of 2 either way, and the +1 covers the noise and the transfer of the change onto the scan.
-    const { truth, given } = get(id);
-    const model = given();
-    const rows = truth.region.future.map((f) => {
-      const app = shown(model, truth, f.years);
-      const modelled = detailColourStats(model, f.years).deltaE00VsToday;
-      return { f, app, error: deltaE2000(app, f.lab), change: deltaE2000(truth.region.todayLab, f.lab), modelled };
-    });
-    for (const { f, app, error, change, modelled } of rows) {
-      console.log(
-        `[rich] ${id} +${f.years} y: shown ${fmt(app)}, truth ${fmt(f.lab)}: ΔE00 ${error.toFixed(2)} ` +
-          `(true change ${change.toFixed(2)} = the error of "no change", modelled change ${modelled.toFixed(2)}, tolerance ${(0.5 * change + 1).toFixed(2)})`,
-      );
-    }
-    for (const { error, change } of rows) expect(error).toBeLessThan(0.5 * change + 1);
+  it('dress: the future colours the app shows within half the true change + 1 CIEDE2000, to 100 years', () => {
+    checkFuture('dress');
+  });
+
+  it.fails('kimono: the future colours the app shows within half the true change + 1 CIEDE2000, to 100 years', () => {
+    // Fails from 25 years on: today's dose comes out 4.7 times the truth's and the FCLS reading of
+    // the K/S fade moves the colour too far towards the yellow (see the dose and made checks).
+    checkFuture('kimono');
   });
 });

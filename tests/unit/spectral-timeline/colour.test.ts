@@ -75,11 +75,13 @@ describe('detail colour statistics', () => {
     const { model } = detail([0, 1e4, 2e4]);
     const region = Array.from(model.regionPixels);
     const years = 12;
-    const factor = Math.exp(-K_TURQUOISE * years * PER_YEAR);
     const sub = resampleLinear(GRID_5NM, substrate, CUBE_WAVELENGTHS);
     const dye = resampleLinear(GRID_5NM, turquoise, CUBE_WAVELENGTHS);
+    // Each pixel takes its own share of the dose to come: its dose today (its dose group's) over the object's.
+    const { group, groupDoseLuxHours } = model.pixelDoses;
     const spectra = region.map((p) => {
-      const a = model.abundancesToday[p * 2 + 1] * factor;
+      const share = groupDoseLuxHours[group[p]] / model.todayDoseLuxHours;
+      const a = model.abundancesToday[p * 2 + 1] * Math.exp(-K_TURQUOISE * years * PER_YEAR * share);
       return Float64Array.from(sub, (s, b) => (1 - a) * s + a * dye[b]);
     });
     for (const light of LIGHTS) {
