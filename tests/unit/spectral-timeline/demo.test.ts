@@ -124,17 +124,22 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
 });
 
 describe('demo dress (single dye)', () => {
-  it('loses chroma monotonically from made to the future, and colourfulness from today on', () => {
+  it('loses chroma monotonically from made to the future, and colourfulness where light reaches it from today on', () => {
     const { model } = demo('dress');
     const t = buildTimeline(model);
     let previousChroma = Infinity;
     let previousM = Infinity;
     const figures: string[] = [];
     const image = new Uint8ClampedArray(model.width * model.height * 4);
+    // Colourfulness over the exposed part of the region (its own dose today at least half the
+    // object's): each pixel takes its share of the dose to come, so the protected part keeps its
+    // turquoise while the exposed part pales, and over the whole region the spread of colours (which
+    // colourfulness counts) grows at first (measured 107.3 -> 108.4 from today to the next step).
+    const exposed = Uint8Array.from(model.regionMask, (m, p) => (m && model.pixelDoses.doseLuxHours[p] >= 0.5 * model.todayDoseLuxHours ? 1 : 0));
     for (let i = 0; i <= 20; i++) {
       const years = -t.pastYears + ((t.pastYears + t.futureYears) * i) / 20;
       const chroma = detailColourStats(model, years).meanChroma;
-      const m = colourfulness(detailImageSrgb(model, years, undefined, undefined, image), model.width, model.height, model.regionMask);
+      const m = colourfulness(detailImageSrgb(model, years, undefined, undefined, image), model.width, model.height, exposed);
       if (i % 5 === 0) figures.push(`${years.toFixed(1)} y: C* ${chroma.toFixed(2)}, M ${m.toFixed(2)}`);
       expect(chroma).toBeLessThan(previousChroma);
       // Colourfulness is measured on the clipped sRGB image, and the restored turquoise lies outside
