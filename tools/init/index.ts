@@ -2,38 +2,18 @@
 // pages) into an object folder that validates: one base-colour atlas on TEXCOORD_0 (kept when the
 // model already has one, baked otherwise), the model re-written as GLB, object.json with proposed regions.
 import { mkdir, writeFile, readFile } from 'node:fs/promises';
-import { basename, extname, join, relative, resolve } from 'node:path';
+import { dirname, join, relative, resolve } from 'node:path';
 import { existsSync } from 'node:fs';
-import { encode } from 'fast-png';
-import { getBounds, type Primitive } from '@gltf-transform/core';
-import { loadObject, serializeObject, validateObject, formatProblems, ManifestError, modelSizeWarning, type ObjectManifest } from '../../src/dataset';
-import { readModel, modelIo } from './readModel';
-import { baseColourSource, variantNames, type BaseColourSource } from './baseColourSource';
-import { uvSetsOf, uvSetStats, chooseUvSet, fits, type UvSetStats } from './uvSets';
-import { bakeAtlas } from './bakeAtlas';
-import { decodeImage, imageSignature } from './decodeImage';
-import { modelSheen } from './modelSheen';
-import { proposeRegions, type Proposal } from './proposeRegions';
-import { moveUvSetToZero, dropBaseColour, relaxForReaders } from './rewriteModel';
-import { InitError } from './initError';
-import { layOutPages } from './pageLayout';
+import type { ObjectManifest } from '../../src/dataset';
+import { initCore, modelKindOf, InitError, DEFAULT_ATLAS_SIZE, type InitCoreOptions, type Proposal, type UvSetStats } from '../../src/init';
+import { folderReader, modelIo } from './readModel';
+import { decodeImage } from './decodeImage';
 
-export { InitError } from './initError';
+export { InitError, DEFAULT_ATLAS_SIZE } from '../../src/init';
 
-export interface InitOptions {
+export interface InitOptions extends InitCoreOptions {
   out?: string;
-  id?: string;
-  title?: string;
-  uv?: number;
-  variant?: string;
-  atlasSize: number;
-  fugitive: string[];
-  metresPerUnit?: number;
-  gutterPx: number;
-  seed: number;
 }
-
-export const DEFAULT_ATLAS_SIZE = 2048;
 
 export const INIT_USAGE = `  init <model.glb | model.gltf | model.obj>  make an object folder from a model: one base-colour atlas
                                            (kept or baked), the model as GLB, object.json with proposed regions
@@ -50,11 +30,6 @@ export interface InitReport {
   coverage: Uint8Array;
   rgba: Uint8Array;
   warnings: string[];
-}
-
-function slug(s: string): string {
-  const t = s.toLowerCase().replace(/[^a-z0-9._-]+/g, '-').replace(/^[^a-z0-9]+/, '').replace(/-+$/, '');
-  return (t || 'object').slice(0, 128);
 }
 
 export function parseInitArgs(args: string[]): { model: string; options: InitOptions } {
@@ -94,161 +69,29 @@ export function parseInitArgs(args: string[]): { model: string; options: InitOpt
   return { model, options };
 }
 
-/** The texture the model already uses as its one atlas, or null when the base colour has to be baked. */
-function keptAtlas(sources: BaseColourSource[], set: number, prims: Primitive[]): BaseColourSource | null {
-  const first = sources[0];
-  if (!first?.texture) return null;
-  for (const [i, s] of sources.entries()) {
-    if (s.texture !== first.texture || !s.identityTransform || s.texCoord !== set) return null;
-    if (s.factor[0] !== 1 || s.factor[1] !== 1 || s.factor[2] !== 1) return null;
-    if (prims[i].getAttribute('COLOR_0')) return null;
-  }
-  return first;
-}
-
 export async function runInit(modelPath: string, options: InitOptions, log: (line: string) => void = () => {}): Promise<InitReport> {
   if (!existsSync(modelPath)) throw new InitError(`${modelPath} does not exist`);
-  const warnings: string[] = [];
-  const warn = (w: string): void => { warnings.push(w); log(`warning: ${w}`); };
-  const { document, kind } = await readModel(modelPath);
-  const root = document.getRoot();
-  const id = options.id ?? slug(basename(modelPath, extname(modelPath)));
-  const folder = resolve(options.out ?? join('public', 'datasets', id));
-
-  const prims: Primitive[] = [];
-  for (const mesh of root.listMeshes()) for (const p of mesh.listPrimitives()) if (p.getMode() === 4 && p.getAttribute('POSITION')) prims.push(p);
-  if (prims.length === 0) throw new InitError(`${modelPath}: has no triangle meshes`);
-  const untextured = prims.filter((p) => !p.getAttribute('TEXCOORD_0'));
-  if (untextured.length) {
-    throw new InitError(`${modelPath}: ${untextured.length} of ${prims.length} primitives have no UV set (TEXCOORD_0); init cannot unwrap a mesh yet (no maintained UV-unwrapping library is installed): unwrap it in the modelling tool`);
-  }
-  const variants = variantNames(document);
-  if (options.variant !== undefined && !variants.includes(options.variant)) {
-    throw new InitError(`--variant ${options.variant}: the model has ${variants.length ? `the variants ${variants.map((v) => `"${v}"`).join(', ')}` : 'no KHR_materials_variants'}`);
-  }
-  log(`read ${modelPath} (${kind}): ${prims.length} primitives, ${root.listMaterials().length} materials, ${root.listTextures().length} textures` +
-    (variants.length ? `, variants ${variants.map((v) => `"${v}"`).join(', ')} (showing ${options.variant ? `"${options.variant}"` : 'the default materials'})` : ''));
-  const sources = await Promise.all(prims.map((p) => baseColourSource(p, options.variant)));
-  // Issue 18: the model's own sheen (KHR_materials_sheen), for the texels outside the regions.
-  const sheen = await modelSheen(prims, sources.map((s) => s.material));
-  if (sheen) {
-    log(`sheen from KHR_materials_sheen of "${sheen.material}" (${(100 * sheen.share).toFixed(0)} % of the surface): colour ${sheen.sheen.colour.join(', ')} (linear), roughness ${sheen.sheen.roughness}; it applies to the whole model outside the regions`);
-  }
-
-  const sets = uvSetsOf(prims);
-  const uvStats = sets.map((s) => uvSetStats(prims, s));
-  for (const s of uvStats) {
-    log(`  UV set ${s.set}: ${(100 * s.inRange).toFixed(1)} % of coordinates in 0..1, ${(100 * s.overlap).toFixed(1)} % of covered texels overlap, covers ${(100 * s.coverage).toFixed(1)} % of the square${fits(s) ? '' : ' (does not fit an atlas)'}`);
-  }
-  let chosen: UvSetStats | null;
-  if (options.uv !== undefined) {
-    chosen = uvStats.find((s) => s.set === options.uv) ?? null;
-    if (!chosen) throw new InitError(`--uv ${options.uv}: not every primitive has TEXCOORD_${options.uv} (sets on all: ${sets.join(', ') || 'none'})`);
-    if (!fits(chosen)) warn(`UV set ${chosen.set} was chosen with --uv but overlaps or leaves 0..1; overlapping texels will hold the last surface drawn`);
-  } else {
-    chosen = chooseUvSet(uvStats);
-    if (!chosen && sets.length) {
-      const paged = layOutPages(document, prims, sources, sets[0], options.atlasSize, options.gutterPx);
-      if (paged !== null) {
-        chosen = uvSetStats(prims, paged);
-        log(`  UV set ${sets[0]} holds one texture page per material: laid the ${new Set(sources.map((s) => s.material)).size} pages out side by side as UV set ${paged}`);
-      }
-    }
-    if (!chosen) {
-      throw new InitError(`${modelPath}: no UV set fits one atlas (each must lie in 0..1 with at most 5 % overlapping texels; see the figures above). ` +
-        'init cannot unwrap a mesh yet: add a non-overlapping UV set in the modelling tool, or force one with --uv N');
-    }
-  }
-  const set = chosen.set;
-
+  modelKindOf(modelPath);
+  const result = await initCore(
+    { name: modelPath, bytes: new Uint8Array(await readFile(modelPath)), read: folderReader(dirname(modelPath)) },
+    options,
+    { io: await modelIo(), decodeImage },
+    log,
+  );
+  const folder = resolve(options.out ?? join('public', 'datasets', result.id));
   await mkdir(folder, { recursive: true });
-  let rgba: Uint8Array, width: number, height: number, coverage: Uint8Array;
-  const kept = keptAtlas(sources, set, prims);
-  let atlasMode: 'kept' | 'baked';
-  if (kept && kept.texture) {
-    const bytes = kept.texture.getImage()!;
-    const img = await decodeImage(bytes, kept.texture.getURI() || 'the base-colour texture');
-    ({ width, height } = img);
-    rgba = img.data;
-    // coverage at the image's size, for the region proposals (only texels the mesh shows)
-    coverage = bakeAtlas(prims.map((prim) => ({ prim, source: { ...kept, chain: null } })), set, width, height, 0).coverage;
-    await writeFile(join(folder, 'atlas.png'), imageSignature(bytes) === 'png' ? bytes : encode({ width, height, data: rgba, channels: 4, depth: 8 }));
-    atlasMode = 'kept';
-    log(`kept the model's own atlas (${width} x ${height}, one texture on UV set ${set}, no factor or transform)`);
-  } else {
-    width = height = options.atlasSize;
-    const t0 = performance.now();
-    const baked = bakeAtlas(prims.map((prim, i) => ({ prim, source: sources[i] })), set, width, height, options.gutterPx);
-    ({ rgba, coverage } = baked);
-    await writeFile(join(folder, 'atlas.png'), encode({ width, height, data: rgba, channels: 4, depth: 8 }));
-    atlasMode = 'baked';
-    const mats = new Set(sources.map((s) => s.material));
-    log(`baked ${mats.size} materials' base colour (texture x factor x transform) into a ${width} x ${height} atlas on UV set ${set} in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
-  }
-
-  moveUvSetToZero(prims, root.listMaterials(), set);
-  await dropBaseColour(document);
-  await relaxForReaders(document);
-  const nodeIo = await modelIo();
-  await writeFile(join(folder, 'model.glb'), await nodeIo.writeBinary(document));
-
-  const fugitive = new Set(options.fugitive);
-  const proposal = proposeRegions(rgba, coverage, options.seed, fugitive);
-  const unknownIds = options.fugitive.filter((f) => !proposal.regions.some((r) => r.id === f));
-  if (unknownIds.length) throw new InitError(`--fugitive ${unknownIds.join(',')}: no such cluster (clusters: ${proposal.regions.map((r) => r.id).join(', ')})`);
-
-  const scene = root.getDefaultScene() ?? root.listScenes()[0];
-  const { min, max } = scene ? getBounds(scene) : { min: [0, 0, 0], max: [1, 1, 1] };
-  const centre = [0, 1, 2].map((k) => (min[k] + max[k]) / 2) as [number, number, number];
-  const radius = Math.max(1e-6, Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2);
-  const metresPerUnit = options.metresPerUnit ?? 1;
-  if (options.metresPerUnit === undefined && kind === 'obj') warn('an OBJ states no unit: metresPerUnit is 1; check it (--metres-per-unit)');
-  const extent = [0, 1, 2].map((k) => max[k] - min[k]);
-  const sizeM = Math.max(...extent) * metresPerUnit;
-  // The same check (and wording) as validate and bake: src/dataset/plausibility.ts.
-  const size = modelSizeWarning(extent, metresPerUnit);
-  if (size) warn(`${size.path}: ${size.message}`);
-  // The app scales the model by metresPerUnit (objectScene.ts), so the camera and lights are in metres too.
-  const at = (dx: number, dy: number, dz: number): [number, number, number] =>
-    [centre[0] + dx * radius, centre[1] + dy * radius, centre[2] + dz * radius].map((v) => +(v * metresPerUnit).toPrecision(6)) as [number, number, number];
-
-  const manifest: ObjectManifest = {
-    format: 'fadeatlas/1',
-    id,
-    title: options.title ?? basename(modelPath, extname(modelPath)),
-    description: 'Made by fadeatlas init. Capture light unknown: the atlas is read as if captured under D65 until model.captureIlluminant is stated.',
-    model: { gltf: 'model.glb', metresPerUnit, atlas: { path: 'atlas.png', widthPx: width, heightPx: height }, ...(sheen ? { sheen: sheen.sheen } : {}) },
-    regions: proposal.regions,
-    camera: { position: at(0, 0.4, 3.4), target: at(0, 0, 0), fovDeg: 35 },
-    lights: [
-      { type: 'spot', kelvin: 3500, intensity: 3, position: at(1.5, 2.5, 2.5), target: at(0, 0, 0), angleDeg: 30, penumbra: 0.3 },
-      { type: 'ambient', kelvin: 6500, intensity: 0.15 },
-    ],
-  };
-  const checked = validateObject(JSON.parse(serializeObject(manifest)));
-  if (!checked.ok) throw new InitError(`internal: the object.json init made does not validate:\n${formatProblems(checked.problems)}`);
+  for (const [name, bytes] of result.files) await writeFile(join(folder, name), bytes);
   const objectJson = join(folder, 'object.json');
-  await writeFile(objectJson, serializeObject(manifest));
-  try {
-    await loadObject(async (p) => new Uint8Array(await readFile(p)), objectJson);
-  } catch (e) {
-    if (e instanceof ManifestError) throw new InitError(`internal: the folder init wrote does not load:\n${formatProblems(e.problems)}`);
-    throw e;
-  }
-
-  log(`proposed ${proposal.regions.length} regions (k-means in CIELAB, k = ${proposal.k}; mean ΔE*ab to the centre by k: ${proposal.meanDeltaEByK.map((d) => d.toFixed(1)).join(', ')}):`);
-  for (const c of proposal.clusters) {
-    const b = c.rule;
-    log(`  ${c.id.padEnd(4)} ${(100 * c.share).toFixed(1).padStart(5)} %  sRGB (${c.meanSrgb8.join(', ')})  h ${b.h[0]}..${b.h[1]}  s ${b.s[0]}..${b.s[1]}  v ${b.v[0]}..${b.v[1]}${fugitive.has(c.id) ? '  fugitive' : ''}`);
-  }
+  const { manifest, uvSet: set } = result;
+  const fugitive = new Set(options.fugitive);
   const rel = relative(process.cwd(), folder) || '.';
   log(`wrote ${rel}/object.json, atlas.png, model.glb (UV set ${set} as TEXCOORD_0)`);
   log('check next:');
   log(`  - model.captureIlluminant: the capture light is unknown (read as D65); state it if the scan's light is known`);
-  log(`  - model.metresPerUnit: ${metresPerUnit} (the model is ${sizeM.toPrecision(3)} m across, its bounding box's largest side)`);
+  log(`  - model.metresPerUnit: ${manifest.model.metresPerUnit} (the model is ${result.sizeM.toPrecision(3)} m across, its bounding box's largest side)`);
   log(`  - regions: none is fugitive${fugitive.size ? ` except ${[...fugitive].join(', ')}` : ''}; tune them in the curator (?curator=1) or re-run with --fugitive c1,c2`);
   log(`  - then: npm run fadeatlas -- validate ${rel} && npm run bake -- ${rel}`);
-  return { folder, objectJson, manifest, atlas: atlasMode, uvSet: set, uvStats, proposal, coverage, rgba, warnings };
+  return { folder, objectJson, manifest, atlas: result.atlas, uvSet: set, uvStats: result.uvStats, proposal: result.proposal, coverage: result.coverage, rgba: result.rgba, warnings: result.warnings };
 }
 
 /** The CLI entry: returns the exit status. */

@@ -20,7 +20,9 @@ export const LAYERS: Record<string, string[]> = {
   spectral: ['colour'],
   segmentation: ['colour'],
   dataset: ['colour', 'spectral', 'segmentation'],
-  workers: PURE,
+  // `fadeatlas init`'s browser-safe core (glTF-Transform, no node:, no DOM): the CLI and the init worker run it.
+  init: PURE,
+  workers: [...PURE, 'init'],
   render: [...PURE, 'workers'],
   ui: [...PURE, 'workers', 'render'],
   app: [...PURE, 'workers', 'render', 'ui', 'sw'],

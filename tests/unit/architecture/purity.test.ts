@@ -77,6 +77,28 @@ describe('pure modules', () => {
     });
   }
 
+  it('src/init (init\'s core, run by the CLI and a Worker) imports no Node built-in, no sharp, no three.js and no DOM', () => {
+    const files = walk(join(src, 'init'));
+    expect(files.length).toBeGreaterThan(5);
+    const allowed = new Set(['fast-png', '@gltf-transform/core', '@gltf-transform/extensions', '@gltf-transform/functions']);
+    const problems = files.flatMap((f) => {
+      const body = stripComments(readFileSync(f, 'utf8'));
+      const specs = [...body.matchAll(/(?:import|export)\s[^'"]*?from\s*['"]([^'"]+)['"]|import\s*\(\s*['"]([^'"]+)['"]\s*\)/g)].map((m) => m[1] ?? m[2]);
+      const out: string[] = [];
+      for (const spec of specs) {
+        if (spec.startsWith('.')) {
+          const target = relative(src, resolve(dirname(f), spec)).split(/[\\/]/)[0];
+          if (target !== 'init' && !(PURE as readonly string[]).includes(target)) out.push(`${relative(root, f)}: imports src/${target}`);
+        } else if (!allowed.has(spec)) out.push(`${relative(root, f)}: imports "${spec}"`);
+      }
+      // (`document` is a glTF-Transform Document here, so only the browser globals that cannot be one)
+      const dom = /\b(window|navigator|localStorage|HTMLElement|HTMLCanvasElement|requestAnimationFrame|process)\b\s*[.(]/.exec(body);
+      if (dom) out.push(`${relative(root, f)}: uses the global "${dom[1]}"`);
+      return out;
+    });
+    expect(problems).toEqual([]);
+  });
+
   it('every pure index loads under plain Node (tsx), with no DOM', () => {
     const script = PURE.map((m) => `await import(${JSON.stringify(join(src, m, 'index.ts'))});`).join('\n') + "\nconsole.log('loaded');";
     const out = execFileSync(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', script], {

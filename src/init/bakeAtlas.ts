@@ -3,8 +3,8 @@
 // of the surface it shows, with the texture's own UV set, transform, wrap modes and a trilinear
 // level chosen from the triangle's texel footprint. Then a gutter is dilated around the charts.
 import type { Primitive } from '@gltf-transform/core';
-import { linearToSrgb } from '../../src/colour';
-import { rasteriseTriangle, type RasterMode } from '../../src/segmentation/uvRaster';
+import { linearToSrgb } from '../colour';
+import { rasteriseTriangle, type RasterMode } from '../segmentation/uvRaster';
 import type { BaseColourSource } from './baseColourSource';
 import { sampleTrilinear } from './textureSampler';
 import { trianglesOf, uvArrayOf } from './uvSets';

@@ -1,9 +1,9 @@
 // Region proposals for a fresh object: the atlas's covered texels clustered in CIELAB by seeded
 // k-means (k-means++ start), each cluster turned into one HSV box (the format's rule, paper eq. 1)
 // from its texels' 2nd..98th percentiles. None is fugitive until a curator says so.
-import { srgb8ToLab, rgbToHsvInto } from '../../src/colour';
-import { seededRandom } from '../../src/spectral';
-import type { RegionSpec } from '../../src/dataset';
+import { srgb8ToLab, rgbToHsvInto } from '../colour';
+import { seededRandom } from '../spectral';
+import type { RegionSpec } from '../dataset';
 
 export const MAX_SAMPLES = 20000;
 export const MAX_K = 8;

@@ -1,12 +1,10 @@
 // Wavefront OBJ (+ MTL + images) into a glTF-Transform Document, so an OBJ goes through the same
 // material and UV code as a glTF: one primitive per `usemtl` material, `Kd` as the base-colour
 // factor and `map_Kd` (any number of texture pages) as its texture, OBJ's bottom-left v flipped.
-import { readFile } from 'node:fs/promises';
-import { existsSync } from 'node:fs';
-import { dirname, extname, join } from 'node:path';
 import { Document, type Material } from '@gltf-transform/core';
-import { srgbToLinear } from '../../src/colour';
+import { srgbToLinear } from '../colour';
 import { InitError } from './initError';
+import type { ReadFile } from './readFile';
 
 interface MtlEntry {
   kd: [number, number, number];
@@ -51,10 +49,10 @@ export function parseMtl(text: string, file: string): Map<string, MtlEntry> {
   return out;
 }
 
-/** Reads `path` (an .obj) and the .mtl files and images it names, relative to its folder. */
-export async function readObj(path: string): Promise<Document> {
-  const folder = dirname(path);
-  const text = await readFile(path, 'utf8');
+const extOf = (p: string): string => /\.[^./\\]*$/.exec(p)?.[0].toLowerCase() ?? '';
+
+/** Parses `text` (the .obj called `path`) and the .mtl files and images it names, read through `read` (paths relative to its folder). */
+export async function readObj(path: string, text: string, read: ReadFile): Promise<Document> {
   const pos: number[] = [];
   const tex: number[] = [];
   const nor: number[] = [];
@@ -101,9 +99,9 @@ export async function readObj(path: string): Promise<Document> {
   }
   const materials = new Map<string, MtlEntry>();
   for (const m of mtlFiles) {
-    const p = join(folder, m);
-    if (!existsSync(p)) throw new InitError(`${path}: mtllib ${m} is missing`);
-    for (const [k, v] of parseMtl(await readFile(p, 'utf8'), m)) materials.set(k, v);
+    const bytes = await read(m);
+    if (!bytes) throw new InitError(`${path}: mtllib ${m} is missing`);
+    for (const [k, v] of parseMtl(new TextDecoder().decode(bytes), m)) materials.set(k, v);
   }
 
   const doc = new Document();
@@ -142,9 +140,9 @@ export async function readObj(path: string): Promise<Document> {
       if (mtl.mapKd) {
         let t = textures.get(mtl.mapKd);
         if (!t) {
-          const p = join(folder, mtl.mapKd);
-          if (!existsSync(p)) throw new InitError(`${path}: material "${name}" names map_Kd ${mtl.mapKd}, which is missing`);
-          t = doc.createTexture(mtl.mapKd).setImage(new Uint8Array(await readFile(p))).setMimeType(MIME[extname(p).toLowerCase()] ?? 'image/png').setURI(mtl.mapKd);
+          const image = await read(mtl.mapKd);
+          if (!image) throw new InitError(`${path}: material "${name}" names map_Kd ${mtl.mapKd}, which is missing`);
+          t = doc.createTexture(mtl.mapKd).setImage(image).setMimeType(MIME[extOf(mtl.mapKd)] ?? 'image/png').setURI(mtl.mapKd);
           textures.set(mtl.mapKd, t);
         }
         mat.setBaseColorTexture(t);

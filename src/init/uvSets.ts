@@ -2,7 +2,7 @@
 // does not wrap) and without overlapping charts (two surfaces on one texel would share a colour and
 // a fade). Overlap is measured by rasterising every triangle at 256 x 256 and counting texels hit twice.
 import type { Primitive } from '@gltf-transform/core';
-import { rasteriseTriangle } from '../../src/segmentation/uvRaster';
+import { rasteriseTriangle } from '../segmentation/uvRaster';
 
 export interface UvSetStats {
   set: number;

@@ -1,8 +1,8 @@
 // A texture as the GPU samples it, in linear light: a box-filtered mip chain and a trilinear,
 // bilinear-per-level lookup with glTF's wrap modes, so a tiled 30x texture baked into a small atlas
 // averages as it does on screen instead of aliasing. Lookups allocate nothing (they write into `out`).
-import { srgbToLinear } from '../../src/colour';
-import type { Rgba8Image } from './decodeImage';
+import { srgbToLinear } from '../colour';
+import type { Rgba8Image } from './image';
 
 export const WRAP_REPEAT = 10497;
 export const WRAP_CLAMP = 33071;
