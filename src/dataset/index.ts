@@ -28,6 +28,7 @@ export type { FetchBytes, LoadedObject, LoadedSpectra, LoadedSpectraSeries } fro
 export { loadDetailCube, planDetailCube } from './loadDetailCube';
 export type { CubeSample, DetailCube, DetailCubePlan } from './loadDetailCube';
 export { assetPaths } from './assetPaths';
+export { zipStore, crc32, type ZipEntry } from './zipStore';
 export type { AssetReference } from './assetPaths';
 export { displayOf, DEFAULT_DISPLAY } from './display';
 export { regionRulesOf, RegionRulesError } from './regionRules';
