@@ -17,6 +17,9 @@ import { createAutomationApi, unavailableApi } from './automationApi';
 import { createCompareWipe } from './compareWipe';
 import { createCuratorMount } from './curatorMount';
 import { installDropTarget } from './dropTarget';
+import { droppedModel } from './droppedModel';
+import type { DroppedFile } from './droppedObject';
+import { createInitStatus } from './initStatus';
 import { startKioskMode } from './kioskMode';
 import { fetchIndex, type IndexEntry } from './objectSource';
 import { createObjectPicker } from './objectPicker';
@@ -122,7 +125,35 @@ export async function boot(): Promise<void> {
     setActiveBudget(site.budget); // before any object is read
     picker.setEntries(index);
     if (kioskMode) element<HTMLElement>('open-files-label').hidden = true;
-    else installDropTarget(element<HTMLInputElement>('open-files'), (files) => void session.openDropped(files).catch(() => undefined));
+    else {
+      const initStatus = createInitStatus(page.viewport);
+      // An object folder opens as it is; a model alone is made into one by init (in a Worker) and
+      // opened in the curator workbench, to tune its regions and export the folder.
+      const openFiles = async (files: DroppedFile[]): Promise<void> => {
+        if (files.some((f) => f.path.split('/').pop() === 'object.json')) return session.openDropped(files);
+        let name = '';
+        try {
+          name = droppedModel(files)?.path ?? '';
+        } catch {
+          // none or several models: openModel says so in the alert, keeping the open object
+        }
+        if (name) initStatus.start(name);
+        try {
+          const made = await session.openModel(files, (f, stage) => initStatus.progress(f, stage));
+          initStatus.done(name, made.result.ms, made.manifest.regions?.length ?? 0);
+        } catch (e) {
+          initStatus.fail();
+          throw e;
+        }
+        try {
+          await curator.mount();
+        } catch (e) {
+          store.update((st) => ({ ...st, errors: [STRINGS.curatorFailed, String((e as Error)?.message ?? e)] }));
+          throw e;
+        }
+      };
+      installDropTarget(element<HTMLInputElement>('open-files'), (files) => void openFiles(files).catch(() => undefined));
+    }
     const url = parseUrlState(location.search);
     const first = url.object ?? index[0]?.id;
     if (!first) throw new Error(STRINGS.noObjects);

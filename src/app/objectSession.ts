@@ -15,13 +15,14 @@ import { objectOpened } from './actions';
 import { loadEvidence, summarise, targetsOf } from './evidence';
 import { fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
 import { openDroppedFiles, type DroppedFile } from './droppedObject';
+import { droppedModel, initDroppedModel, type MadeObject } from './droppedModel';
 import { modeChoicesFor, timelineFor } from './timeline';
 
 export interface ObjectSessionOptions {
   viewer: Viewer;
   store: Store<AppState>;
   index: () => readonly IndexEntry[];
-  /** Open objects with their CPU copies kept (the curator edits them). */
+  /** Open objects with their CPU copies kept (the curator edits them). A dropped model makes it true from then on (it opens in the curator). */
   editable: boolean;
   gpuCopies: GpuCopyPreference;
   /** Called before an object's scene is disposed (to release what was made for it). */
@@ -35,6 +36,8 @@ export interface ObjectSessionOptions {
 export interface ObjectSession {
   loadObject(id: string): Promise<void>;
   openDropped(files: DroppedFile[]): Promise<void>;
+  /** Runs init on a dropped model in a Worker and opens the object it makes (kept in memory). */
+  openModel(files: DroppedFile[], onProgress: (fraction: number, stage?: string) => void): Promise<MadeObject>;
   /** Called after every successful object load (and once now, if one is open). */
   onObjectChange(fn: (scene: ObjectScene) => void): () => void;
   readonly objectListenerCount: number;
@@ -56,6 +59,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
   let generation = 0;
   const listeners = new Set<(scene: ObjectScene) => void>();
   const update = (fn: (s: AppState) => AppState): void => store.update(fn);
+  let editable = o.editable;
 
   async function build(scene: ObjectScene, pickerValue: string): Promise<{ object: OpenObject; notes: string[] }> {
     let outcome;
@@ -93,7 +97,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       const { manifest, baseUrl, pickerValue } = await prepare();
       update((s) => ({ ...s, loadingTitle: manifest.title }));
       o.willOpen?.();
-      const scene = await openObjectScene(manifest, baseUrl, viewer.renderer, { editable: o.editable, gpuCopies: o.gpuCopies });
+      const scene = await openObjectScene(manifest, baseUrl, viewer.renderer, { editable, gpuCopies: o.gpuCopies });
       const { object, notes } = await build(scene, pickerValue);
       if (mine !== generation) {
         scene.dispose(); // a newer request won; this one is dropped
@@ -141,6 +145,18 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
         const dropped = await openDroppedFiles(files);
         return { manifest: dropped.manifest, baseUrl: dropped.baseUrl, pickerValue: `dropped:${dropped.manifest.id}` };
       }),
+    async openModel(files, onProgress) {
+      let made: MadeObject | undefined;
+      await open(async () => {
+        const model = droppedModel(files);
+        if (!model) throw new ObjectLoadError([STRINGS.noObjectInDrop(files.length)]);
+        editable = true; // the made object opens in the curator workbench, which edits its pixels
+        update((s) => ({ ...s, loadingTitle: STRINGS.initRunning(model.path) }));
+        made = await initDroppedModel(files, model, onProgress);
+        return { manifest: made.manifest, baseUrl: made.baseUrl, pickerValue: `dropped:${made.manifest.id}` };
+      });
+      return made!;
+    },
     onObjectChange(fn) {
       listeners.add(fn);
       const current = store.get().object;

@@ -34,3 +34,6 @@ export function serveJobs<A, R>(
     }
   };
 }
+
+/** Starts an error message that is a sentence for the user (an InitError), not an internal failure. */
+export const USER_ERROR_PREFIX = 'user: ';

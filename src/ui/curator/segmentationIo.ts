@@ -8,6 +8,7 @@ import { editableParts, type ObjectScene } from '../../render/objectScene';
 import { decodeSegmentationPng, encodeSegmentationPng } from '../../segmentation';
 import { chooseFile, downloadBytes, fileSafe } from './download';
 import { editableRegions, manifestWithRules, type EditableRegion } from './rulesModel';
+import { objectFolderZip } from './objectExport';
 
 export interface SegmentationIoContext {
   scene(): ObjectScene | null;
@@ -22,6 +23,21 @@ export function mountSegmentationIo(gui: GUI, host: CuratorPort, ctx: Segmentati
   status.className = 'curator-note';
   status.setAttribute('aria-live', 'polite');
   const actions = {
+    exportFolder: async () => {
+      const s = ctx.scene();
+      if (!s) return;
+      const edited = manifestWithRules(s.manifest, ctx.regions());
+      host.setManifest(edited);
+      status.textContent = 'Packing the object folder…';
+      try {
+        const { name, zip, entries } = await objectFolderZip(s, edited);
+        downloadBytes(fileSafe(name), zip, 'application/zip');
+        status.textContent = `Exported ${name} (${entries.length} files: ${entries.join(', ')}). Unpack it into public/datasets/${edited.id}/ and list it in public/datasets/index.json (npm run demo does).`;
+      } catch (e) {
+        status.textContent = '';
+        host.alert([`Could not export the object folder: ${(e as Error).message}`]);
+      }
+    },
     exportPng: () => {
       const s = ctx.scene();
       if (!s) return;
@@ -88,6 +104,7 @@ export function mountSegmentationIo(gui: GUI, host: CuratorPort, ctx: Segmentati
       status.textContent = `Loaded the rules of ${file.name} into the panel (apply to segment with them).`;
     },
   };
+  folder.add(actions, 'exportFolder').name('Export object folder (.zip)');
   folder.add(actions, 'exportPng').name('export segmentation PNG');
   folder.add(actions, 'exportJson').name('export rules (object.json)');
   folder.add(actions, 'importPng').name('import segmentation PNG…');

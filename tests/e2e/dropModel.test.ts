@@ -1,0 +1,124 @@
+// Bring your own object from a model as exported: the Khronos SheenChair (.gltf + .bin + PNGs,
+// CC-BY 4.0, tests/e2e/fixtures/khronos-sheenchair/SOURCE.md) dropped on the page runs init in a
+// Worker, opens in the curator workbench with the chair's own colours, exports its object folder
+// as a .zip that the CLI's validator accepts; a bad file says what is wrong and keeps the object.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { mkdir, mkdtemp, readFile, readdir, writeFile } from 'node:fs/promises';
+import { execFileSync } from 'node:child_process';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Download, Page } from 'playwright-core';
+import { useChromium, errorsOf } from './chromium';
+import { main } from '../../tools/cli';
+import { runInit } from '../../tools/init';
+import { deltaE2000, srgb8ToLab } from '../../src/colour';
+
+const fixture = new URL('./fixtures/khronos-sheenchair/', import.meta.url);
+const results = new URL('../../test-results/', import.meta.url);
+const chromium = useChromium({ beforeAll, afterAll }, { viewport: { width: 960, height: 600 } });
+let page: Page;
+
+/** Drops `files` on the page as a user's drag and drop would (a DataTransfer of File objects). */
+async function drop(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
+  const payload = files.map((f) => ({ name: f.name, b64: Buffer.from(f.bytes).toString('base64') }));
+  await p.evaluate((list) => {
+    const dt = new DataTransfer();
+    for (const f of list) {
+      const bin = atob(f.b64);
+      const bytes = new Uint8Array(bin.length);
+      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+      dt.items.add(new File([bytes], f.name));
+    }
+    document.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    document.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, payload);
+}
+
+async function chairFiles(): Promise<{ name: string; bytes: Uint8Array }[]> {
+  const names = (await readdir(fixture)).filter((n) => n !== 'SOURCE.md');
+  return Promise.all(names.map(async (name) => ({ name, bytes: new Uint8Array(await readFile(new URL(name, fixture))) })));
+}
+
+const alertText = (p: Page): Promise<string> => p.evaluate(() => {
+  const el = document.querySelector('[role="alert"]') as HTMLElement | null;
+  return el && !el.hidden ? el.textContent ?? '' : '';
+});
+
+beforeAll(async () => {
+  await mkdir(results, { recursive: true });
+  page = await chromium.open('object=kimono');
+});
+
+describe('dropping a model file', () => {
+  it('runs init in a Worker and opens the curator on the chair, with its own colours', async () => {
+    await drop(page, await chairFiles());
+    // The CLI on the same files meanwhile (its core with a NodeIO and sharp instead of a WebIO and the browser's decoder).
+    const cliRun = runInit(new URL('SheenChair.gltf', fixture).pathname, { out: await mkdtemp(join(tmpdir(), 'fadeatlas-drop-cli-')), atlasSize: 2048, fugitive: [], gutterPx: 4, seed: 1 });
+    await page.waitForFunction(() => document.querySelector('.init-status')?.getAttribute('data-state') === 'running', undefined, { timeout: 10_000 });
+    await page.waitForFunction(
+      () => window.fadeatlas.getState().objectId === 'sheenchair' && window.fadeatlas.getState().state === 'ready' && !!window.fadeatlasCurator,
+      undefined,
+      { timeout: 150_000 },
+    );
+    const status = await page.evaluate(() => {
+      const el = document.querySelector('.init-status') as HTMLElement;
+      return { state: el.dataset.state, ms: Number(el.dataset.ms), text: el.textContent };
+    });
+    console.log(`init in the Worker: ${status.ms} ms; ${status.text}`);
+    expect(status.state).toBe('done');
+
+    // The same proposals as the CLI's.
+    const cli = await cliRun;
+    const regions = await page.evaluate(() => window.fadeatlasCurator!.regions().map((r) => ({ id: r.id, label: r.label, boxes: r.boxes })));
+    expect(regions).toEqual(cli.manifest.regions!.map((r) => ({ id: r.id, label: r.label, boxes: r.rule.boxes })));
+    // Its own colours: the mango velvet (chair_fabric_albedo x factor) is one of them, and the page draws it.
+    const fabric = cli.proposal.clusters.reduce((a, b) => (b.meanSrgb8[0] - b.meanSrgb8[2] > a.meanSrgb8[0] - a.meanSrgb8[2] ? b : a));
+    expect(fabric.meanSrgb8[0]).toBeGreaterThan(180);
+    const pixels = await page.evaluate(async () => {
+      const c = document.querySelector('#canvas') as HTMLCanvasElement;
+      const w = window.fadeatlasCurator!;
+      const out: number[][] = [];
+      for (let y = 20; y < c.clientHeight - 20; y += 12) for (let x = 20; x < c.clientWidth - 340; x += 12) out.push(w.pixelAt(x, y));
+      return out;
+    });
+    const near = pixels.filter((p) => deltaE2000(srgb8ToLab([p[0], p[1], p[2]]), srgb8ToLab(fabric.meanSrgb8)) < 25);
+    console.log(`${near.length} of ${pixels.length} sampled pixels within ΔE00 25 of the fabric's sRGB (${fabric.meanSrgb8.join(', ')})`);
+    expect(near.length).toBeGreaterThan(10);
+    expect(await alertText(page)).toBe('');
+    await page.screenshot({ path: new URL('dropModel-curator.png', results).pathname });
+  });
+
+  it('exports the object folder as a .zip that unpacks into a folder the validator accepts', async () => {
+    const title = page.locator('.lil-gui .lil-title', { hasText: 'Import / export' });
+    await title.click();
+    const [download] = (await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export object folder (.zip)' }).click()])) as [Download, void];
+    expect(download.suggestedFilename()).toBe('sheenchair.zip');
+    const zipPath = join(await mkdtemp(join(tmpdir(), 'fadeatlas-drop-zip-')), 'sheenchair.zip');
+    await download.saveAs(zipPath);
+    const dir = await mkdtemp(join(tmpdir(), 'fadeatlas-drop-folder-'));
+    expect(execFileSync('/usr/bin/unzip', ['-t', zipPath], { encoding: 'utf8' })).toMatch(/No errors detected/);
+    execFileSync('/usr/bin/unzip', ['-q', zipPath, '-d', dir]);
+    expect((await readdir(dir)).sort()).toEqual(['atlas.png', 'model.glb', 'object.json']);
+    expect(await main(['validate', dir])).toBe(0);
+    const json = JSON.parse(await readFile(join(dir, 'object.json'), 'utf8'));
+    const regions = await page.evaluate(() => window.fadeatlasCurator!.regions().map((r) => ({ id: r.id, priority: r.priority, boxes: r.boxes })));
+    expect(json.regions.map((r: { id: string; priority: number; rule: { boxes: unknown } }) => ({ id: r.id, priority: r.priority, boxes: r.rule.boxes }))).toEqual(regions);
+    await writeFile(new URL('dropModel-sheenchair.zip', results), await readFile(zipPath));
+    await page.screenshot({ path: new URL('dropModel-exported.png', results).pathname });
+  });
+
+  it('a bad model file says what is wrong and keeps the chair open', async () => {
+    await drop(page, [{ name: 'broken.glb', bytes: new TextEncoder().encode('glTF but not really a binary glTF') }]);
+    await page.waitForFunction(() => /broken\.glb/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 60_000 });
+    const text = await alertText(page);
+    console.log(`alert: ${text}`);
+    expect(text).toMatch(/broken\.glb: is not a readable GLB/);
+    expect(text).toMatch(/still shown/);
+    expect(await page.evaluate(() => window.fadeatlas.getState().objectId)).toBe('sheenchair');
+    await drop(page, [{ name: 'notes.txt', bytes: new TextEncoder().encode('hello') }]);
+    await page.waitForFunction(() => /neither an object\.json nor a model/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 30_000 });
+    expect(await page.evaluate(() => window.fadeatlas.getState())).toMatchObject({ objectId: 'sheenchair', state: 'ready' });
+    expect(errorsOf(page)).toEqual([]);
+    await page.screenshot({ path: new URL('dropModel-bad.png', results).pathname });
+  });
+});
