@@ -4,15 +4,20 @@
 // as a .zip that the CLI's validator accepts; a bad file says what is wrong and keeps the object.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { mkdir, mkdtemp, readFile, readdir, writeFile } from 'node:fs/promises';
-import { execFileSync } from 'node:child_process';
+import { execFile, execFileSync } from 'node:child_process';
+import { promisify } from 'node:util';
+import { fileURLToPath } from 'node:url';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Download, Page } from 'playwright-core';
 import { useChromium, errorsOf } from './chromium';
 import { main } from '../../tools/cli';
-import { runInit } from '../../tools/init';
+import type { ObjectManifest } from '../../src/dataset';
+import { decode } from 'fast-png';
 import { deltaE2000, srgb8ToLab } from '../../src/colour';
 
+const execFileAsync = promisify(execFile);
+const root = fileURLToPath(new URL('../../', import.meta.url));
 const fixture = new URL('./fixtures/khronos-sheenchair/', import.meta.url);
 const results = new URL('../../test-results/', import.meta.url);
 const chromium = useChromium({ beforeAll, afterAll }, { viewport: { width: 960, height: 600 } });
@@ -52,8 +57,10 @@ beforeAll(async () => {
 describe('dropping a model file', () => {
   it('runs init in a Worker and opens the curator on the chair, with its own colours', async () => {
     await drop(page, await chairFiles());
-    // The CLI on the same files meanwhile (its core with a NodeIO and sharp instead of a WebIO and the browser's decoder).
-    const cliRun = runInit(new URL('SheenChair.gltf', fixture).pathname, { out: await mkdtemp(join(tmpdir(), 'fadeatlas-drop-cli-')), atlasSize: 2048, fugitive: [], gutterPx: 4, seed: 1 });
+    // The CLI on the same files meanwhile, in its own process (its core with a NodeIO and sharp
+    // instead of a WebIO and the browser's decoder), with its defaults as the drop has them.
+    const cliOut = await mkdtemp(join(tmpdir(), 'fadeatlas-drop-cli-'));
+    const cliRun = execFileAsync(process.execPath, ['--import', 'tsx', 'tools/cli.ts', 'init', new URL('SheenChair.gltf', fixture).pathname, '--out', cliOut], { cwd: root });
     await page.waitForFunction(() => document.querySelector('.init-status')?.getAttribute('data-state') === 'running', undefined, { timeout: 10_000 });
     await page.waitForFunction(
       () => window.fadeatlas.getState().objectId === 'sheenchair' && window.fadeatlas.getState().state === 'ready' && !!window.fadeatlasCurator,
@@ -68,19 +75,22 @@ describe('dropping a model file', () => {
     expect(status.state).toBe('done');
 
     // The same proposals as the CLI's.
-    const cli = await cliRun;
+    await cliRun;
+    const cli = JSON.parse(await readFile(join(cliOut, 'object.json'), 'utf8')) as ObjectManifest;
     const regions = await page.evaluate(() => window.fadeatlasCurator!.regions().map((r) => ({ id: r.id, label: r.label, boxes: r.boxes })));
-    expect(regions).toEqual(cli.manifest.regions!.map((r) => ({ id: r.id, label: r.label, boxes: r.rule.boxes })));
-    // Its own colours: the mango velvet (chair_fabric_albedo x factor) is one of them, and the page draws it.
-    const fabric = cli.proposal.clusters.reduce((a, b) => (b.meanSrgb8[0] - b.meanSrgb8[2] > a.meanSrgb8[0] - a.meanSrgb8[2] ? b : a));
+    expect(regions).toEqual(cli.regions!.map((r) => ({ id: r.id, label: r.label, boxes: r.rule.boxes })));
+    // Its own colours: the mango velvet (chair_fabric_albedo x factor) is one of them (its label names
+    // the cluster's mean sRGB), and the page draws it.
+    const means = regions.map((r) => /#([0-9a-f]{6})/.exec(r.label)![1]).map((h) => [0, 2, 4].map((k) => parseInt(h.slice(k, k + 2), 16)) as [number, number, number]);
+    const fabric = { meanSrgb8: means.reduce((a, b) => (b[0] - b[2] > a[0] - a[2] ? b : a)) };
     expect(fabric.meanSrgb8[0]).toBeGreaterThan(180);
-    const pixels = await page.evaluate(async () => {
-      const c = document.querySelector('#canvas') as HTMLCanvasElement;
-      const w = window.fadeatlasCurator!;
-      const out: number[][] = [];
-      for (let y = 20; y < c.clientHeight - 20; y += 12) for (let x = 20; x < c.clientWidth - 340; x += 12) out.push(w.pixelAt(x, y));
-      return out;
-    });
+    // One screenshot of the canvas left of the panel, every 6th pixel.
+    const shot = decode(await page.locator('#canvas').screenshot());
+    const pixels: number[][] = [];
+    for (let y = 0; y < shot.height; y += 6) for (let x = 0; x < shot.width - 340; x += 6) {
+      const i = (y * shot.width + x) * shot.channels;
+      pixels.push([shot.data[i], shot.data[i + 1], shot.data[i + 2]]);
+    }
     const near = pixels.filter((p) => deltaE2000(srgb8ToLab([p[0], p[1], p[2]]), srgb8ToLab(fabric.meanSrgb8)) < 25);
     console.log(`${near.length} of ${pixels.length} sampled pixels within ΔE00 25 of the fabric's sRGB (${fabric.meanSrgb8.join(', ')})`);
     expect(near.length).toBeGreaterThan(10);
