@@ -1,7 +1,7 @@
 // "Bring your own object", from a model as it was exported: when a drop holds no object.json but one
 // model (.glb, .gltf + files, .obj + .mtl + images), `fadeatlas init` runs on it in a Worker (the
 // same core as the CLI, src/init) and the object folder it makes is served from memory like a dropped one.
-import { MODEL_EXTENSIONS, DEFAULT_ATLAS_SIZE } from '../init';
+import { MODEL_EXTENSIONS, DEFAULT_ATLAS_SIZE } from '../init/constants';
 import type { ObjectManifest } from '../dataset';
 import { registerVirtualFolder } from '../render/virtualFiles';
 import { initInWorker, type InitJobResult } from '../workers/initJob';

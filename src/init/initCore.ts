@@ -27,7 +27,7 @@ export interface InitCoreOptions {
   seed: number;
 }
 
-export const DEFAULT_ATLAS_SIZE = 2048;
+export { DEFAULT_ATLAS_SIZE } from './constants';
 
 export interface InitDeps {
   /** NodeIO or WebIO, with every extension and the Draco and meshopt decoders registered. */

@@ -14,7 +14,7 @@ export type { ReadFile } from './readFile';
 
 export type ModelKind = 'glb' | 'gltf' | 'obj';
 
-export const MODEL_EXTENSIONS = ['.glb', '.gltf', '.obj'] as const;
+export { MODEL_EXTENSIONS } from './constants';
 
 export function modelKindOf(name: string): ModelKind {
   const ext = /\.[^./\\]*$/.exec(name)?.[0].toLowerCase() ?? '';

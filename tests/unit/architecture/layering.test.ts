@@ -25,7 +25,8 @@ export const LAYERS: Record<string, string[]> = {
   workers: [...PURE, 'init'],
   render: [...PURE, 'workers'],
   ui: [...PURE, 'workers', 'render'],
-  app: [...PURE, 'workers', 'render', 'ui', 'sw'],
+  // app imports only init/constants.ts (the page keeps glTF-Transform out of its bundle).
+  app: [...PURE, 'init', 'workers', 'render', 'ui', 'sw'],
   // The kiosk's service worker runs alone in its own global: nothing of ours.
   sw: [],
   // Fitted data tables for the demo generator.
