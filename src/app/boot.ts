@@ -140,7 +140,7 @@ export async function boot(): Promise<void> {
         if (name) initStatus.start(name);
         try {
           const made = await session.openModel(files, (f, stage) => initStatus.progress(f, stage));
-          initStatus.done(name, made.result.ms, made.manifest.regions?.length ?? 0);
+          initStatus.done(name, made.result.ms, made.manifest.regions?.length ?? 0, made.result.warnings);
         } catch (e) {
           initStatus.fail();
           throw e;

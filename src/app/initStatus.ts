@@ -5,7 +5,8 @@ import { STRINGS } from '../ui/strings';
 export interface InitStatus {
   start(name: string): void;
   progress(fraction: number, stage?: string): void;
-  done(name: string, ms: number, regions: number): void;
+  /** `warnings`: init's plausibility warnings (as the CLI prints them), shown under the summary. */
+  done(name: string, ms: number, regions: number, warnings?: readonly string[]): void;
   fail(): void;
 }
 
@@ -34,11 +35,12 @@ export function createInitStatus(host: HTMLElement): InitStatus {
       bar.value = fraction;
       text.textContent = `${label}: ${Math.round(fraction * 100)} %${stage ? ` (${stage})` : ''}`;
     },
-    done(name, ms, regions) {
+    done(name, ms, regions, warnings = []) {
       bar.hidden = true;
       box.dataset.state = 'done';
       box.dataset.ms = String(Math.round(ms));
-      text.textContent = STRINGS.initDone(name, ms / 1000, regions);
+      text.textContent = [STRINGS.initDone(name, ms / 1000, regions), ...warnings.map((w) => `warning: ${w}`)].join('\n');
+      text.style.whiteSpace = 'pre-line';
     },
     fail() {
       box.hidden = true;
