@@ -4,8 +4,7 @@
 import { mkdir, writeFile, readFile } from 'node:fs/promises';
 import { dirname, join, relative, resolve } from 'node:path';
 import { existsSync } from 'node:fs';
-import type { ObjectManifest } from '../../src/dataset';
-import { initCore, modelKindOf, InitError, DEFAULT_ATLAS_SIZE, type InitCoreOptions, type Proposal, type UvSetStats } from '../../src/init';
+import { initCore, modelKindOf, InitError, DEFAULT_ATLAS_SIZE, type InitCoreOptions, type InitResult } from '../../src/init';
 import { folderReader, modelIo } from './readModel';
 import { decodeImage } from './decodeImage';
 
@@ -19,17 +18,10 @@ export const INIT_USAGE = `  init <model.glb | model.gltf | model.obj>  make an 
                                            (kept or baked), the model as GLB, object.json with proposed regions
       --out DIR  --id ID  --title TEXT  --uv N  --variant NAME  --atlas-size PX  --fugitive c1,c2  --metres-per-unit M`;
 
-export interface InitReport {
+/** What init made (the core's result) and where the CLI wrote it. */
+export interface InitReport extends Pick<InitResult, 'manifest' | 'atlas' | 'uvSet' | 'uvStats' | 'proposal' | 'coverage' | 'rgba' | 'warnings'> {
   folder: string;
   objectJson: string;
-  manifest: ObjectManifest;
-  atlas: 'kept' | 'baked';
-  uvSet: number;
-  uvStats: UvSetStats[];
-  proposal: Proposal;
-  coverage: Uint8Array;
-  rgba: Uint8Array;
-  warnings: string[];
 }
 
 export function parseInitArgs(args: string[]): { model: string; options: InitOptions } {
