@@ -105,7 +105,7 @@ function shown(model: SpectralModel, truth: RichTruth, years: number): Lab {
  * change (docs/science.md, section 6); within half the true change the size is right to a factor
  * of 2 either way, and the +1 covers the noise and the transfer of the change onto the scan.
  */
-function checkFuture(id: 'kimono' | 'dress'): void {
+function futureRows(id: 'kimono' | 'dress'): { years: number; error: number; change: number }[] {
   const { truth, given } = get(id);
   const model = given();
   const rows = truth.region.future.map((f) => {
@@ -119,7 +119,31 @@ function checkFuture(id: 'kimono' | 'dress'): void {
         `(true change ${change.toFixed(2)} = the error of "no change", modelled change ${modelled.toFixed(2)}, tolerance ${(0.5 * change + 1).toFixed(2)})`,
     );
   }
-  for (const { error, change } of rows) expect(error).toBeLessThan(0.5 * change + 1);
+  return rows.map(({ f, error, change }) => ({ years: f.years, error, change }));
+}
+
+/** Today's dose over the app's own region against the truth's most exposed part of it (relative error). */
+function todayDoseError(id: 'kimono' | 'dress'): number {
+  const { truth, ownRegion, exposure } = get(id);
+  const model = ownRegion();
+  const trueDose = percentile(Float64Array.from(model.regionPixels, (p) => exposure[p] * truth.doseTodayLuxHours), 95);
+  const error = model.todayDoseLuxHours / trueDose - 1;
+  console.log(`[rich] ${id}: today ${(model.todayDoseLuxHours / 1e6).toFixed(3)} Mlx h over the app's ${model.regionPixels.length} region pixels, truth ${(trueDose / 1e6).toFixed(3)} (${(100 * error).toFixed(1)} %)`);
+  return error;
+}
+
+/** The made colour the app shows against the truth's, and the yellowing since (which the app cannot know). */
+function madeError(id: 'kimono' | 'dress'): { error: number; yellowing: number } {
+  const { truth, given } = get(id);
+  const app = shown(given(), truth, -1e4);
+  const error = deltaE2000(app, truth.region.madeLab);
+  const yellowing = deltaE2000(truth.region.madeLab, truth.region.madeWithTodaysYellowingLab);
+  console.log(`[rich] ${id} made: shown ${fmt(app)}, truth ${fmt(truth.region.madeLab)}: ΔE00 ${error.toFixed(2)} (yellowing ${yellowing.toFixed(2)}, true change made to today ${deltaE2000(truth.region.madeLab, truth.region.todayLab).toFixed(2)})`);
+  return { error, yellowing };
+}
+
+function checkFuture(id: 'kimono' | 'dress'): void {
+  for (const { error, change } of futureRows(id)) expect(error).toBeLessThan(0.5 * change + 1);
 }
 
 describe('the rich demo world (item 7)', () => {
@@ -276,23 +300,14 @@ describe('the app against the rich world’s truth (item 8)', () => {
     // reads the most faded 5 %). Tolerance: those pixels also fade faster than the mean (rate spread
     // sigma 0.25 in log, about 0.19 over the pixels), so the dose that brings the mean-rate curve
     // there can be up to exp(1.645 x 0.19) = 1.36 times the true one.
-    const { truth, ownRegion, exposure } = get(id);
-    const model = ownRegion();
-    const trueDose = percentile(Float64Array.from(model.regionPixels, (p) => exposure[p] * truth.doseTodayLuxHours), 95);
-    const error = model.todayDoseLuxHours / trueDose - 1;
-    console.log(`[rich] ${id}: today ${(model.todayDoseLuxHours / 1e6).toFixed(3)} Mlx h over the app's ${model.regionPixels.length} region pixels, truth ${(trueDose / 1e6).toFixed(3)} (${(100 * error).toFixed(1)} %)`);
-    expect(Math.abs(error)).toBeLessThan(0.4);
+    expect(Math.abs(todayDoseError(id))).toBeLessThan(0.4);
   });
 
   it.fails.each(['kimono', 'dress'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000', (id) => {
     // Tolerance: "made" comes from the protected part of the detail (exposure a few per cent), so
     // what the app cannot know is the substrate's yellowing since (it takes the yellowed protected
     // part as made) and the noise.
-    const { truth, given } = get(id);
-    const app = shown(given(), truth, -1e4);
-    const error = deltaE2000(app, truth.region.madeLab);
-    const yellowing = deltaE2000(truth.region.madeLab, truth.region.madeWithTodaysYellowingLab);
-    console.log(`[rich] ${id} made: shown ${fmt(app)}, truth ${fmt(truth.region.madeLab)}: ΔE00 ${error.toFixed(2)} (yellowing ${yellowing.toFixed(2)}, true change made to today ${deltaE2000(truth.region.madeLab, truth.region.todayLab).toFixed(2)})`);
+    const { error, yellowing } = madeError(id);
     expect(error).toBeLessThan(yellowing + 1);
   });
 
@@ -304,5 +319,31 @@ describe('the app against the rich world’s truth (item 8)', () => {
     // Fails from 25 years on: today's dose comes out 4.7 times the truth's and the FCLS reading of
     // the K/S fade moves the colour too far towards the yellow (see the dose and made checks).
     checkFuture('kimono');
+  });
+});
+
+// The known gaps above cannot get worse unnoticed: an `it.fails` passes whatever the error. These
+// bounds are the errors measured when the rich world landed (2026-12-20, seed 1887: the world is
+// deterministic) plus a margin of about 10 %; they are not goals. Tighten them as the gaps close.
+describe('the known gaps do not grow (errors measured 2026-12-20, plus a margin)', () => {
+  it.each([
+    ['kimono', 3.72, 4.1],
+    ['dress', -0.42, 0.47],
+  ] as const)('%s: today’s dose error stays within its measured size (%s, bound %s)', (id, _measured, bound) => {
+    expect(Math.abs(todayDoseError(id))).toBeLessThan(bound);
+  });
+
+  it.each([
+    ['kimono', 2.54, 2.8],
+    ['dress', 2.16, 2.4],
+  ] as const)('%s: the made colour’s error stays within its measured size (%s, bound %s CIEDE2000)', (id, _measured, bound) => {
+    expect(madeError(id).error).toBeLessThan(bound);
+  });
+
+  it('kimono: the future colours’ errors stay within their measured sizes (1.60 / 4.26 / 5.98 / 6.77 at 10 / 25 / 50 / 100 y)', () => {
+    const measured = new Map([[10, 1.6], [25, 4.26], [50, 5.98], [100, 6.77]]);
+    const rows = futureRows('kimono');
+    expect(rows.map((r) => r.years)).toEqual([...measured.keys()]);
+    for (const r of rows) expect(r.error, `+${r.years} y`).toBeLessThan(1.1 * measured.get(r.years)! + 0.1);
   });
 });
