@@ -63,7 +63,8 @@ export async function openPage(
     if (m.type() === 'error') log.errors.push(m.text());
   });
   page.on('request', (r) => log.requests.push(r.url()));
-  await page.goto(url);
+  // The load event of a heavy page on a loaded 2-core machine can take longer than Playwright's 30 s.
+  await page.goto(url, { timeout: 120_000 });
   return { page, log };
 }
 

@@ -114,6 +114,9 @@ export function mountChart(gui: GUI, host: CuratorPort, hooks: ChartHooks): () =
     hooks.beforeRun();
     progress.start('Rendering the timeline', () => (cancelled = true));
     try {
+      // The first step can take long (its mode's shaders and textures on first use): yield first, so
+      // the click that started the run returns and the progress row shows before it.
+      await new Promise((resolve) => setTimeout(resolve, 0));
       const total = modes.length * times.length;
       for (let k = 0; k < modes.length && !cancelled; k++) {
         host.setMode(modes[k]);
