@@ -1,8 +1,9 @@
 // `npm test` after the demo: Vitest's two projects as two processes side by side. The e2e project
 // runs one file at a time (one Chromium on SwiftShader already fills most of 2 cores) and the unit
 // project cannot share its run with a different worker count, so in one `vitest run` the unit
-// files waited for the browser files (or the other way round). As two processes the unit files
-// run in the gaps the browser leaves (page loads, network, waits on frames).
+// files waited for the browser files (or the other way round). As two processes they overlap. On
+// 2 cores that is only part of a gain: the unit files (502 s beside the browser, 214 s alone) slow
+// the browser files running beside them (curator 149 -> 212 s), since SwiftShader uses both cores.
 //
 // The e2e output streams live; the unit output is held and printed whole when that project ends,
 // so the two reporters never interleave. The exit status is non-zero when either project fails.
