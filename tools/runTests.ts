@@ -7,6 +7,9 @@
 //
 // The e2e output streams live; the unit output is held and printed whole when that project ends,
 // so the two reporters never interleave. The exit status is non-zero when either project fails.
+// A failing project's failure report (Vitest's "Failed Tests" / "Unhandled Errors" part) is printed
+// again as the very last thing, since a CI log often keeps only its tail and the unit report ends
+// long before the browser files do.
 // Arguments (`npm test -- tests/unit/colour`) run one plain `vitest run` with them instead.
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
@@ -61,5 +64,18 @@ const unit = run('unit', ['--project', 'unit'], false).then((r) => {
 });
 const e2e = run('e2e', ['--project', 'e2e'], true);
 const results = await Promise.all([unit, e2e]);
+for (const r of results) {
+  if (r.code === 0 || r.output === '') continue; // the e2e output streamed live: its report is already last
+  const failures = failureReport(r.output);
+  process.stdout.write(`\n──── why the ${r.name} project failed ────\n${failures}\n`);
+}
 for (const r of results) console.log(`tests: ${r.name} project ${r.code === 0 ? 'passed' : `FAILED (exit ${r.code})`} in ${r.seconds.toFixed(0)} s`);
 process.exit(results.some((r) => r.code !== 0) ? 1 : 0);
+
+/** Vitest's failure banners onward ("⎯⎯ Failed Tests 2 ⎯⎯", "⎯⎯ Unhandled Errors ⎯⎯"), else the last 6000 characters. */
+function failureReport(output: string): string {
+  const plain = output.replace(/\u001b\[[0-9;]*m/g, '');
+  const at = plain.search(/⎯+ (Failed (Tests|Suites)|Unhandled (Errors|Rejection))/);
+  const report = at >= 0 ? plain.slice(at) : plain.slice(-6000);
+  return report.length > 20000 ? `${report.slice(0, 20000)}\n… (${report.length - 20000} more characters above in this log)` : report;
+}

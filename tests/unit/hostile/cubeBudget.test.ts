@@ -4,16 +4,17 @@
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_BUDGET, ManifestError, loadHyperspectral, resolveBudget, type ObjectManifest } from '../../../src/dataset';
 import { tiffDeflateBomb } from '../../fixtures/bad/bombs';
+import { cpuNowMs } from './cpuTime';
 
 const manifestWith = (hyperspectral: unknown[]): ObjectManifest => ({ hyperspectral } as unknown as ObjectManifest);
 
 async function refusal(run: () => Promise<unknown>): Promise<{ error: ManifestError; ms: number; rssGrowthMB: number }> {
   const rss0 = process.memoryUsage().rss;
-  const t0 = performance.now();
+  const t0 = cpuNowMs();
   try {
     await run();
   } catch (e) {
-    return { error: e as ManifestError, ms: performance.now() - t0, rssGrowthMB: (process.memoryUsage().rss - rss0) / 2 ** 20 };
+    return { error: e as ManifestError, ms: cpuNowMs() - t0, rssGrowthMB: (process.memoryUsage().rss - rss0) / 2 ** 20 };
   }
   throw new Error('was not refused');
 }
@@ -24,7 +25,7 @@ describe('cube budget', () => {
     const files: Record<string, Uint8Array> = { 'obj/detail.tif': tiff };
     const fetch = async (path: string): Promise<Uint8Array> => files[path];
     const r = await refusal(() => loadHyperspectral(fetch, 'obj/', manifestWith([{ id: 'detail', tiff: 'detail.tif', sizeMm: [10, 10], region: 'r' }]), 'detail'));
-    console.log(`TIFF bomb: ${(tiff.length / 1024).toFixed(0)} KiB, refused in ${r.ms.toFixed(0)} ms, RSS +${r.rssGrowthMB.toFixed(0)} MB: ${r.error.message}`);
+    console.log(`TIFF bomb: ${(tiff.length / 1024).toFixed(0)} KiB, refused in ${r.ms.toFixed(0)} ms of CPU, RSS +${r.rssGrowthMB.toFixed(0)} MB: ${r.error.message}`);
     expect(r.error).toBeInstanceOf(ManifestError);
     expect(r.error.problems[0].path).toBe('hyperspectral[0].tiff');
     expect(r.error.message).toMatch(/16384 x 16384 x 1 would need 1073741824 bytes .* over the limit of 536870912 bytes/);

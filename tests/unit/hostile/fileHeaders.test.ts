@@ -12,6 +12,7 @@ import {
 } from '../../../src/dataset';
 import { quadGlb } from '../../fixtures/bad/tinyAssets';
 import { TEN_BYTE_EXR, glbBinClaim, glbHugeAccessor, ktx2Bomb } from '../../fixtures/bad/bombs';
+import { cpuNowMs } from './cpuTime';
 
 const refusal = (fn: () => unknown): Error => {
   try {
@@ -51,9 +52,9 @@ describe('image headers, read without decoding', () => {
   });
 
   it('refuses the 10-byte "OpenEXR" that hung three.js, by name, at once', () => {
-    const t0 = performance.now();
+    const t0 = cpuNowMs();
     const e = refusal(() => checkImageFile(TEN_BYTE_EXR, DEFAULT_BUDGET, 'specular.exr'));
-    expect(performance.now() - t0).toBeLessThan(50);
+    expect(cpuNowMs() - t0).toBeLessThan(50);
     expect(e).toBeInstanceOf(FileHeaderError);
     expect(e.message).toBe('is a truncated OpenEXR (an attribute name runs past the end of the header)');
   });

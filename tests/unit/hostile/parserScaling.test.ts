@@ -4,23 +4,38 @@
 // and their neighbours; error messages must quote only a short excerpt of the bad value.
 import { describe, expect, it } from 'vitest';
 import { CubeFormatError, parseEnviHeader, readSpectraCsv } from '../../../src/spectral';
+import { cpuNowMs } from './cpuTime';
 
-/** Fastest wall time of `runs` calls (the least disturbed by GC and the shared machine), in ms; the result (or error) of the last call is returned too. */
-function timeIt(fn: () => unknown, runs = 5): { ms: number; outcome: unknown } {
-  const times: number[] = [];
+/** One call's CPU time in ms, and its result or error. */
+function timeOnce(fn: () => unknown): { ms: number; outcome: unknown } {
+  const t0 = cpuNowMs();
   let outcome: unknown;
-  for (let r = 0; r < runs; r++) {
-    const t0 = performance.now();
-    try {
-      outcome = fn();
-    } catch (e) {
-      outcome = e;
-    }
-    times.push(performance.now() - t0);
+  try {
+    outcome = fn();
+  } catch (e) {
+    outcome = e;
   }
-  times.sort((a, b) => a - b);
-  return { ms: times[0], outcome };
+  return { ms: cpuNowMs() - t0, outcome };
 }
+
+/**
+ * Least CPU time of `runs` calls of each of two inputs, the calls taken in turn (small, large,
+ * small, ...) so that a busy spell of the machine falls on both sizes alike.
+ */
+function timePair(small: () => unknown, large: () => unknown, runs = 5): { a: { ms: number; outcome: unknown }; b: { ms: number; outcome: unknown } } {
+  let a = { ms: Infinity, outcome: undefined as unknown };
+  let b = { ms: Infinity, outcome: undefined as unknown };
+  for (let r = 0; r < runs; r++) {
+    const x = timeOnce(small);
+    const y = timeOnce(large);
+    a = { ms: Math.min(a.ms, x.ms), outcome: x.outcome };
+    b = { ms: Math.min(b.ms, y.ms), outcome: y.outcome };
+  }
+  return { a, b };
+}
+
+/** The large input is this many times the small one: linear work grows ~8x, quadratic ~64x. */
+const STEP = 8;
 
 const enviHead = (bands: number): string => `ENVI\nsamples = 2\nlines = 2\nbands = ${bands}\ndata type = 4\n`;
 
@@ -98,11 +113,11 @@ describe('text parsers stay linear on hostile input', () => {
   for (const shape of SHAPES) {
     it(shape.name, () => {
       const small = shape.make(shape.n);
-      const large = shape.make(4 * shape.n);
+      const large = shape.make(STEP * shape.n);
       // Warm up the JIT so the first measurement is not the slow one.
-      timeIt(() => shape.parse(small), 2);
-      const a = timeIt(() => shape.parse(small));
-      const b = timeIt(() => shape.parse(large));
+      timeOnce(() => shape.parse(small));
+      timeOnce(() => shape.parse(small));
+      const { a, b } = timePair(() => shape.parse(small), () => shape.parse(large));
       for (const { outcome } of [a, b]) {
         if (shape.refusedAs === null) {
           expect(outcome).not.toBeInstanceOf(Error);
@@ -114,30 +129,33 @@ describe('text parsers stay linear on hostile input', () => {
           expect(error.message.length).toBeLessThan(400);
         }
       }
-      // Linear gives ~4x, quadratic ~16x; garbage collection of the larger input's lines pushes a
-      // linear parser to 5-7x on this machine. Timer granularity gets 0.5 ms slack.
+      // Linear gives ~8x, quadratic ~64x. Garbage collection of the larger input's many strings
+      // pushes a linear parser to 11-16x of CPU time (measured beside three busy processes on 2
+      // cores); wall-time ratios at the old 4x step reached 12 there against a bound of 10, hence
+      // CPU time and the wider step. The bound is half the quadratic figure. Timer granularity gets
+      // 0.5 ms slack.
       const ratio = (b.ms + 0.5) / (a.ms + 0.5);
-      console.log(`${shape.name}: ${small.length} chars ${a.ms.toFixed(1)} ms, ${large.length} chars ${b.ms.toFixed(1)} ms, ratio ${ratio.toFixed(1)}`);
-      expect(ratio).toBeLessThan(10);
+      console.log(`${shape.name}: ${small.length} chars ${a.ms.toFixed(1)} ms, ${large.length} chars ${b.ms.toFixed(1)} ms (CPU), ratio ${ratio.toFixed(1)}`);
+      expect(ratio).toBeLessThan((STEP * STEP) / 2);
       expect(b.ms).toBeLessThan(1000);
     });
   }
 
   it('a 160k-line brace block and a 240 kB CSV cell are refused well within a second (issue #17 figures: 11-16 s, 29 s)', () => {
     const header = `${enviHead(3)}wavelength = {\n${'400,\n'.repeat(160_000)}`;
-    const t0 = performance.now();
+    const t0 = cpuNowMs();
     expect(() => parseEnviHeader(header)).toThrow(/never closed/);
-    const enviMs = performance.now() - t0;
+    const enviMs = cpuNowMs() - t0;
     const csv = `wavelength_nm,a\n400,${'1'.repeat(240_000)}x\n`;
-    const t1 = performance.now();
+    const t1 = cpuNowMs();
     let message = '';
     try {
       readSpectraCsv(csv);
     } catch (e) {
       message = (e as Error).message;
     }
-    const csvMs = performance.now() - t1;
-    console.log(`160k-line brace block: ${enviMs.toFixed(1)} ms; 240 kB cell: ${csvMs.toFixed(1)} ms; message: ${message}`);
+    const csvMs = cpuNowMs() - t1;
+    console.log(`160k-line brace block: ${enviMs.toFixed(1)} ms; 240 kB cell: ${csvMs.toFixed(1)} ms (CPU); message: ${message}`);
     expect(enviMs).toBeLessThan(1000);
     expect(csvMs).toBeLessThan(1000);
     expect(message).toMatch(/non-numeric cell "1{40}"\.\.\. \(240001 characters\) at data row 1/);

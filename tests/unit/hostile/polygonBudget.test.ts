@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { DEFAULT_BUDGET, validateObject } from '../../../src/dataset';
+import { cpuNowMs } from './cpuTime';
 
 const example = JSON.parse(readFileSync(new URL('../../fixtures/manifests/example.json', import.meta.url), 'utf8')) as { photos: { region: number[][] }[] };
 
@@ -15,9 +16,9 @@ function withRegionPoints(n: number): unknown {
 
 describe('polygon budget', () => {
   it('refuses a 300k-point photo region by name, quickly', () => {
-    const t0 = performance.now();
+    const t0 = cpuNowMs();
     const result = validateObject(withRegionPoints(300_000));
-    const ms = performance.now() - t0;
+    const ms = cpuNowMs() - t0;
     expect(result.ok).toBe(false);
     const problem = (result as { problems: { path: string; message: string }[] }).problems.find((p) => p.path === 'photos[0].region');
     expect(problem?.message).toBe(`a polygon may have at most ${DEFAULT_BUDGET.maxPolygonVertices} points (the budget's maxPolygonVertices), got 300000`);
