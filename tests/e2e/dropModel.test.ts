@@ -11,6 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Download, Page } from 'playwright-core';
 import { useChromium, errorsOf } from './chromium';
+import { dropFiles } from './drop';
 import { main } from '../../tools/cli';
 import type { ObjectManifest } from '../../src/dataset';
 import { decode } from 'fast-png';
@@ -22,22 +23,6 @@ const fixture = new URL('./fixtures/khronos-sheenchair/', import.meta.url);
 const results = new URL('../../test-results/', import.meta.url);
 const chromium = useChromium({ beforeAll, afterAll }, { viewport: { width: 960, height: 600 } });
 let page: Page;
-
-/** Drops `files` on the page as a user's drag and drop would (a DataTransfer of File objects). */
-async function drop(p: Page, files: { name: string; bytes: Uint8Array }[]): Promise<void> {
-  const payload = files.map((f) => ({ name: f.name, b64: Buffer.from(f.bytes).toString('base64') }));
-  await p.evaluate((list) => {
-    const dt = new DataTransfer();
-    for (const f of list) {
-      const bin = atob(f.b64);
-      const bytes = new Uint8Array(bin.length);
-      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-      dt.items.add(new File([bytes], f.name));
-    }
-    document.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    document.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, payload);
-}
 
 async function chairFiles(): Promise<{ name: string; bytes: Uint8Array }[]> {
   const names = (await readdir(fixture)).filter((n) => n !== 'SOURCE.md');
@@ -56,7 +41,7 @@ beforeAll(async () => {
 
 describe('dropping a model file', () => {
   it('runs init in a Worker and opens the curator on the chair, with its own colours', async () => {
-    await drop(page, await chairFiles());
+    await dropFiles(page, await chairFiles());
     // The CLI on the same files meanwhile, in its own process (its core with a NodeIO and sharp
     // instead of a WebIO and the browser's decoder), with its defaults as the drop has them.
     const cliOut = await mkdtemp(join(tmpdir(), 'fadeatlas-drop-cli-'));
@@ -118,14 +103,14 @@ describe('dropping a model file', () => {
   });
 
   it('a bad model file says what is wrong and keeps the chair open', async () => {
-    await drop(page, [{ name: 'broken.glb', bytes: new TextEncoder().encode('glTF but not really a binary glTF') }]);
+    await dropFiles(page, [{ name: 'broken.glb', bytes: new TextEncoder().encode('glTF but not really a binary glTF') }]);
     await page.waitForFunction(() => /broken\.glb/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 60_000 });
     const text = await alertText(page);
     console.log(`alert: ${text}`);
     expect(text).toMatch(/broken\.glb: is not a readable GLB/);
     expect(text).toMatch(/still shown/);
     expect(await page.evaluate(() => window.fadeatlas.getState().objectId)).toBe('sheenchair');
-    await drop(page, [{ name: 'notes.txt', bytes: new TextEncoder().encode('hello') }]);
+    await dropFiles(page, [{ name: 'notes.txt', bytes: new TextEncoder().encode('hello') }]);
     await page.waitForFunction(() => /neither an object\.json nor a model/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 30_000 });
     expect(await page.evaluate(() => window.fadeatlas.getState())).toMatchObject({ objectId: 'sheenchair', state: 'ready' });
     expect(errorsOf(page)).toEqual([]);

@@ -1,0 +1,223 @@
+// Issue 15 item 9 in the browser: models of each shape a museum export takes (several materials, an
+// embedded JPEG, a texture transform, Draco, a second UV set, an OBJ with two texture pages) go
+// through the CLI's init -> validate -> bake, open in the app from the user's files, and show their
+// own colours on screen; the OBJ (with its .mtl and two pages) also dropped on the page, where init
+// runs in the Worker. The expected colours come from the models' definitions (factors, the texture
+// pixels, the JPEG as sharp decodes it), not from the app.
+//
+// Colours are read in the diffuse-only view (unlit base colour: no shading or light to model), as
+// clusters of the canvas's pixels: each colour a part defines must cover a share of the canvas
+// within a just-noticeable difference or two, and what the model does not show (the red half of the
+// transformed texture) must not appear.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Page } from 'playwright-core';
+import sharp from 'sharp';
+import { KHRTextureTransform } from '@gltf-transform/extensions';
+import { runInit, type InitOptions } from '../../tools/init';
+import { main } from '../../tools/cli';
+import { compressGlb } from './fixtures/compressGlb';
+import { newDoc, quad, solidPng, writeGlb } from '../support/modelFixtures';
+import { deltaE2000, linearToSrgb, srgb8ToLab, srgbToLinear } from '../../src/colour';
+import { useChromium, errorsOf } from './chromium';
+import { canvasRgba, pngOf, type RgbaShot } from './pixels';
+import { dropFiles } from './drop';
+
+type Rgb = [number, number, number];
+const chromium = useChromium({ beforeAll, afterAll }, { viewport: { width: 480, height: 360 } });
+const results = new URL('../../test-results/', import.meta.url);
+const temp = mkdtempSync(join(tmpdir(), 'fadeatlas-initshapes-'));
+let page: Page;
+
+beforeAll(async () => {
+  mkdirSync(results, { recursive: true });
+  page = await chromium.open('object=kimono');
+});
+afterAll(() => rmSync(temp, { recursive: true, force: true }));
+
+const factorToSrgb8 = (f: number[]): Rgb => f.slice(0, 3).map((x) => Math.round(255 * linearToSrgb(x))) as Rgb;
+const quiet = (): void => {};
+const opts = (out: string, id: string): InitOptions => ({ out, id, atlasSize: 256, fugitive: [], gutterPx: 2, seed: 1, metresPerUnit: 0.5 });
+
+/** A model made in `dir` (a file path), and the colours each of its parts defines. */
+interface Shape {
+  name: string;
+  make(dir: string): Promise<{ model: string; colours: Rgb[]; absent?: Rgb[] }>;
+}
+
+/** Moves a primitive's positions by dx (so parts that share UVs do not share space). */
+function shifted(p: ReturnType<typeof quad>, dx: number): ReturnType<typeof quad> {
+  const a = p.getAttribute('POSITION')!;
+  const xyz = Float32Array.from(a.getArray()!);
+  for (let i = 0; i < xyz.length; i += 3) xyz[i] += dx;
+  a.setArray(xyz);
+  return p;
+}
+
+const SHAPES: Shape[] = [
+  {
+    name: 'a GLB of two materials (a factor, a PNG texture)',
+    async make(dir) {
+      const { doc, mesh } = newDoc();
+      const red = doc.createMaterial('red').setBaseColorFactor([0.8, 0.05, 0.02, 1]);
+      const green = doc.createMaterial('green').setBaseColorTexture(doc.createTexture('g').setImage(solidPng(8, 8, () => [40, 160, 60])).setMimeType('image/png'));
+      mesh.addPrimitive(quad(doc, 0, 0.5, 0, 1).setMaterial(red)).addPrimitive(quad(doc, 0.5, 1, 0, 1).setMaterial(green));
+      return { model: await writeGlb(doc, dir), colours: [factorToSrgb8([0.8, 0.05, 0.02]), [40, 160, 60]] };
+    },
+  },
+  {
+    name: 'an embedded JPEG times a factor',
+    async make(dir) {
+      const { doc, mesh } = newDoc();
+      const jpeg = new Uint8Array(await sharp({ create: { width: 16, height: 16, channels: 3, background: { r: 200, g: 120, b: 40 } } }).jpeg({ quality: 95 }).toBuffer());
+      const px = await sharp(jpeg).raw().toBuffer();
+      const m = doc.createMaterial('j').setBaseColorFactor([0.5, 1, 1, 1]).setBaseColorTexture(doc.createTexture('j').setImage(jpeg).setMimeType('image/jpeg'));
+      mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
+      const expected = [0.5 * srgbToLinear(px[0] / 255), srgbToLinear(px[1] / 255), srgbToLinear(px[2] / 255)];
+      return { model: await writeGlb(doc, dir), colours: [factorToSrgb8(expected)] };
+    },
+  },
+  {
+    name: 'KHR_texture_transform picking the blue half of a red|blue texture',
+    async make(dir) {
+      const { doc, mesh } = newDoc();
+      const tt = doc.createExtension(KHRTextureTransform).setRequired(true);
+      const tex = doc.createTexture('rb').setImage(solidPng(64, 4, (x) => (x < 32 ? [220, 20, 20] : [20, 20, 220]))).setMimeType('image/png');
+      const m = doc.createMaterial('t').setBaseColorTexture(tex);
+      m.getBaseColorTextureInfo()!.setExtension('KHR_texture_transform', tt.createTransform().setOffset([0.5, 0]).setScale([0.5, 1]));
+      mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
+      return { model: await writeGlb(doc, dir), colours: [[20, 20, 220]], absent: [[220, 20, 20]] };
+    },
+  },
+  {
+    name: 'a Draco-compressed GLB of two factors',
+    async make(dir) {
+      const { doc, mesh } = newDoc();
+      mesh.addPrimitive(quad(doc, 0, 0.5, 0, 1).setMaterial(doc.createMaterial('a').setBaseColorFactor([0.1, 0.3, 0.7, 1])))
+        .addPrimitive(quad(doc, 0.5, 1, 0, 1).setMaterial(doc.createMaterial('b').setBaseColorFactor([0.7, 0.6, 0.1, 1])));
+      const plain = await writeGlb(doc, dir, 'plain.glb');
+      const model = join(dir, 'draco.glb');
+      writeFileSync(model, await compressGlb(new Uint8Array(readFileSync(plain)), 'draco'));
+      return { model, colours: [factorToSrgb8([0.1, 0.3, 0.7]), factorToSrgb8([0.7, 0.6, 0.1])] };
+    },
+  },
+  {
+    name: 'two parts overlapping in TEXCOORD_0, laid out in TEXCOORD_1',
+    async make(dir) {
+      const { doc, mesh } = newDoc();
+      const a = quad(doc, 0, 1, 0, 1, [0, 0, 0.5, 0, 0.5, 1, 0, 1]).setMaterial(doc.createMaterial('a').setBaseColorFactor([0.6, 0.05, 0.05, 1]));
+      const b = shifted(quad(doc, 0, 1, 0, 1, [0.5, 0, 1, 0, 1, 1, 0.5, 1]), 1.2).setMaterial(doc.createMaterial('b').setBaseColorFactor([0.05, 0.05, 0.6, 1]));
+      mesh.addPrimitive(a).addPrimitive(b);
+      return { model: await writeGlb(doc, dir), colours: [factorToSrgb8([0.6, 0.05, 0.05]), factorToSrgb8([0.05, 0.05, 0.6])] };
+    },
+  },
+  {
+    name: 'an OBJ with two texture pages',
+    async make(dir) {
+      for (const [name, bytes] of objFiles()) writeFileSync(join(dir, name), bytes);
+      return { model: join(dir, 'scan.obj'), colours: [[200, 30, 30], [30, 30, 200]] };
+    },
+  },
+];
+
+/** The OBJ export: two quads side by side, each with its own material and texture page. */
+function objFiles(): [string, Uint8Array][] {
+  const text = (s: string): Uint8Array => new TextEncoder().encode(s);
+  return [
+    ['page1.png', solidPng(8, 8, () => [200, 30, 30])],
+    ['page2.png', solidPng(8, 8, () => [30, 30, 200])],
+    ['scan.mtl', text('newmtl p1\nKd 1 1 1\nmap_Kd page1.png\nnewmtl p2\nKd 1 1 1\nmap_Kd page2.png\n')],
+    ['scan.obj', text(['mtllib scan.mtl', 'v 0 0 0', 'v 1 0 0', 'v 1 1 0', 'v 0 1 0', 'v 2 0 0', 'v 2 1 0',
+      'vt 0 0', 'vt 1 0', 'vt 1 1', 'vt 0 1',
+      'usemtl p1', 'f 1/1 2/2 3/3 4/4', 'usemtl p2', 'f 2/1 5/2 6/3 3/4', ''].join('\n'))],
+  ];
+}
+
+/** Share of the canvas's pixels within `tolerance` CIEDE2000 of `colour`. */
+function shareNear(shot: RgbaShot, colour: Rgb, tolerance: number): number {
+  const target = srgb8ToLab(colour);
+  const seen = new Map<number, boolean>();
+  let n = 0;
+  const px = shot.width * shot.height;
+  for (let i = 0; i < px; i++) {
+    const k = i * 4;
+    const key = (shot.data[k] << 16) | (shot.data[k + 1] << 8) | shot.data[k + 2];
+    let near = seen.get(key);
+    if (near === undefined) {
+      near = deltaE2000(srgb8ToLab([shot.data[k], shot.data[k + 1], shot.data[k + 2]]), target) < tolerance;
+      seen.set(key, near);
+    }
+    if (near) n++;
+  }
+  return n / px;
+}
+
+/** The nearest colour on the canvas to `colour` (ΔE00), for the failure message. */
+function nearest(shot: RgbaShot, colour: Rgb): string {
+  const target = srgb8ToLab(colour);
+  let best = Infinity;
+  let at: Rgb = [0, 0, 0];
+  for (let i = 0; i < shot.width * shot.height; i += 7) {
+    const c: Rgb = [shot.data[i * 4], shot.data[i * 4 + 1], shot.data[i * 4 + 2]];
+    const d = deltaE2000(srgb8ToLab(c), target);
+    if (d < best) [best, at] = [d, c];
+  }
+  return `nearest ${at.join(',')} at ΔE00 ${best.toFixed(2)}`;
+}
+
+async function diffuseShot(name: string): Promise<RgbaShot> {
+  await page.evaluate(async () => {
+    window.fadeatlas.setMode('original', { diffuseOnly: true });
+    await window.fadeatlas.frame();
+  });
+  const shot = await canvasRgba(page);
+  writeFileSync(new URL(`initShapes-${name}.png`, results), pngOf(shot));
+  return shot;
+}
+
+function expectColours(shot: RgbaShot, colours: Rgb[], absent: Rgb[] = []): string {
+  const report: string[] = [];
+  for (const c of colours) {
+    const share = shareNear(shot, c, 2);
+    report.push(`${c.join(',')}: ${(100 * share).toFixed(1)} % within ΔE00 2 (${nearest(shot, c)})`);
+    expect(share, `${c.join(',')} on screen; ${nearest(shot, c)}`).toBeGreaterThan(0.02);
+  }
+  for (const c of absent) {
+    const share = shareNear(shot, c, 10);
+    report.push(`absent ${c.join(',')}: ${(100 * share).toFixed(2)} % within ΔE00 10`);
+    expect(share, `${c.join(',')} must not show`).toBeLessThan(0.002);
+  }
+  return report.join('; ');
+}
+
+describe('init -> validate -> bake -> open in the browser, per model shape', () => {
+  SHAPES.forEach((shape, k) => {
+    it(`${shape.name}: its own colours on screen`, async () => {
+      const dir = mkdtempSync(join(temp, `shape${k}-`));
+      const { model, colours, absent } = await shape.make(dir);
+      const id = `shape-${k}`;
+      const folder = join(dir, id);
+      await runInit(model, opts(folder, id), quiet);
+      expect(await main(['validate', folder])).toBe(0);
+      expect(await main(['bake', folder, '--no-ktx2'])).toBe(0);
+      await page.setInputFiles('#open-files', folder);
+      await page.waitForFunction((i) => window.fadeatlas.getState().objectId === i && window.fadeatlas.getState().state === 'ready', id, { timeout: 60_000 });
+      const shot = await diffuseShot(id);
+      console.log(`${shape.name}: ${expectColours(shot, colours, absent)}`);
+      expect(errorsOf(page)).toEqual([]);
+    });
+  });
+
+  it('the OBJ with its .mtl and both pages dropped on the page: init in the Worker, the curator shows both pages', async () => {
+    await dropFiles(page, objFiles().map(([name, bytes]) => ({ name, bytes })));
+    await page.waitForFunction(() => document.querySelector('.init-status')?.getAttribute('data-state') === 'done' && window.fadeatlas.getState().state === 'ready' && !!window.fadeatlasCurator, undefined, { timeout: 120_000 });
+    const state = await page.evaluate(() => window.fadeatlas.getState());
+    expect(state.objectId).toBe('scan');
+    const shot = await diffuseShot('dropped-obj');
+    console.log(`dropped OBJ: ${expectColours(shot, [[200, 30, 30], [30, 30, 200]])}`);
+    expect(await page.evaluate(() => document.querySelector('[role="alert"]:not([hidden])')?.textContent ?? '')).toBe('');
+    expect(errorsOf(page)).toEqual([]);
+  });
+});
