@@ -12,11 +12,13 @@ export const GARMENT_MIN_M = 0.2;
 export const GARMENT_MAX_M = 3;
 
 /**
- * Texture coordinates may sit this far outside 0..1 without counting (exporters write 1.0000001).
- * A UV set for one atlas lies in 0..1: outside, the texel is the atlas's edge (clamped) or another
- * chart's (repeated), not the surface's own.
+ * Texture coordinates may sit this far outside 0..1 without counting: exporters write 1.0000001,
+ * and Draco's quantisation moves 1 by up to half a step (12 bits: 1.000122, as a 0..1 quad came
+ * back from a Draco GLB; 10 bits: 1.00049). A UV set for one atlas lies in 0..1: outside, the texel
+ * is the atlas's edge (clamped) or another chart's (repeated), not the surface's own; a tiled set
+ * goes out by whole tiles.
  */
-export const UV_RANGE_EPSILON = 1e-4;
+export const UV_RANGE_EPSILON = 1e-3;
 
 /**
  * CIEDE2000 between the hyperspectral detail's colour today (its mean reflectance under D65) and its

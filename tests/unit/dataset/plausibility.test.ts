@@ -57,10 +57,10 @@ describe('modelSizeWarning', () => {
 });
 
 describe('uvRangeWarning', () => {
-  it('counts the texcoords outside 0..1 and their share; 1.00001 is inside (exporter rounding)', () => {
-    const uvs = new Float32Array([0, 0, 1, 1, 0.5, 0.5, 1.00001, -0.00001, 1.5, 0.5, 0.5, -0.2, -3, 7, 0.1, 0.9]);
-    expect(uvsOutsideUnitSquare(uvs)).toEqual({ outside: 3, total: 8 });
-    expect(uvRangeWarning(uvs)?.message).toMatch(/^3 of 8 texture coordinates \(TEXCOORD_0, 37\.5 %\) lie outside 0\.\.1/);
+  it('counts the texcoords outside 0..1 and their share; 1.00001 (exporter rounding) and 1.000122 (Draco, 12 bits) are inside', () => {
+    const uvs = new Float32Array([0, 0, 1, 1, 0.5, 0.5, 1.00001, -0.00001, 1.5, 0.5, 0.5, -0.2, -3, 7, 0.1, 0.9, 1.0001220703125, 0, 1.01, 0.5]);
+    expect(uvsOutsideUnitSquare(uvs)).toEqual({ outside: 4, total: 10 });
+    expect(uvRangeWarning(uvs)?.message).toMatch(/^4 of 10 texture coordinates \(TEXCOORD_0, 40\.0 %\) lie outside 0\.\.1/);
     expect(uvRangeWarning(new Float32Array([0, 0, 1, 1]))).toBeNull();
   });
 });
