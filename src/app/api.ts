@@ -57,6 +57,8 @@ export interface DebugHooks {
   gpuAssets(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
   /** Live subscriptions: to the app state, to the viewer's frames and to object changes (teardown tests). */
   subscriptions(): { store: number; frame: number; object: number };
+  /** Dropped folders held in memory, and whether the next object opens editable (leak tests). */
+  session(): { droppedFolders: number; editable: boolean };
   /** Mounts the curator workbench (as ?curator=1 does, on the open object) and unmounts it. */
   mountCurator(): Promise<void>;
   unmountCurator(): void;

@@ -3,6 +3,7 @@
 import { collectStats, gpuBreakdown } from '../render/stats';
 import { DEFAULT_ADAPTATION, DEFAULT_KEY_LIGHT } from '../render/modes';
 import type { Viewer } from '../render/viewer';
+import { virtualFolderCount } from '../render/virtualFiles';
 import type { KioskController } from '../ui/kiosk';
 import type { AppStateSnapshot, DebugHooks, FadeatlasApi } from './api';
 import type { AppState } from './appState';
@@ -92,6 +93,7 @@ export function createAutomationApi(p: ApiParts): FadeatlasApi {
       gpuAssets: () => gpuBreakdown(viewer),
       pixels: () => nextFramePixels(viewer),
       subscriptions: () => ({ store: store.subscriberCount, frame: viewer.frameListenerCount, object: session.objectListenerCount }),
+      session: () => ({ droppedFolders: virtualFolderCount(), editable: session.editable }),
       mountCurator: () => p.curator.mount(),
       unmountCurator: () => p.curator.unmount(),
     },
@@ -140,7 +142,7 @@ export function unavailableApi(errors: string[]): FadeatlasApi {
     camera: { position: [0, 0, 0], target: [0, 0, 0], fovDeg: 35 },
     errors,
   };
-  const debug = Object.assign(fail, { useReferenceMaterial: fail, pixels: fail, gpuAssets: fail, subscriptions: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
+  const debug = Object.assign(fail, { useReferenceMaterial: fail, pixels: fail, gpuAssets: fail, subscriptions: fail, session: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
   return {
     ready,
     getState: () => ({ ...snapshot, errors: [...errors] }),

@@ -41,6 +41,8 @@ export interface ObjectSession {
   /** Called after every successful object load (and once now, if one is open). */
   onObjectChange(fn: (scene: ObjectScene) => void): () => void;
   readonly objectListenerCount: number;
+  /** Whether the next object opens editable (keeping its CPU copies for the curator). */
+  readonly editable: boolean;
   setDisplay(display: DisplayConditions): void;
   /** Replaces the open object's segmentation labels; the view re-applies. */
   setLabels(labels: Uint8Array): void;
@@ -52,6 +54,8 @@ interface Prepared {
   manifest: ObjectManifest;
   baseUrl: URL;
   pickerValue: string;
+  /** Opens editable whatever the session's setting (a made object opens in the curator); once it opens, later objects do too. */
+  editable?: true;
 }
 
 export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
@@ -93,16 +97,23 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
     const previous = before.object;
     const wasReady = before.page === 'ready';
     update((s) => ({ ...s, page: 'loading' }));
+    // A dropped or made object's files, served from memory: released if it does not open.
+    let prepared: Prepared | undefined;
+    let shown = false;
     try {
-      const { manifest, baseUrl, pickerValue } = await prepare();
+      prepared = await prepare();
+      const { manifest, baseUrl, pickerValue } = prepared;
       update((s) => ({ ...s, loadingTitle: manifest.title }));
       o.willOpen?.();
-      const scene = await openObjectScene(manifest, baseUrl, viewer.renderer, { editable, gpuCopies: o.gpuCopies });
+      const scene = await openObjectScene(manifest, baseUrl, viewer.renderer, { editable: prepared.editable ?? editable, gpuCopies: o.gpuCopies });
       const { object, notes } = await build(scene, pickerValue);
       if (mine !== generation) {
         scene.dispose(); // a newer request won; this one is dropped
+        releaseVirtualFolder(baseUrl);
         return;
       }
+      // The curator workbench mounts on a made object and stays: what opens next is edited too.
+      if (prepared.editable) editable = true;
       if (previous) {
         o.onClose(previous.scene);
         viewer.scene.remove(previous.scene.root);
@@ -110,6 +121,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
         releaseVirtualFolder(previous.scene.baseUrl);
       }
       viewer.scene.add(scene.root);
+      shown = true;
       update((s) => objectOpened(s, object, notes));
       o.frame(scene);
       for (const fn of listeners) fn(scene);
@@ -120,6 +132,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       if (mine === generation) scene.uploadRest();
       update((s) => ({ ...s, page: 'ready', loadingTitle: null }));
     } catch (e) {
+      if (prepared && !shown) releaseVirtualFolder(prepared.baseUrl);
       const reason = e instanceof ObjectLoadError ? e.lines : [String((e as Error)?.message ?? e)];
       const lines = [STRINGS.loadFailed, ...reason];
       if (previous) lines.push(STRINGS.keptPrevious);
@@ -150,10 +163,10 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       await open(async () => {
         const model = droppedModel(files);
         if (!model) throw new ObjectLoadError([STRINGS.noObjectInDrop(files.length)]);
-        editable = true; // the made object opens in the curator workbench, which edits its pixels
         update((s) => ({ ...s, loadingTitle: STRINGS.initRunning(model.path) }));
         made = await initDroppedModel(files, model, onProgress);
-        return { manifest: made.manifest, baseUrl: made.baseUrl, pickerValue: `dropped:${made.manifest.id}` };
+        // The made object opens in the curator workbench, which edits its pixels.
+        return { manifest: made.manifest, baseUrl: made.baseUrl, pickerValue: `dropped:${made.manifest.id}`, editable: true };
       });
       return made!;
     },
@@ -165,6 +178,9 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
     },
     get objectListenerCount() {
       return listeners.size;
+    },
+    get editable() {
+      return editable;
     },
     setDisplay(d) {
       const current = store.get().object;

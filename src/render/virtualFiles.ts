@@ -21,6 +21,11 @@ export function registerVirtualFolder(files: Map<string, Blob>): URL {
   return base;
 }
 
+/** How many dropped folders are registered (the open object's, if it was dropped; leak tests). */
+export function virtualFolderCount(): number {
+  return folders.size;
+}
+
 /** Whether a URL lies under the drop root (any drop, open or closed): such a URL is never fetched. */
 export function isDroppedUrl(url: string): boolean {
   return url.startsWith(new URL(DROP_ROOT, document.baseURI).href);

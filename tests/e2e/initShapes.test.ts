@@ -192,6 +192,50 @@ function expectColours(shot: RgbaShot, colours: Rgb[], absent: Rgb[] = []): stri
   return report.join('; ');
 }
 
+const session = (): Promise<{ droppedFolders: number; editable: boolean }> => page.evaluate(() => window.fadeatlas.debug.session());
+const alertText = (): Promise<string> => page.evaluate(() => {
+  const el = document.querySelector('[role="alert"]') as HTMLElement | null;
+  return el && !el.hidden ? el.textContent ?? '' : '';
+});
+
+/** An init'd and baked folder of the first shape, in a fresh directory. */
+async function madeFolder(id: string): Promise<string> {
+  const dir = mkdtempSync(join(temp, `${id}-`));
+  const folder = join(dir, id);
+  await runInit((await SHAPES[0].make(dir)).model, opts(folder, id), quiet);
+  expect(await main(['bake', folder, '--no-ktx2'])).toBe(0);
+  return folder;
+}
+
+// First, on the visitor page: what a failed drop leaves behind.
+describe('a drop that does not open leaves nothing behind', () => {
+  it('a model init refuses: the alert names it, the kimono stays, and the next object still opens for visitors (not editable)', async () => {
+    const before = await session();
+    expect(before.editable).toBe(false);
+    await dropFiles(page, [{ name: 'broken.glb', bytes: new TextEncoder().encode('glTF but not really a binary glTF') }]);
+    await page.waitForFunction(() => /broken\.glb/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 60_000 });
+    expect(await page.evaluate(() => window.fadeatlas.getState().objectId)).toBe('kimono');
+    expect(await session()).toEqual(before);
+  });
+
+  it('an object folder whose atlas does not decode: refused by name, and its files are released', async () => {
+    const folder = await madeFolder('broken-atlas');
+    writeFileSync(join(folder, 'atlas.png'), 'not a PNG at all');
+    const before = await session();
+    await page.setInputFiles('#open-files', folder);
+    await page.waitForFunction(() => /atlas\.png/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 60_000 });
+    console.log(`refused: ${await alertText()}`);
+    expect(await page.evaluate(() => window.fadeatlas.getState())).toMatchObject({ objectId: 'kimono', state: 'ready' });
+    expect(await session(), 'the refused folder is not held in memory').toEqual(before);
+    // and a good folder after it opens, holding its one folder
+    const good = await madeFolder('good-after');
+    await page.setInputFiles('#open-files', good);
+    await page.waitForFunction(() => window.fadeatlas.getState().objectId === 'good-after' && window.fadeatlas.getState().state === 'ready', undefined, { timeout: 60_000 });
+    expect((await session()).droppedFolders).toBe(before.droppedFolders + 1);
+    expect(errorsOf(page)).toEqual([]);
+  });
+});
+
 describe('init -> validate -> bake -> open in the browser, per model shape', () => {
   SHAPES.forEach((shape, k) => {
     it(`${shape.name}: its own colours on screen`, async () => {
@@ -215,9 +259,10 @@ describe('init -> validate -> bake -> open in the browser, per model shape', () 
     await page.waitForFunction(() => document.querySelector('.init-status')?.getAttribute('data-state') === 'done' && window.fadeatlas.getState().state === 'ready' && !!window.fadeatlasCurator, undefined, { timeout: 120_000 });
     const state = await page.evaluate(() => window.fadeatlas.getState());
     expect(state.objectId).toBe('scan');
+    expect((await session()).editable, 'the curator edits what opens next').toBe(true);
     const shot = await diffuseShot('dropped-obj');
     console.log(`dropped OBJ: ${expectColours(shot, [[200, 30, 30], [30, 30, 200]])}`);
-    expect(await page.evaluate(() => document.querySelector('[role="alert"]:not([hidden])')?.textContent ?? '')).toBe('');
+    expect(await alertText()).toBe('');
     expect(errorsOf(page)).toEqual([]);
   });
 });
