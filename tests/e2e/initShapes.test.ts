@@ -2,7 +2,8 @@
 // embedded JPEG, a texture transform, Draco, a second UV set, an OBJ with two texture pages) go
 // through the CLI's init -> validate -> bake, open in the app from the user's files, and show their
 // own colours on screen; the OBJ (with its .mtl and two pages) also dropped on the page, where init
-// runs in the Worker. The expected colours come from the models' definitions (factors, the texture
+// runs in the Worker. A drop that fails leaves nothing behind; the curator's folder export of a demo
+// object carries its detail's bake. The expected colours come from the models' definitions (factors, the texture
 // pixels, the JPEG as sharp decodes it), not from the app.
 //
 // Colours are read in the diffuse-only view (unlit base colour: no shading or light to model), as
@@ -10,10 +11,12 @@
 // within a just-noticeable difference or two, and what the model does not show (the red half of the
 // transformed texture) must not appear.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import type { Page } from 'playwright-core';
+import { join, relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { Download, Page } from 'playwright-core';
 import sharp from 'sharp';
 import { KHRTextureTransform } from '@gltf-transform/extensions';
 import { runInit, type InitOptions } from '../../tools/init';
@@ -264,5 +267,29 @@ describe('init -> validate -> bake -> open in the browser, per model shape', () 
     console.log(`dropped OBJ: ${expectColours(shot, [[200, 30, 30], [30, 30, 200]])}`);
     expect(await alertText()).toBe('');
     expect(errorsOf(page)).toEqual([]);
+  });
+});
+
+describe('the curator exports a demo object with its bake', () => {
+  it('the kimono\'s zip holds its detail\'s unmixing.json, maps, sample and tiles, and unpacks into a folder the validator accepts', async () => {
+    const curator = await chromium.open('object=kimono&curator=1', { viewport: { width: 1100, height: 700 } });
+    await curator.locator('.lil-gui .lil-title', { hasText: 'Import / export' }).click();
+    const [download] = (await Promise.all([curator.waitForEvent('download'), curator.getByRole('button', { name: 'Export object folder (.zip)' }).click()])) as [Download, void];
+    expect(download.suggestedFilename()).toBe('kimono.zip');
+    const dir = mkdtempSync(join(temp, 'export-'));
+    const zip = join(dir, 'kimono.zip');
+    await download.saveAs(zip);
+    const out = join(dir, 'kimono');
+    mkdirSync(out);
+    execFileSync('/usr/bin/unzip', ['-q', zip, '-d', out]);
+    const site = fileURLToPath(new URL('../../public/datasets/kimono/', import.meta.url));
+    const bakeOnSite = readdirSync(join(site, 'bake'), { recursive: true, withFileTypes: true }).filter((d) => d.isFile()).map((d) => relative(site, join(d.parentPath, d.name))).sort();
+    const bakeInZip = readdirSync(join(out, 'bake'), { recursive: true, withFileTypes: true }).filter((d) => d.isFile()).map((d) => relative(out, join(d.parentPath, d.name))).sort();
+    console.log(`kimono export: ${bakeInZip.length} files under bake/ (the site has ${bakeOnSite.length})`);
+    expect(bakeInZip).toEqual(bakeOnSite);
+    for (const f of bakeInZip) expect(readFileSync(join(out, f)).equals(readFileSync(join(site, f))), f).toBe(true);
+    expect(await main(['validate', out])).toBe(0);
+    expect(errorsOf(curator)).toEqual([]);
+    await curator.context().close();
   });
 });

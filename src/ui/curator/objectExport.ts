@@ -2,7 +2,8 @@
 // object.json with the curator's edited rules, and every file the object uses (assetPaths, a .gltf's
 // own buffers and images), read from where the object came from (the site, or the dropped or
 // init-made files in memory). The segmentation atlas, when the object names one, is the one shown.
-import { assetPaths, gltfUriPath, isDataUri, serializeObject, zipStore, type ObjectManifest, type ZipEntry } from '../../dataset';
+// A detail's bake (hyperspectral[].maps: unmixing.json, its maps, sample and tiles) goes with it.
+import { assetPaths, gltfUriPath, isDataUri, serializeObject, unmixingFiles, zipStore, type ObjectManifest, type ZipEntry } from '../../dataset';
 import { fetchBytes } from '../../render/imagePixels';
 import { editableParts, type ObjectScene } from '../../render/objectScene';
 import { encodeSegmentationPng } from '../../segmentation';
@@ -49,6 +50,18 @@ export async function objectFolderZip(scene: ObjectScene, edited: ObjectManifest
     }
     const bytes = await add(ref.path);
     if (ref.field === 'model.gltf' && ref.path.toLowerCase().endsWith('.gltf')) for (const p of gltfFiles(ref.path, bytes)) if (!seen.has(p)) await add(p);
+  }
+  for (const h of edited.hyperspectral ?? []) {
+    if (!h.maps || seen.has(h.maps)) continue;
+    const bytes = await add(h.maps);
+    const dir = h.maps.includes('/') ? h.maps.slice(0, h.maps.lastIndexOf('/') + 1) : '';
+    let index: unknown;
+    try {
+      index = JSON.parse(new TextDecoder().decode(bytes));
+    } catch (e) {
+      throw new Error(`${h.maps}: is not JSON (${(e as Error).message}); run \`fadeatlas bake\` on the object again`);
+    }
+    for (const p of unmixingFiles(index, h.maps)) if (!seen.has(dir + p)) await add(dir + p);
   }
   return { name: `${edited.id}.zip`, zip: zipStore(entries), entries: entries.map((e) => e.path) };
 }
