@@ -18,11 +18,10 @@ import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Download, Page } from 'playwright-core';
 import sharp from 'sharp';
-import { KHRTextureTransform } from '@gltf-transform/extensions';
 import { runInit, type InitOptions } from '../../tools/init';
 import { main } from '../../tools/cli';
 import { compressGlb } from './fixtures/compressGlb';
-import { newDoc, quad, solidPng, writeGlb } from '../support/modelFixtures';
+import { addTransformedRedBlue, newDoc, quad, solidPng, writeGlb } from '../support/modelFixtures';
 import { deltaE2000, linearToSrgb, srgb8ToLab, srgbToLinear } from '../../src/colour';
 import { useChromium, errorsOf } from './chromium';
 import { canvasRgba, pngOf, type RgbaShot } from './pixels';
@@ -86,11 +85,7 @@ const SHAPES: Shape[] = [
     name: 'KHR_texture_transform picking the blue half of a red|blue texture',
     async make(dir) {
       const { doc, mesh } = newDoc();
-      const tt = doc.createExtension(KHRTextureTransform).setRequired(true);
-      const tex = doc.createTexture('rb').setImage(solidPng(64, 4, (x) => (x < 32 ? [220, 20, 20] : [20, 20, 220]))).setMimeType('image/png');
-      const m = doc.createMaterial('t').setBaseColorTexture(tex);
-      m.getBaseColorTextureInfo()!.setExtension('KHR_texture_transform', tt.createTransform().setOffset([0.5, 0]).setScale([0.5, 1]));
-      mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
+      addTransformedRedBlue(doc, mesh);
       return { model: await writeGlb(doc, dir), colours: [[20, 20, 220]], absent: [[220, 20, 20]] };
     },
   },

@@ -39,3 +39,16 @@ export async function writeGlb(doc: Document, dir: string, name = 'model.glb'): 
   writeFileSync(path, await new NodeIO().registerExtensions([KHRTextureTransform]).writeBinary(doc));
   return path;
 }
+
+/**
+ * A quad over all of UV space whose texture is red on its left half and blue on its right, with a
+ * required KHR_texture_transform (offset 0.5, scale 0.5) that shows only the blue half: red on the
+ * surface means the transform was ignored.
+ */
+export function addTransformedRedBlue(doc: Document, mesh: ReturnType<Document['createMesh']>): void {
+  const tt = doc.createExtension(KHRTextureTransform).setRequired(true);
+  const tex = doc.createTexture('rb').setImage(solidPng(64, 4, (x) => (x < 32 ? [220, 20, 20] : [20, 20, 220]))).setMimeType('image/png');
+  const m = doc.createMaterial('t').setBaseColorTexture(tex);
+  m.getBaseColorTextureInfo()!.setExtension('KHR_texture_transform', tt.createTransform().setOffset([0.5, 0]).setScale([0.5, 1]));
+  mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
+}

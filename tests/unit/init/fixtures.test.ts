@@ -6,9 +6,8 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { NodeIO } from '@gltf-transform/core';
-import { KHRTextureTransform } from '@gltf-transform/extensions';
 import { decode } from 'fast-png';
-import { solidPng, quad, newDoc, writeGlb } from '../../support/modelFixtures';
+import { addTransformedRedBlue, solidPng, quad, newDoc, writeGlb } from '../../support/modelFixtures';
 import sharp from 'sharp';
 import { runInit, InitError, type InitOptions } from '../../../tools/init';
 import { main } from '../../../tools/cli';
@@ -100,11 +99,7 @@ describe('fadeatlas init on generated models', () => {
   it('applies KHR_texture_transform (offset and scale pick the blue half of a red|blue texture)', async () => {
     const dir = tmp();
     const { doc, mesh } = newDoc();
-    const tt = doc.createExtension(KHRTextureTransform).setRequired(true);
-    const tex = doc.createTexture('rb').setImage(solidPng(64, 4, (x) => (x < 32 ? [220, 20, 20] : [20, 20, 220]))).setMimeType('image/png');
-    const m = doc.createMaterial('t').setBaseColorTexture(tex);
-    m.getBaseColorTextureInfo()!.setExtension('KHR_texture_transform', tt.createTransform().setOffset([0.5, 0]).setScale([0.5, 1]));
-    mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
+    addTransformedRedBlue(doc, mesh);
     const r = await runInit(await writeGlb(doc, dir), opts(join(dir, 'obj')), quiet);
     let blue = 0, n = 0;
     for (let i = 0; i < r.coverage.length; i++) if (r.coverage[i]) { n++; if (r.rgba[4 * i + 2] > 150 && r.rgba[4 * i] < 100) blue++; }
