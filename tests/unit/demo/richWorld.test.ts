@@ -275,6 +275,13 @@ describe('the app against the rich world’s truth (item 8)', () => {
       // become nearly interchangeable in the K/S fit; the noise then moves the solution far.
       expect(spreads().withShade.p95).toBeLessThan(0.05);
     });
+
+    // The gap above cannot grow unnoticed (see the bounds below): the kimono's 95th percentile
+    // measured 0.602 (2026-12-20, seed 1887), bound 10 % above. The dress's is 1.000, a dye read as
+    // absent (the relative error's ceiling), so no bound on it could fail.
+    if (id === 'kimono') it('the 95th percentile of the fold-to-flat spread stays within its measured size (0.602, bound 0.67)', () => {
+      expect(spreads().withShade.p95).toBeLessThan(0.67);
+    });
   });
 
   // Known gaps (issue 13 (b)): the timeline still reads the detail by FCLS, as areas of "dyed" and
