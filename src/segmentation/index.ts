@@ -26,3 +26,4 @@ export type { SegmentAtlasOptions, SegmentAtlasResult } from './segmentAtlas';
 export { softRegionWeights } from './softRegionWeights';
 export { SEGMENTATION_DEFAULTS } from './defaults';
 export type { SegmentationDefaults } from './defaults';
+export { fugitiveGrid, footprintTouchesFugitive, fugitiveLabelsOf, type FugitiveGrid, type UvFootprintInput } from './uvFootprint';
