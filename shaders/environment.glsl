@@ -64,6 +64,10 @@ vec2 DFGApprox(float NoV, float roughness) {
 }
 #endif
 
+// Issue 15 item 5: the glTF occlusion of a mesh drawn with its own material (modelPbr.glsl), set by
+// main before shading; it darkens the ambient and environment terms only, never a direct light.
+float surfaceOcclusion = 1.0;
+
 // Ambient and environment light reflected towards o, with the sheen layer over it.
 vec3 ambientLight(Surface s, ShadingFrame fr, vec3 o, SheenView sheen) {
   float NoV = saturate(sheen.NoV);
@@ -74,7 +78,13 @@ vec3 ambientLight(Surface s, ShadingFrame fr, vec3 o, SheenView sheen) {
   // Diffuse from the room's spherical harmonics (as three.js's LightProbe; before, the PMREM's roughest level).
   irradiance += environmentDiffuse(fr.n);
   vec2 fab = DFGApprox(NoV, sqrt(max(sqrt(s.ax * s.ay), MIN_ALPHA)));
+#ifdef MODEL_PBR
+  specular = (s.specular * fab.x + fab.y) * iblAnisotropicRadiance(fr, o, s.ax, s.ay); // per-channel F0, rho_s = 1
+#else
   specular = s.specular * (s.f0 * fab.x + fab.y) * iblAnisotropicRadiance(fr, o, s.ax, s.ay);
 #endif
+#endif
+  irradiance *= surfaceOcclusion;
+  specular *= surfaceOcclusion;
   return sheen.scale * (s.diffuse * irradiance + specular) + sheen.colour * sheen.Ev * irradiance;
 }

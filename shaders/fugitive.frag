@@ -4,6 +4,7 @@
 //   FUGITIVE_MODE 0 today (scan colour, fibre defaults) | 1 mockup | 2 colour transfer (spectral, reference)
 //   RELIGHT_SCAN (today only): the scan's fugitive regions relit through their spectra (issue 14)
 //   TONE_MAPPING 0 none | 1 Khronos PBR Neutral;  USE_TANGENT;  DIFFUSE_ONLY;  OVERLAY;  USE_ENVIRONMENT (ENVMAP_MAX_LOD)
+//   MODEL_PBR (issue 15 item 5): a mesh with no fugitive texel, its inputs from its own glTF material (modelPbr.glsl)
 //   DEBUG_OUTPUT 0 | 1 world position | 2 N | 3 T | 4 B (the UV frame before normal mapping) | 5 linear radiance
 precision highp float;
 precision highp int;
@@ -31,10 +32,17 @@ precision highp sampler2DArray;
 #include <colourTransfer>
 #include <sheen>
 #include <environment>
+#include <modelPbr>
 
 in vec3 vPositionWorld;
 in vec3 vNormalWorld;
 in vec2 vUv;
+#ifdef MODEL_UV1
+in vec2 vUv1;
+#define MODEL_UV1_VARYING vUv1
+#else
+#define MODEL_UV1_VARYING vUv
+#endif
 #ifdef USE_TANGENT
 in vec4 vTangentWorld;
 #endif
@@ -151,6 +159,10 @@ void main() {
   // Both branches build the front UV frame (dp/du, dp/dv, N) ...
 #ifdef USE_TANGENT
   mat3 tbn = tangentFrame(N, vTangentWorld);
+#elif defined(MODEL_PBR) && defined(MODEL_NORMALMAP)
+  // The model's normal map has its own UV set and transform: its frame follows them.
+  mat3 tbn = tangentFrame(gl_FrontFacing ? N : -N, vPositionWorld, modelUv(vUv, MODEL_UV1_VARYING, modelNormalMapChannel, modelNormalMapTransform));
+  tbn[2] = N;
 #else
   // ... Schüler's cotangent frame gives +dp/du, +dp/dv only with a normal facing the viewer (its
   // sign follows the screen's orientation against N), so a back face takes -N for it.
@@ -176,13 +188,23 @@ void main() {
   fragColour = vec4(tbn[1], 1.0);
 #else
   vec4 weights;
+#ifdef MODEL_PBR
+  // Nothing fugitive on this mesh: its own material, the same in every mode (nothing fades here).
+  weights = vec4(0.0);
+  ModelPbr own = modelSurface(vUv, MODEL_UV1_VARYING, atlasWhiteBalance * texture(atlasMap, vUv).rgb);
+  Surface s = own.surface;
+  surfaceOcclusion = own.occlusion;
+  vec4 sheenHere = own.sheen;
+#else
   Surface s = surfaceAt(vUv, uvDx, uvDy, weights);
+  vec4 sheenHere = sheenAt(weights);
+#endif
 #ifdef DIFFUSE_ONLY
   vec3 colour = srgbEncode(saturate(s.diffuse));
 #else
   ShadingFrame fr = shadingFrame(tbn, s.normalTangent, axisFromDoubled(s.rotation2));
   vec3 o = normalizeOr(cameraPosition - vPositionWorld, fr.n);
-  vec3 radiance = viewAdaptation * shade(s, fr, vPositionWorld, o, sheenAt(weights));
+  vec3 radiance = viewAdaptation * shade(s, fr, vPositionWorld, o, sheenHere);
 #if DEBUG_OUTPUT == 5
   fragColour = vec4(radiance, 1.0);
   return;

@@ -17,6 +17,10 @@ out vec4 vTangentWorld;
 out vec3 vPositionWorld;
 out vec3 vNormalWorld;
 out vec2 vUv;
+#ifdef MODEL_UV1
+in vec2 uv1; // TEXCOORD_1, read by the model's own maps (modelPbr.glsl)
+out vec2 vUv1;
+#endif
 
 void main() {
   vec4 world = modelMatrix * vec4(position, 1.0);
@@ -28,5 +32,8 @@ void main() {
 #endif
   vPositionWorld = world.xyz;
   vUv = uv;
+#ifdef MODEL_UV1
+  vUv1 = uv1;
+#endif
   gl_Position = projectionMatrix * viewMatrix * world;
 }

@@ -20,8 +20,16 @@ vec3 specularLobe(vec3 specularLinear, float f0, float ax, float ay, vec3 i, vec
   if (NoI <= 0.0 || NoO <= 0.0 || NoH <= 0.0 || dot(i, h) <= 0.0 || dot(o, h) <= 0.0) return vec3(0.0);
   float D = D_GGX_Anisotropic(dot(h, t), dot(h, b), NoH, ax, ay);
   float G = G_Smith_Separable(i, o, t, b, n, ax, ay);
+#ifdef MODEL_PBR
+  // The model's own glTF material (modelPbr.glsl): rho_s = 1 and a per-channel F0 in specularLinear.
+  float m = 1.0 - saturate(dot(i, h));
+  float m5 = m * m * m * m * m;
+  vec3 F = specularLinear + (1.0 - specularLinear) * m5;
+  return F * (G * D / (4.0 * max(NoI, MIN_COS) * max(NoO, MIN_COS)));
+#else
   float F = F_Schlick(f0, dot(i, h));
   return specularLinear * (F * G * D / (4.0 * max(NoI, MIN_COS) * max(NoO, MIN_COS)));
+#endif
 }
 
 // Lambert 1760.

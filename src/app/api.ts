@@ -53,6 +53,12 @@ export interface DebugHooks {
   useReferenceMaterial(on: boolean): Promise<void>;
   /** Draws the next frame at full resolution and returns its pixels (RGBA, rows from the top, base64). */
   pixels(): Promise<{ width: number; height: number; rgbaBase64: string }>;
+  /**
+   * Issue 15 item 5: per textured mesh of the open object, its name, the glTF material it draws with
+   * (null: the atlas-driven FugitiveMaterial, its footprint touches a fugitive region) and the material's
+   * modelPbr feature bits (MODEL_PBR_BITS; 0 off) as drawn now.
+   */
+  meshMaterials(): { mesh: string; own: string | null; modelPbr: number; drawn: string }[];
   /** GPU bytes per live texture and geometry (as memory()). */
   gpuAssets(): { name: string; kind: 'texture' | 'geometry'; bytes: number }[];
   /** Live subscriptions: to the app state, to the viewer's frames and to object changes (teardown tests). */

@@ -89,6 +89,16 @@ export function createAutomationApi(p: ApiParts): FadeatlasApi {
         await p.reference.use(object.scene, on);
         viewer.requestRender();
       },
+      meshMaterials: () => {
+        const scene = store.get().object?.scene;
+        if (!scene) return [];
+        return scene.meshes.map((m, i) => ({
+          mesh: m.name,
+          own: scene.ownMaterials[i],
+          modelPbr: scene.materials[i].features.modelPbr,
+          drawn: (m.material as { name: string }).name,
+        }));
+      },
       gpuAssets: () => gpuBreakdown(viewer),
       pixels: () => nextFramePixels(viewer),
       subscriptions: () => ({ store: store.subscriberCount, frame: viewer.frameListenerCount, object: session.objectListenerCount }),
@@ -140,7 +150,7 @@ export function unavailableApi(errors: string[]): FadeatlasApi {
     camera: { position: [0, 0, 0], target: [0, 0, 0], fovDeg: 35 },
     errors,
   };
-  const debug = Object.assign(fail, { useReferenceMaterial: fail, pixels: fail, gpuAssets: fail, subscriptions: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
+  const debug = Object.assign(fail, { useReferenceMaterial: fail, meshMaterials: fail, pixels: fail, gpuAssets: fail, subscriptions: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
   return {
     ready,
     getState: () => ({ ...snapshot, errors: [...errors] }),

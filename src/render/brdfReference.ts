@@ -25,6 +25,40 @@ export interface BrdfParams {
   alphaY: number;
   /** Issue 18: the sheen layer (sheenReference.ts); absent or colour 0: none. */
   sheen?: SheenParams;
+  /**
+   * Issue 15 item 5 (shader MODEL_PBR): a glTF metallic-roughness surface's per-channel Schlick F0;
+   * then rho_s = 1 and specularLinear and f0 are not read.
+   */
+  f0Rgb?: Vec3Like;
+}
+
+/** glTF 2.0 metallic-roughness inputs, linear. */
+export interface MetallicRoughness {
+  baseLinear: Vec3Like;
+  metallic: number;
+  /** Perceptual roughness (alpha = roughness^2). */
+  roughness: number;
+  sheen?: SheenParams;
+}
+
+/**
+ * The BrdfParams of a glTF metallic-roughness surface (shaders/modelPbr.glsl): diffuse = base (1 - m),
+ * F0 = mix(0.04, base, m) per channel, alpha = roughness^2 (at least MIN_ALPHA).
+ */
+export function modelPbrParams(mr: MetallicRoughness): BrdfParams {
+  const m = Math.min(Math.max(mr.metallic, 0), 1);
+  const r = Math.min(Math.max(mr.roughness, 0), 1);
+  const b = mr.baseLinear;
+  const alpha = Math.max(r * r, MIN_ALPHA);
+  return {
+    diffuseLinear: [b[0] * (1 - m), b[1] * (1 - m), b[2] * (1 - m)],
+    specularLinear: [1, 1, 1],
+    f0: 1,
+    f0Rgb: [0.04 + (b[0] - 0.04) * m, 0.04 + (b[1] - 0.04) * m, 0.04 + (b[2] - 0.04) * m],
+    alphaX: alpha,
+    alphaY: alpha,
+    ...(mr.sheen ? { sheen: mr.sheen } : {}),
+  };
 }
 
 const dot = (a: Vec3Like, b: Vec3Like): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -78,6 +112,7 @@ export function evalBrdf(
   let hx = wi[0] + wo[0], hy = wi[1] + wo[1], hz = wi[2] + wo[2];
   const hl = Math.hypot(hx, hy, hz);
   let spec = 0;
+  let cosIH = 1;
   if (hl > 0) {
     hx /= hl; hy /= hl; hz /= hl;
     const h: Vec3 = [hx, hy, hz];
@@ -87,11 +122,16 @@ export function evalBrdf(
       const D = dGgxAnisotropic(dot(h, t), dot(h, b), NoH, ax, ay);
       const G = g1SmithAnisotropic(dot(wi, t), dot(wi, b), NoI, ax, ay) *
         g1SmithAnisotropic(dot(wo, t), dot(wo, b), NoO, ax, ay);
-      const F = fSchlick(params.f0, dot(wi, h));
+      cosIH = dot(wi, h);
+      // With f0Rgb (MODEL_PBR) the Fresnel term is per channel: spec holds G D / (4 ...) alone.
+      const F = params.f0Rgb ? 1 : fSchlick(params.f0, cosIH);
       spec = (F * G * D) / (4 * Math.max(NoI, MIN_COS) * Math.max(NoO, MIN_COS));
     }
   }
-  for (let c = 0; c < 3; c++) out[c] = params.diffuseLinear[c] / Math.PI + params.specularLinear[c] * spec;
+  const f0Rgb = params.f0Rgb;
+  for (let c = 0; c < 3; c++) {
+    out[c] = params.diffuseLinear[c] / Math.PI + (f0Rgb ? fSchlick(f0Rgb[c], cosIH) : params.specularLinear[c]) * spec;
+  }
   const sh = params.sheen;
   if (sh && Math.max(sh.colour[0], sh.colour[1], sh.colour[2]) > 0) {
     // The sheen layer (shader withSheen): base scaled by 1 - max3(c) E(NoV), plus c D V.
@@ -333,6 +373,8 @@ export interface PixelInput {
   /** Tangent-space normal, decoded (2 c - 1), not necessarily unit. */
   normalTangent: Vec3Like;
   rotationRad: number;
+  /** Issue 15 item 5: glTF occlusion (1 = none), on the ambient term only (shader surfaceOcclusion). */
+  occlusion?: number;
 }
 
 /** Outgoing radiance (linear RGB, before exposure) at one pixel: sum over lights of f L max(i.n, 0) plus ambient. */
@@ -359,8 +401,9 @@ export function shadePixel(input: PixelInput, lights: readonly LightParams[], ou
   const sh = input.params.sheen, sc = sh?.colour ?? [0, 0, 0];
   const Ev = sheenAlbedo(Math.min(Math.max(dot(n, wo), 0), 1), sh?.roughness ?? 0.5);
   const base = Math.max(0, 1 - Math.max(sc[0], sc[1], sc[2]) * Ev);
+  const ao = input.occlusion ?? 1;
   for (let k = 0; k < 3; k++) {
-    const L = amb.ground[k] + (amb.sky[k] - amb.ground[k]) * w;
+    const L = (amb.ground[k] + (amb.sky[k] - amb.ground[k]) * w) * ao;
     out[k] += input.params.diffuseLinear[k] * L * base + sc[k] * Ev * L;
   }
   return out;
@@ -411,6 +454,8 @@ export interface UniformSurface {
   params: BrdfParams;
   normalTangent: Vec3Like;
   rotationRad: number;
+  /** Issue 15 item 5: glTF occlusion (1 = none), on the ambient term only (shader surfaceOcclusion). */
+  occlusion?: number;
 }
 
 /**
@@ -443,6 +488,7 @@ export function expectedSrgb8Image(
         params: surface.params,
         normalTangent: surface.normalTangent,
         rotationRad: surface.rotationRad,
+        occlusion: surface.occlusion,
       },
       lights,
       radiance,

@@ -15,7 +15,8 @@ import {
 } from 'three';
 import { regionRulesOf, TexelLedger, checkImageFile, type ObjectManifest } from '../dataset';
 import { activeBudget } from './budgetState';
-import { readSegmentationPng, SEGMENTATION_DEFAULTS, type RegionRule } from '../segmentation';
+import { readSegmentationPng, SEGMENTATION_DEFAULTS, fugitiveGrid, footprintTouchesFugitive, fugitiveLabelsOf, type RegionRule } from '../segmentation';
+import { applyModelPbr, modelPbrSourceOf, modelTextures, type ModelPbrSource } from './modelMaterial';
 import { loadGltf, configureTexture } from './loaders';
 import { fetchBytes, decodeColourBitmap, bitmapRgba, imageKind } from './imagePixels';
 import { loadGpuCopy, pickGpuCopy, compressedArrayFromLayers, uploadAndRelease, restorePixels, type GpuFormat, type GpuCopyPreference } from './gpuTextures';
@@ -74,6 +75,13 @@ export interface ObjectScene {
   mesh: MeshArrays | null;
   /** The atlas's RGBA bytes, only when editable (curator mode). */
   atlasRgba: Uint8Array | null;
+  /**
+   * Issue 15 item 5, per entry of `meshes`: the name of the glTF material it is drawn with (its
+   * footprint holds no fugitive texel), or null where it keeps the atlas-driven FugitiveMaterial.
+   */
+  ownMaterials: (string | null)[];
+  /** Re-decides which meshes draw their own material from the current labels and manifest.regions (editable only; setLabels calls it). */
+  reclassify(): void;
   /** Problems that did not stop the object opening (a GPU copy that failed and was replaced by its image). */
   warnings: string[];
   /** The capture white balance (linear sRGB, three.js Matrix3 elements). */
@@ -326,8 +334,36 @@ export async function openObjectScene(
     if (arrays) for (const role of MOCKUP_ROLES) mockupSources[role] ??= 'image';
     const materials: FugitiveMaterial[] = [];
     const compareMaterials: FugitiveMaterial[] = [];
+    // Issue 15 item 5: each textured mesh's own glTF material, and whether its UV footprint touches a
+    // fugitive label (then it keeps the atlas-driven material, exactly as before).
+    const ownSources: (ModelPbrSource | null)[] = textured.map((m) => modelPbrSourceOf(m));
+    const footprints = textured.map((m) => {
+      const uv = m.geometry.getAttribute('uv');
+      const uvs = new Float32Array(uv.count * 2);
+      for (let i = 0; i < uv.count; i++) {
+        uvs[2 * i] = uv.getX(i);
+        uvs[2 * i + 1] = uv.getY(i);
+      }
+      return { uvs, indices: m.geometry.index ? m.geometry.index.array : null };
+    });
+    const classify = (labelData: Uint8Array, regions: ObjectManifest['regions']): (ModelPbrSource | null)[] => {
+      const grid = fugitiveGrid(labelData, width, height, fugitiveLabelsOf(regions ?? []), 4);
+      return ownSources.map((s, i) => (s && !footprintTouchesFugitive(footprints[i], grid) ? s : null));
+    };
+    const own = classify(labels, manifest.regions);
+    // Their textures count against the object's budget (and, bound as uniforms, in the GPU memory
+    // figures); a viewing scene keeps only those a mesh draws with, an editable one all of them (its
+    // labels may change).
+    const usedTextures = modelTextures(editable ? ownSources : own);
+    for (const t of usedTextures) {
+      const img = t.image as { width?: number; height?: number } | null;
+      ledger.add((img?.width ?? 0) * (img?.height ?? 0), `the model's texture ${t.name || t.uuid}`);
+      keep(t);
+      keep({ dispose: () => (t.image as ImageBitmap | null)?.close?.() });
+    }
     for (const m of meshes) {
       const old = Array.isArray(m.material) ? m.material : [m.material];
+      // The three.js materials are never drawn (their textures, where used, are kept above).
       old.forEach((x: Material) => x.dispose());
       if (!m.geometry.getAttribute('uv')) continue;
       const useTangent = !!m.geometry.getAttribute('tangent');
@@ -345,10 +381,15 @@ export async function openObjectScene(
         return mat;
       };
       const primary = make();
+      const twin = make();
+      const source = own[materials.length];
+      applyModelPbr(primary, source);
+      applyModelPbr(twin, source);
       m.material = primary;
       materials.push(primary);
-      compareMaterials.push(make());
+      compareMaterials.push(twin);
     }
+    if (!editable) for (let i = 0; i < ownSources.length; i++) if (!own[i]) ownSources[i] = null; // not used again
 
     // Visitor and kiosk: every texture goes to the GPU now and its CPU copy is dropped (the labels
     // only when they can be read again from the baked file).
@@ -387,6 +428,16 @@ export async function openObjectScene(
       mockupSources,
       mesh: editable ? mesh : null,
       atlasRgba: editable ? rgba : null,
+      ownMaterials: own.map((s) => (s ? s.name || '(unnamed glTF material)' : null)),
+      reclassify: () => {
+        if (!scene.labels.data) throw new Error('reclassify needs an editable scene (open with editable: true)');
+        const next = classify(scene.labels.data, scene.manifest.regions);
+        next.forEach((s, i) => {
+          applyModelPbr(materials[i], s);
+          applyModelPbr(compareMaterials[i], s);
+        });
+        scene.ownMaterials = next.map((s) => (s ? s.name || '(unnamed glTF material)' : null));
+      },
       warnings,
       whiteBalance: wb.elements,
       setLabels: (next: Uint8Array) => {
@@ -396,6 +447,7 @@ export async function openObjectScene(
         scene.labels.texture.needsUpdate = true;
         ({ captured: scene.capturedStats, balanced: scene.balancedStats } = regionLabStatsPair(scene.atlasRgba, next, regionCount, wb.elements, 1));
         scene.scanSamples = regionSamples(scene.atlasRgba, next, regionCount, wb.elements);
+        scene.reclassify();
       },
       uploadRest: () => {
         if (!editable && !disposed) for (const t of rest) if (!t.userData.released) renderer.initTexture(t);

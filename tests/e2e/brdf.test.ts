@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { encode } from 'fast-png';
 import { labToXyz, linearToSrgb, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
-import { decodeRoughnessTexel, expectedSrgb8Image, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
+import { decodeRoughnessTexel, expectedSrgb8Image, modelPbrParams, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
 import { FIBRE_DEFAULTS } from '../../src/render/material/fugitiveUniforms';
 import { openPage, waitForReady, useChromium } from './chromium';
 import type { BrdfScene, BrdfSceneResult, RegionsResult } from './pages/brdf';
@@ -34,10 +34,22 @@ function savePng(name: string, rgba: Uint8Array, width: number, height: number):
 }
 
 /** The scene's uniform surface as the CPU reads it from the map bytes (object-format packing). */
-function cpuSurface(s: BrdfScene): { params: BrdfParams; normalTangent: Vec3; rotationRad: number } {
+function cpuSurface(s: BrdfScene): { params: BrdfParams; normalTangent: Vec3; rotationRad: number; occlusion?: number } {
   const sf = s.surface;
   const lin = (v: [number, number, number]): Vec3 => [srgbToLinear(v[0] / 255), srgbToLinear(v[1] / 255), srgbToLinear(v[2] / 255)];
   const atlasLinear = lin(s.atlasSrgb8);
+  const mp = s.modelPbr;
+  if (mp) {
+    // Issue 15 item 5: glTF metallic-roughness (brdfReference.modelPbrParams); base from the map, else
+    // the atlas (D65 capture: no white balance), times the factor; occlusion = 1 + strength (ao - 1).
+    const b = mp.baseMapSrgb8 ? lin(mp.baseMapSrgb8) : atlasLinear;
+    return {
+      params: modelPbrParams({ baseLinear: [b[0] * mp.baseColorFactor[0], b[1] * mp.baseColorFactor[1], b[2] * mp.baseColorFactor[2]], metallic: mp.metallic, roughness: mp.roughness }),
+      normalTangent: [0, 0, 1],
+      rotationRad: 0,
+      occlusion: mp.occlusion ? 1 + mp.occlusion.strength * (mp.occlusion.byte / 255 - 1) : 1,
+    };
+  }
   if (s.mode === 'today') {
     // Bradford from the capture white to D65, applied to the linear atlas colour.
     const from = s.captureIlluminant && 'name' in s.captureIlluminant && s.captureIlluminant.name === 'A' ? WHITE_A_XYZ : WHITE_D65_XYZ;
@@ -98,12 +110,13 @@ beforeAll(async () => {
 describe('FugitiveMaterial against the CPU reference (SwiftShader)', () => {
   it('renders every scene without page or shader errors', () => {
     expect(pageErrors).toEqual([]);
-    expect(scenes.length).toBe(14);
+    expect(scenes.length).toBe(16);
   });
 
   const ISSUE_14_SCENES = new Set(['back-face-mesh-tangents', 'back-face-derivative-frame', 'doubled-angle-30deg', 'mip-filtered-weave', 'linear-diffuse', 'spectral-lights-eye-cat16']);
   const names = ['iso-f0-0.02', 'aniso-f0-0.9', 'aniso-derivative-frame', 'grazing-f0-0.02', 'grazing-f0-0.9', 'pbr-neutral-exposure-2', 'today-white-balance-A', 'transfer-lab',
-    'back-face-mesh-tangents', 'back-face-derivative-frame', 'doubled-angle-30deg', 'mip-filtered-weave', 'linear-diffuse', 'spectral-lights-eye-cat16'];
+    'back-face-mesh-tangents', 'back-face-derivative-frame', 'doubled-angle-30deg', 'mip-filtered-weave', 'linear-diffuse', 'spectral-lights-eye-cat16',
+    'model-pbr-metal', 'model-pbr-dielectric-ao'];
   for (const name of names) {
     it(`${name}: max error <= 2/255 over the drawn pixels, none NaN or black`, () => {
       const r = scenes.find((s) => s.name === name);

@@ -44,7 +44,35 @@ export interface FugitiveFeatures {
    * for an object without spectral evidence. Ignored in the other modes, which relight per region anyway.
    */
   relightScan: boolean;
+  /**
+   * Issue 15 item 5: 0 = the atlas-driven material; otherwise MODEL_PBR_BITS: this mesh holds no
+   * fugitive texel and is drawn with its own glTF material's inputs (modelPbr.glsl, bound by
+   * src/render/modelMaterial.ts), under the same lights, in every mode.
+   */
+  modelPbr: number;
 }
+
+/** The modelPbr feature's bits: on, then one per map the glTF material has, TEXCOORD_1 read, sheen stated. */
+export const MODEL_PBR_BITS = Object.freeze({
+  on: 1,
+  map: 2,
+  normalMap: 4,
+  metalRoughMap: 8,
+  aoMap: 16,
+  sheenColorMap: 32,
+  sheenRoughnessMap: 64,
+  uv1: 128,
+  sheen: 256,
+});
+const MODEL_PBR_DEFINES: [number, string][] = [
+  [MODEL_PBR_BITS.map, 'MODEL_MAP'],
+  [MODEL_PBR_BITS.normalMap, 'MODEL_NORMALMAP'],
+  [MODEL_PBR_BITS.metalRoughMap, 'MODEL_MRMAP'],
+  [MODEL_PBR_BITS.aoMap, 'MODEL_AOMAP'],
+  [MODEL_PBR_BITS.sheenColorMap, 'MODEL_SHEENCOLORMAP'],
+  [MODEL_PBR_BITS.sheenRoughnessMap, 'MODEL_SHEENROUGHNESSMAP'],
+  [MODEL_PBR_BITS.uv1, 'MODEL_UV1'],
+];
 
 const MODE_DEFINE: Record<FugitiveMode, number> = { today: 0, mockup: 1, transfer: 2 };
 const TONE_DEFINE: Record<FugitiveToneMapping, number> = { none: 0, pbrNeutral: 1 };
@@ -62,6 +90,7 @@ export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
   environmentMaxLod: 0,
   sheen: false,
   relightScan: false,
+  modelPbr: 0,
 });
 
 function definesFor(f: FugitiveFeatures): Record<string, string | number> {
@@ -77,6 +106,12 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
   if (f.diffuseOnly) d.DIFFUSE_ONLY = '';
   if (f.overlay) d.OVERLAY = '';
   if (f.sheen) d.USE_SHEEN = '';
+  if (f.modelPbr & MODEL_PBR_BITS.on) {
+    d.MODEL_PBR = '';
+    for (const [bit, name] of MODEL_PBR_DEFINES) if (f.modelPbr & bit) d[name] = '';
+    // The model's own sheen goes through the same sheen layer.
+    if (f.modelPbr & MODEL_PBR_BITS.sheen) d.USE_SHEEN = '';
+  }
   if (f.relightScan && f.mode === 'today') d.RELIGHT_SCAN = '';
   if (f.environmentMaxLod > 0) {
     d.USE_ENVIRONMENT = '';

@@ -63,7 +63,36 @@ export interface FugitiveUniforms {
   ambientSky: { value: Vector3 };
   ambientGround: { value: Vector3 };
   ambientUp: { value: Vector3 };
+  // Issue 15 item 5: the model's own glTF material (feature modelPbr, modelPbr.glsl; bound by modelMaterial.ts).
+  modelBaseColorFactor: { value: Vector4 };
+  /** metallic, roughness, normal scale, occlusion strength. */
+  modelPbrFactors: { value: Vector4 };
+  modelNormalYSign: { value: number };
+  /** Linear sheen colour, sheen roughness (KHR_materials_sheen); colour 0: none. */
+  modelSheenFactor: { value: Vector4 };
+  modelMap: { value: Texture | null };
+  modelMapTransform: { value: Matrix3 };
+  modelMapChannel: { value: number };
+  modelNormalMap: { value: Texture | null };
+  modelNormalMapTransform: { value: Matrix3 };
+  modelNormalMapChannel: { value: number };
+  modelMetalRoughMap: { value: Texture | null };
+  modelMetalRoughMapTransform: { value: Matrix3 };
+  modelMetalRoughMapChannel: { value: number };
+  modelAoMap: { value: Texture | null };
+  modelAoMapTransform: { value: Matrix3 };
+  modelAoMapChannel: { value: number };
+  modelSheenColorMap: { value: Texture | null };
+  modelSheenColorMapTransform: { value: Matrix3 };
+  modelSheenColorMapChannel: { value: number };
+  modelSheenRoughnessMap: { value: Texture | null };
+  modelSheenRoughnessMapTransform: { value: Matrix3 };
+  modelSheenRoughnessMapChannel: { value: number };
 }
+
+/** The model's own maps (issue 15 item 5), each with a `Transform` (KHR_texture_transform) and a `Channel` (UV set) uniform. */
+export const MODEL_MAP_NAMES = ['modelMap', 'modelNormalMap', 'modelMetalRoughMap', 'modelAoMap', 'modelSheenColorMap', 'modelSheenRoughnessMap'] as const;
+export type ModelMapName = (typeof MODEL_MAP_NAMES)[number];
 
 /** Silk-like defaults: weak white sheen, F0 of a dielectric fibre (n ≈ 1.55), moderately rough. */
 export const FIBRE_DEFAULTS = Object.freeze({
@@ -122,5 +151,10 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     ambientSky: { value: new Vector3() },
     ambientGround: { value: new Vector3() },
     ambientUp: { value: new Vector3(0, 1, 0) },
-  };
+    modelBaseColorFactor: { value: new Vector4(1, 1, 1, 1) },
+    modelPbrFactors: { value: new Vector4(1, 1, 1, 1) },
+    modelNormalYSign: { value: -1 },
+    modelSheenFactor: { value: new Vector4(0, 0, 0, 0) },
+    ...Object.fromEntries(MODEL_MAP_NAMES.flatMap((n) => [[n, { value: null }], [`${n}Transform`, { value: new Matrix3() }], [`${n}Channel`, { value: 0 }]])),
+  } as FugitiveUniforms;
 }

@@ -10,6 +10,7 @@ import fresnel from '../../../shaders/fresnel.glsl?raw';
 import geometry from '../../../shaders/geometry.glsl?raw';
 import lights from '../../../shaders/lights.glsl?raw';
 import lobes from '../../../shaders/lobes.glsl?raw';
+import modelPbr from '../../../shaders/modelPbr.glsl?raw';
 import segmentation from '../../../shaders/segmentation.glsl?raw';
 import sheen from '../../../shaders/sheen.glsl?raw';
 import svbrdf from '../../../shaders/svbrdf.glsl?raw';
@@ -31,6 +32,7 @@ export const SHADER_CHUNKS: Readonly<Record<string, string>> = Object.freeze({
   geometry,
   lights,
   lobes,
+  modelPbr,
   segmentation,
   sheen,
   svbrdf,

@@ -32,6 +32,7 @@ import {
   type FugitiveToneMapping,
   type LightParams,
   setViewAdaptation,
+  MODEL_PBR_BITS,
 } from '../../../src/render/material';
 import { relightMatrix, viewAdaptationMatrixRgb } from '../../../src/colour';
 
@@ -72,6 +73,12 @@ export interface BrdfScene {
   transfer?: { sourceMeanLab: [number, number, number]; sourceSdLab: [number, number, number]; targetMeanLab: [number, number, number]; targetSdLab: [number, number, number] };
   lights: LightParams[];
   camera: { position: [number, number, number]; target: [number, number, number]; fovDeg: number };
+  /**
+   * Issue 15 item 5: draw the model's own glTF metallic-roughness material (feature modelPbr) instead:
+   * base = (baseMapSrgb8, sRGB-decoded, or else the white-balanced atlas texel) x baseColorFactor;
+   * occlusion from a 1 x 1 map (R byte, linear) at the given strength.
+   */
+  modelPbr?: { baseColorFactor: [number, number, number]; metallic: number; roughness: number; baseMapSrgb8?: [number, number, number]; occlusion?: { byte: number; strength: number } };
 }
 
 // A turquoise dye at four strengths on cotton, single-constant Kubelka-Munk (the relight fit's family).
@@ -288,6 +295,32 @@ const scenes: BrdfScene[] = [
     ],
     camera: front,
   },
+  {
+    // Issue 15 item 5: a near metal drawn by its own material: little diffuse, its highlights the base colour's.
+    name: 'model-pbr-metal',
+    mode: 'today', useTangent: false, toneMapping: 'none', exposure: 1,
+    surface: baseSurface, atlasSrgb8: [200, 170, 120],
+    modelPbr: { baseColorFactor: [0.9, 0.8, 0.7], metallic: 0.85, roughness: 0.35 }, // not 1: the test wants no black pixel, and a metal facing only the ambient is black
+    lights: [
+      { type: 'spot', kelvin: 3500, intensity: 9, position: [1.2, 2.2, 1.6], target: [0, 0, 0], angleDeg: 35, penumbra: 0.3 },
+      { type: 'directional', kelvin: 6600, intensity: 1.2, position: [-2, 3, 1], target: [0, 0, 0] },
+      { type: 'ambient', kelvin: 6500, intensity: 0.12 },
+    ],
+    camera: front,
+  },
+  {
+    // A dielectric with its own base-colour map and occlusion, in mockup mode with a region slot on
+    // the label the whole surface carries: the model's material ignores the mode (nothing fades there).
+    name: 'model-pbr-dielectric-ao',
+    mode: 'mockup', useTangent: true, toneMapping: 'pbrNeutral', exposure: 1.5,
+    surface: { ...baseSurface, diffuseSrgb8: [30, 200, 40] }, atlasSrgb8: [128, 128, 128],
+    modelPbr: { baseColorFactor: [1, 0.9, 0.8], metallic: 0, roughness: 0.6, baseMapSrgb8: [180, 120, 80], occlusion: { byte: 100, strength: 0.8 } },
+    lights: [
+      { type: 'directional', kelvin: 5000, intensity: 2.5, position: [0.5, 1, 2], target: [0, 0, 0] },
+      { type: 'hemisphere', kelvin: 9000, intensity: 0.3, groundKelvin: 3000, groundIntensity: 0.15 },
+    ],
+    camera: front,
+  },
 ];
 
 function texture1x1(rgba: number[], srgb: boolean, nearest = false): DataTexture {
@@ -448,7 +481,23 @@ function run(): void {
     camera.updateProjectionMatrix();
     camera.updateMatrixWorld();
 
-    const features = { mode: s.mode, useTangent: s.useTangent, toneMapping: s.toneMapping };
+    const mp = s.modelPbr;
+    let modelPbr = 0;
+    for (const k of ['modelMap', 'modelAoMap'] as const) material.uniforms[k].value = null;
+    if (mp) {
+      modelPbr = MODEL_PBR_BITS.on;
+      material.uniforms.modelBaseColorFactor.value.set(...mp.baseColorFactor, 1);
+      material.uniforms.modelPbrFactors.value.set(mp.metallic, mp.roughness, 1, mp.occlusion?.strength ?? 1);
+      if (mp.baseMapSrgb8) {
+        material.uniforms.modelMap.value = texture1x1([...mp.baseMapSrgb8, 255], true);
+        modelPbr |= MODEL_PBR_BITS.map;
+      }
+      if (mp.occlusion) {
+        material.uniforms.modelAoMap.value = texture1x1([mp.occlusion.byte, 0, 0, 255], false);
+        modelPbr |= MODEL_PBR_BITS.aoMap;
+      }
+    }
+    const features = { mode: s.mode, useTangent: s.useTangent, toneMapping: s.toneMapping, modelPbr };
     material.setFeatures({ ...features, debugOutput: 'none' });
     renderer.setRenderTarget(byteTarget);
     renderer.setClearColor(0x000000, 0);
