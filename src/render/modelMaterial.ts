@@ -34,7 +34,13 @@ export function modelPbrSourceOf(mesh: Mesh): ModelPbrSource | null {
   const p = m as MeshPhysicalMaterial;
   const maps: Partial<Record<ModelMapName, Texture>> = {};
   const put = (name: ModelMapName, t: Texture | null | undefined): void => {
-    if (t) maps[name] = t;
+    if (!t) return;
+    maps[name] = t;
+    // Named once (a texture shared by materials keeps its first name), for the GPU memory rows.
+    if (!t.userData.modelMap) {
+      t.userData.modelMap = name;
+      t.name = `model ${m.name || 'material'} ${name.slice(5)}${t.name ? ` (${t.name})` : ''}`;
+    }
   };
   put('modelMap', m.map);
   put('modelNormalMap', m.normalMap);

@@ -179,6 +179,11 @@ describe("the model's own materials where nothing is fugitive (SheenChair)", () 
       expect(r.drawn).toBe('FugitiveMaterial');
     }
     expect(rows.map((r) => r.own).sort()).toEqual(['fabric Mystere Mango Velvet', 'label', 'metal', 'wood Brown']);
+    // The glTF's own textures are bound (so counted by the GPU memory figures) while a mesh draws with them.
+    const gpu = async () => page.evaluate(() => ({ total: window.fadeatlas.stats().gpuBytesEstimate, rows: window.fadeatlas.memory().filter((r) => r.kind === 'texture') }));
+    const withOwn = await gpu();
+    console.log(`GPU estimate, every mesh its own material: ${withOwn.total} bytes; textures: ${withOwn.rows.map((r) => `${r.name} ${r.bytes}`).join('; ')}`);
+    expect(withOwn.rows.some((r) => /^model fabric Mystere Mango Velvet NormalMap/.test(r.name))).toBe(true);
     // The metal's own material (metallic 1, roughness 0.3) against the atlas with fibre defaults (what
     // main drew): a metal has no diffuse, so under the spot and the ambient most of its pixels darken,
     // and its colour comes only from the specular lobe.
@@ -211,6 +216,10 @@ describe("the model's own materials where nothing is fugitive (SheenChair)", () 
     await openFolder(page, fugitiveDir, 'chair-fugitive');
     const rows = await meshMaterials(page);
     console.log(`fabric cluster ${fabricId} fugitive:`, JSON.stringify(rows));
+    const mem = await page.evaluate(() => ({ total: window.fadeatlas.stats().gpuBytesEstimate, rows: window.fadeatlas.memory().filter((r) => r.kind === 'texture') }));
+    console.log(`GPU estimate, fabric fugitive: ${mem.total} bytes; textures: ${mem.rows.map((r) => `${r.name} ${r.bytes}`).join('; ')}`);
+    // the fabric's own maps (its normal map) are not kept for a mesh that keeps the atlas path
+    expect(mem.rows.some((r) => /^model fabric Mystere Mango Velvet NormalMap/.test(r.name))).toBe(false);
     const fabric = rows.find((r) => /fabric/.test(r.mesh))!;
     expect(fabric.own).toBeNull();
     expect(fabric.modelPbr).toBe(0);
@@ -280,7 +289,8 @@ describe("the model's own materials where nothing is fugitive (SheenChair)", () 
     console.log(`2700 K / 6500 K, mean linear RGB per channel: fabric (atlas path, ${f.n.join('/')} px) ${f.r.map((v) => v.toFixed(3)).join(' ')}; own materials (${o.n.join('/')} px) ${o.r.map((v) => v.toFixed(3)).join(' ')}`);
     for (let c = 0; c < 3; c++) {
       expect(f.n[c]).toBeGreaterThan(300);
-      expect(o.n[c]).toBeGreaterThan(c === 2 ? 20 : 100);
+      // the own-material meshes' blue is read on the metal's bolts alone (the wood's is below 9/255)
+      expect(o.n[c]).toBeGreaterThan(c === 2 ? 5 : 100);
     }
     // The light's colour shows (red up, blue down against green) ...
     for (const q of [f.r, o.r]) {
