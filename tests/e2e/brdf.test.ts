@@ -5,7 +5,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { encode } from 'fast-png';
-import { labToXyz, linearToSrgb, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
+import { deltaE2000, labToXyz, linearToSrgb, srgb8ToLab, srgbToLinear, WHITE_D65_XYZ, xyzToLinearSrgb, adaptBradford, linearSrgbToXyz, WHITE_A_XYZ, type Vec3 } from '../../src/colour';
 import { decodeRoughnessTexel, expectedSrgb8Image, modelPbrParams, type BrdfParams, type GeometryBuffers } from '../../src/render/brdfReference';
 import { FIBRE_DEFAULTS } from '../../src/render/material/fugitiveUniforms';
 import { openPage, waitForReady, useChromium } from './chromium';
@@ -157,6 +157,18 @@ describe('FugitiveMaterial against the CPU reference (SwiftShader)', () => {
       expect(black).toBe(0);
       // Issue 14 scenes: within 1/255 (the older ones keep their 2/255).
       expect(maxErr, where).toBeLessThanOrEqual(ISSUE_14_SCENES.has(name) ? 1 : 2);
+      if (name.startsWith('model-pbr')) {
+        // Issue 15 item 5: the model's own material against its CPU twin, in CIEDE2000 as well.
+        let sum = 0, max = 0, k = 0;
+        for (let i = 0; i < r!.width * r!.height; i++) {
+          const o = i * 4;
+          if (geometry.positionWorld[o + 3] < 0.5) continue;
+          const e = deltaE2000(srgb8ToLab([gpu[o], gpu[o + 1], gpu[o + 2]]), srgb8ToLab([cpu[o], cpu[o + 1], cpu[o + 2]]));
+          sum += e; max = Math.max(max, e); k++;
+        }
+        console.log(`${name}: CIEDE2000 GPU vs CPU reference over ${k} pixels: mean ${(sum / k).toFixed(3)}, max ${max.toFixed(3)}`);
+        expect(max).toBeLessThan(1);
+      }
     });
   }
 

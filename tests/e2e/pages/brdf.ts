@@ -396,7 +396,7 @@ function renderRegions(renderer: WebGLRenderer, material: FugitiveMaterial, scen
   material.uniforms.atlasMap.value = texture1x1([...atlasSrgb8, 255], true);
   whiteBalanceMatrix({ name: 'D65' }, material.uniforms.atlasWhiteBalance.value);
   slots.forEach((s, k) => setRegion(material, k, { label: s.label, mockupLayer: s.mockupLayer }));
-  material.setFeatures({ mode: 'mockup', diffuseOnly: true, debugOutput: 'none', useTangent: false, toneMapping: 'none' });
+  material.setFeatures({ mode: 'mockup', diffuseOnly: true, debugOutput: 'none', useTangent: false, toneMapping: 'none', modelPbr: 0 });
   // Straight down on the patch: screen x = world x (u), screen up = world -z (v).
   const half = 1.2, aspect = WIDTH / HEIGHT;
   const camera = new OrthographicCamera(-half, half, half / aspect, -half / aspect, 0.1, 10);
