@@ -7,7 +7,7 @@ import { MAX_LIGHTS } from './material/limits';
 import { sheenAlbedo, sheenLobe, sheenScaling, type SheenParams } from './sheenReference';
 
 export type Vec3 = [number, number, number];
-type Vec3Like = ArrayLike<number>;
+export type Vec3Like = ArrayLike<number>;
 
 /** Smallest GGX alpha either evaluation uses: keeps D finite for an 8-bit roughness of 0. */
 export const MIN_ALPHA = 0.002;
@@ -30,35 +30,6 @@ export interface BrdfParams {
    * then rho_s = 1 and specularLinear and f0 are not read.
    */
   f0Rgb?: Vec3Like;
-}
-
-/** glTF 2.0 metallic-roughness inputs, linear. */
-export interface MetallicRoughness {
-  baseLinear: Vec3Like;
-  metallic: number;
-  /** Perceptual roughness (alpha = roughness^2). */
-  roughness: number;
-  sheen?: SheenParams;
-}
-
-/**
- * The BrdfParams of a glTF metallic-roughness surface (shaders/modelPbr.glsl): diffuse = base (1 - m),
- * F0 = mix(0.04, base, m) per channel, alpha = roughness^2 (at least MIN_ALPHA).
- */
-export function modelPbrParams(mr: MetallicRoughness): BrdfParams {
-  const m = Math.min(Math.max(mr.metallic, 0), 1);
-  const r = Math.min(Math.max(mr.roughness, 0), 1);
-  const b = mr.baseLinear;
-  const alpha = Math.max(r * r, MIN_ALPHA);
-  return {
-    diffuseLinear: [b[0] * (1 - m), b[1] * (1 - m), b[2] * (1 - m)],
-    specularLinear: [1, 1, 1],
-    f0: 1,
-    f0Rgb: [0.04 + (b[0] - 0.04) * m, 0.04 + (b[1] - 0.04) * m, 0.04 + (b[2] - 0.04) * m],
-    alphaX: alpha,
-    alphaY: alpha,
-    ...(mr.sheen ? { sheen: mr.sheen } : {}),
-  };
 }
 
 const dot = (a: Vec3Like, b: Vec3Like): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -187,6 +187,24 @@ describe("the model's own materials where nothing is fugitive (SheenChair)", () 
     // The metal's own material (metallic 1, roughness 0.3) against the atlas with fibre defaults (what
     // main drew): a metal has no diffuse, so under the spot and the ambient most of its pixels darken,
     // and its colour comes only from the specular lobe.
+    // Frame time, own materials against the atlas alone (SwiftShader, beside other work: a figure to
+    // read, not to assert): the median of 7 still frames each, interleaved.
+    const frameMs = async () => page.evaluate(async () => {
+      const t0 = performance.now();
+      await window.fadeatlas.frame();
+      return performance.now() - t0;
+    });
+    const times: { own: number[]; atlas: number[] } = { own: [], atlas: [] };
+    for (let k = 0; k < 7; k++) {
+      for (const kind of ['own', 'atlas'] as const) {
+        await setView(page, { atlasOnly: kind === 'atlas' });
+        await frameMs(); // the first after a switch may compile
+        times[kind].push(await frameMs());
+      }
+    }
+    await setView(page, {});
+    const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
+    console.log(`frame (still, full view): own materials ${median(times.own).toFixed(1)} ms, atlas only ${median(times.atlas).toFixed(1)} ms (median of 7)`);
     const metal = rows.find((r) => r.own === 'metal')!.mesh;
     await zoomTo(page, metal, 0.12);
     const mask = await maskOf(page, metal);

@@ -1,7 +1,8 @@
 // Issue 15 item 5: the CPU twin of the model's own glTF metallic-roughness path (shaders/modelPbr.glsl,
 // brdfReference.modelPbrParams), against hand computations that do not go through evalBrdf's code.
 import { describe, expect, it } from 'vitest';
-import { ambientRadiance, evalBrdf, modelPbrParams, shadePixel, type Vec3 } from '../../../src/render/brdfReference';
+import { ambientRadiance, evalBrdf, shadePixel, type Vec3 } from '../../../src/render/brdfReference';
+import { modelPbrParams } from '../../../src/render/modelPbrReference';
 import type { LightParams } from '../../../src/render/material/lightParams';
 
 const N: Vec3 = [0, 0, 1], T: Vec3 = [1, 0, 0], B: Vec3 = [0, 1, 0];
