@@ -133,7 +133,10 @@ export async function readObj(path: string, text: string, read: ReadFile): Promi
     if (hasT) prim.setAttribute('TEXCOORD_0', doc.createAccessor().setType('VEC2').setArray(new Float32Array(T)).setBuffer(buffer));
     if (hasN) prim.setAttribute('NORMAL', doc.createAccessor().setType('VEC3').setArray(new Float32Array(N)).setBuffer(buffer));
     const mtl = materials.get(name);
-    const mat: Material = doc.createMaterial(name || 'default');
+    // An OBJ's material is a matte dielectric (MTL's diffuse colour, as a scan exports it): glTF's
+    // defaults (metallicFactor 1, roughnessFactor 1) would make it a metal, drawn without diffuse
+    // where the model's own material renders.
+    const mat: Material = doc.createMaterial(name || 'default').setMetallicFactor(0).setRoughnessFactor(1);
     if (mtl) {
       // Kd is an sRGB colour (as three.js's MTLLoader reads it); glTF factors are linear.
       mat.setBaseColorFactor([srgbToLinear(mtl.kd[0]), srgbToLinear(mtl.kd[1]), srgbToLinear(mtl.kd[2]), 1]);

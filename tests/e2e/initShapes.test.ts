@@ -49,6 +49,9 @@ interface Shape {
   make(dir: string): Promise<{ model: string; colours: Rgb[]; absent?: Rgb[] }>;
 }
 
+/** A colour-only dielectric, as a scan's exporter writes it (glTF's default metallicFactor is 1: a metal, no diffuse). */
+const matte = (doc: ReturnType<typeof newDoc>['doc'], name: string) => doc.createMaterial(name).setMetallicFactor(0).setRoughnessFactor(1);
+
 /** Moves a primitive's positions by dx (so parts that share UVs do not share space). */
 function shifted(p: ReturnType<typeof quad>, dx: number): ReturnType<typeof quad> {
   const a = p.getAttribute('POSITION')!;
@@ -63,8 +66,8 @@ const SHAPES: Shape[] = [
     name: 'a GLB of two materials (a factor, a PNG texture)',
     async make(dir) {
       const { doc, mesh } = newDoc();
-      const red = doc.createMaterial('red').setBaseColorFactor([0.8, 0.05, 0.02, 1]);
-      const green = doc.createMaterial('green').setBaseColorTexture(doc.createTexture('g').setImage(solidPng(8, 8, () => [40, 160, 60])).setMimeType('image/png'));
+      const red = matte(doc, 'red').setBaseColorFactor([0.8, 0.05, 0.02, 1]);
+      const green = matte(doc, 'green').setBaseColorTexture(doc.createTexture('g').setImage(solidPng(8, 8, () => [40, 160, 60])).setMimeType('image/png'));
       mesh.addPrimitive(quad(doc, 0, 0.5, 0, 1).setMaterial(red)).addPrimitive(quad(doc, 0.5, 1, 0, 1).setMaterial(green));
       return { model: await writeGlb(doc, dir), colours: [factorToSrgb8([0.8, 0.05, 0.02]), [40, 160, 60]] };
     },
@@ -75,7 +78,7 @@ const SHAPES: Shape[] = [
       const { doc, mesh } = newDoc();
       const jpeg = new Uint8Array(await sharp({ create: { width: 16, height: 16, channels: 3, background: { r: 200, g: 120, b: 40 } } }).jpeg({ quality: 95 }).toBuffer());
       const px = await sharp(jpeg).raw().toBuffer();
-      const m = doc.createMaterial('j').setBaseColorFactor([0.5, 1, 1, 1]).setBaseColorTexture(doc.createTexture('j').setImage(jpeg).setMimeType('image/jpeg'));
+      const m = matte(doc, 'j').setBaseColorFactor([0.5, 1, 1, 1]).setBaseColorTexture(doc.createTexture('j').setImage(jpeg).setMimeType('image/jpeg'));
       mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
       const expected = [0.5 * srgbToLinear(px[0] / 255), srgbToLinear(px[1] / 255), srgbToLinear(px[2] / 255)];
       return { model: await writeGlb(doc, dir), colours: [factorToSrgb8(expected)] };
@@ -93,8 +96,8 @@ const SHAPES: Shape[] = [
     name: 'a Draco-compressed GLB of two factors',
     async make(dir) {
       const { doc, mesh } = newDoc();
-      mesh.addPrimitive(quad(doc, 0, 0.5, 0, 1).setMaterial(doc.createMaterial('a').setBaseColorFactor([0.1, 0.3, 0.7, 1])))
-        .addPrimitive(quad(doc, 0.5, 1, 0, 1).setMaterial(doc.createMaterial('b').setBaseColorFactor([0.7, 0.6, 0.1, 1])));
+      mesh.addPrimitive(quad(doc, 0, 0.5, 0, 1).setMaterial(matte(doc, 'a').setBaseColorFactor([0.1, 0.3, 0.7, 1])))
+        .addPrimitive(quad(doc, 0.5, 1, 0, 1).setMaterial(matte(doc, 'b').setBaseColorFactor([0.7, 0.6, 0.1, 1])));
       const plain = await writeGlb(doc, dir, 'plain.glb');
       const model = join(dir, 'draco.glb');
       writeFileSync(model, await compressGlb(new Uint8Array(readFileSync(plain)), 'draco'));
@@ -105,8 +108,8 @@ const SHAPES: Shape[] = [
     name: 'two parts overlapping in TEXCOORD_0, laid out in TEXCOORD_1',
     async make(dir) {
       const { doc, mesh } = newDoc();
-      const a = quad(doc, 0, 1, 0, 1, [0, 0, 0.5, 0, 0.5, 1, 0, 1]).setMaterial(doc.createMaterial('a').setBaseColorFactor([0.6, 0.05, 0.05, 1]));
-      const b = shifted(quad(doc, 0, 1, 0, 1, [0.5, 0, 1, 0, 1, 1, 0.5, 1]), 1.2).setMaterial(doc.createMaterial('b').setBaseColorFactor([0.05, 0.05, 0.6, 1]));
+      const a = quad(doc, 0, 1, 0, 1, [0, 0, 0.5, 0, 0.5, 1, 0, 1]).setMaterial(matte(doc, 'a').setBaseColorFactor([0.6, 0.05, 0.05, 1]));
+      const b = shifted(quad(doc, 0, 1, 0, 1, [0.5, 0, 1, 0, 1, 1, 0.5, 1]), 1.2).setMaterial(matte(doc, 'b').setBaseColorFactor([0.05, 0.05, 0.6, 1]));
       mesh.addPrimitive(a).addPrimitive(b);
       return { model: await writeGlb(doc, dir), colours: [factorToSrgb8([0.6, 0.05, 0.05]), factorToSrgb8([0.05, 0.05, 0.6])] };
     },
@@ -246,8 +249,12 @@ describe('init -> validate -> bake -> open in the browser, per model shape', () 
       expect(await main(['bake', folder, '--no-ktx2'])).toBe(0);
       await page.setInputFiles('#open-files', folder);
       await page.waitForFunction((i) => window.fadeatlas.getState().objectId === i && window.fadeatlas.getState().state === 'ready', id, { timeout: 60_000 });
+      // Nothing is marked fugitive: every part draws its own glTF material (issue 15 item 5).
+      const meshes = await page.evaluate(() => window.fadeatlas.debug.meshMaterials());
+      expect(meshes.length).toBeGreaterThan(0);
+      expect(meshes.filter((m) => m.own === null), 'parts on the atlas-driven material').toEqual([]);
       const shot = await diffuseShot(id);
-      console.log(`${shape.name}: ${expectColours(shot, colours, absent)}`);
+      console.log(`${shape.name}: ${meshes.length} part(s) on their own material; ${expectColours(shot, colours, absent)}`);
       expect(errorsOf(page)).toEqual([]);
     });
   });

@@ -48,7 +48,7 @@ export async function writeGlb(doc: Document, dir: string, name = 'model.glb'): 
 export function addTransformedRedBlue(doc: Document, mesh: ReturnType<Document['createMesh']>): void {
   const tt = doc.createExtension(KHRTextureTransform).setRequired(true);
   const tex = doc.createTexture('rb').setImage(solidPng(64, 4, (x) => (x < 32 ? [220, 20, 20] : [20, 20, 220]))).setMimeType('image/png');
-  const m = doc.createMaterial('t').setBaseColorTexture(tex);
+  const m = doc.createMaterial('t').setMetallicFactor(0).setRoughnessFactor(1).setBaseColorTexture(tex);
   m.getBaseColorTextureInfo()!.setExtension('KHR_texture_transform', tt.createTransform().setOffset([0.5, 0]).setScale([0.5, 1]));
   mesh.addPrimitive(quad(doc, 0, 1, 0, 1).setMaterial(m));
 }

@@ -169,6 +169,9 @@ describe('fadeatlas init on generated models', () => {
     expect([reds.length, blues.length]).toEqual([1, 1]);
     expect(reds[0].share).toBeGreaterThan(0.4);
     expect(blues[0].share).toBeGreaterThan(0.4);
+    // MTL materials are matte dielectrics: not glTF's default metallicFactor 1 (a metal without diffuse)
+    const written = await new NodeIO().read(join(r.folder, 'model.glb'));
+    expect(written.getRoot().listMaterials().map((m) => [m.getMetallicFactor(), m.getRoughnessFactor()])).toEqual([[0, 1], [0, 1]]);
     await validates(r.folder);
   });
 
