@@ -9,7 +9,10 @@ import { baseColourSource, variantNames, type BaseColourSource } from './baseCol
 import { uvSetsOf, uvSetStats, chooseUvSet, fits, type UvSetStats } from './uvSets';
 import { bakeAtlas } from './bakeAtlas';
 import { imageSignature, type DecodeImage } from './image';
-import { modelSheen } from './modelSheen';
+import { modelSheen, primitiveArea } from './modelSheen';
+
+/** Above this share of the surface, fully metallic materials get a warning: a garment is no metal. */
+export const METAL_SURFACE_WARN_SHARE = 0.5;
 import { proposeRegions, type Proposal } from './proposeRegions';
 import { moveUvSetToZero, dropBaseColour, relaxForReaders } from './rewriteModel';
 import { InitError } from './initError';
@@ -117,6 +120,27 @@ export async function initCore(
   const sheen = await modelSheen(prims, sources.map((s) => s.material), deps.decodeImage);
   if (sheen) {
     log(`sheen from KHR_materials_sheen of "${sheen.material}" (${(100 * sheen.share).toFixed(0)} % of the surface): colour ${sheen.sheen.colour.join(', ')} (linear), roughness ${sheen.sheen.roughness}; it applies to the whole model outside the regions`);
+  }
+
+  // glTF's metallicFactor defaults to 1: an export that states none makes every material a metal,
+  // which the app draws as one (no diffuse colour) where nothing is fugitive. A few metal parts
+  // (buttons, a chair's bolts) are real; most of a textile's surface is not.
+  const metalNames = new Set<string>();
+  let metalArea = 0;
+  let totalArea = 0;
+  prims.forEach((p, i) => {
+    const a = primitiveArea(p);
+    totalArea += a;
+    const m = sources[i].material;
+    if (m && m.getMetallicFactor() >= 0.5 && !m.getMetallicRoughnessTexture()) {
+      metalArea += a;
+      metalNames.add(m.getName() || 'unnamed');
+    }
+  });
+  if (totalArea > 0 && metalArea / totalArea > METAL_SURFACE_WARN_SHARE) {
+    const names = [...metalNames].slice(0, 4).map((n) => `"${n}"`).join(', ') + (metalNames.size > 4 ? `, and ${metalNames.size - 4} more` : '');
+    warn(`${(100 * metalArea / totalArea).toFixed(0)} % of the surface has a fully metallic material (${names}: metallicFactor 0.5 or more, and no metallic-roughness map; glTF's default, when a file states none, is 1): ` +
+      'where nothing is fugitive the app draws it as a metal, without diffuse colour; a textile is a dielectric: set its metallicFactor to 0 in the model');
   }
 
   progress(0.2, 'measuring the UV sets');

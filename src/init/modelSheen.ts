@@ -9,7 +9,7 @@ import type { SheenSpec } from '../dataset';
 import type { DecodeImage } from './image';
 
 /** World-independent area of a primitive's triangles (model units²), for choosing the dominant material. */
-function primitiveArea(prim: Primitive): number {
+export function primitiveArea(prim: Primitive): number {
   const pos = prim.getAttribute('POSITION');
   if (!pos) return 0;
   const idx = prim.getIndices();

@@ -175,7 +175,22 @@ describe('fadeatlas init on generated models', () => {
     await validates(r.folder);
   });
 
-  it('refuses what it cannot use, by name', async () => {
+  it('warns when most of the surface is a metal (glTF\'s default metallicFactor 1), not for a few metal parts', async () => {
+    const dir = tmp();
+    const make = (metalSmall: boolean, metalLarge: boolean) => {
+      const { doc, mesh } = newDoc();
+      const mat = (name: string, metal: boolean) => (metal ? doc.createMaterial(name) : doc.createMaterial(name).setMetallicFactor(0));
+      // a small part (u 0..0.2, 20 % of the area) and a large one (u 0.2..1)
+      mesh.addPrimitive(quad(doc, 0, 0.2, 0, 1).setMaterial(mat('bolt', metalSmall))).addPrimitive(quad(doc, 0.2, 1, 0, 1).setMaterial(mat('velvet', metalLarge)));
+      return doc;
+    };
+    const warnings = async (doc: ReturnType<typeof make>, name: string) => (await runInit(await writeGlb(doc, dir, `${name}.glb`), opts(join(dir, name)), quiet)).warnings.join('\n');
+    expect(await warnings(make(true, true), 'all')).toMatch(/^100 % of the surface has a fully metallic material \("bolt", "velvet": metallicFactor 0\.5 or more/m);
+    expect(await warnings(make(false, true), 'large')).toMatch(/^80 % of the surface has a fully metallic material \("velvet"/m);
+    expect(await warnings(make(true, false), 'small')).not.toMatch(/metallic/);
+  });
+
+    it('refuses what it cannot use, by name', async () => {
     const dir = tmp();
     writeFileSync(join(dir, 'x.stl'), 'solid');
     await expect(runInit(join(dir, 'x.stl'), opts(join(dir, 'o')), quiet)).rejects.toThrow(/init reads \.glb, \.gltf and \.obj/);
