@@ -8,7 +8,16 @@ import { SHEEN_ALBEDO_TABLE_F32 } from '../sheenReference';
 
 export { MAX_LIGHTS, MAX_REGIONS };
 
-export interface FugitiveUniforms {
+/** The model's own maps (issue 15 item 5), each with a `Transform` (KHR_texture_transform) and a `Channel` (UV set) uniform. */
+export const MODEL_MAP_NAMES = ['modelMap', 'modelNormalMap', 'modelMetalRoughMap', 'modelAoMap', 'modelSheenColorMap', 'modelSheenRoughnessMap'] as const;
+export type ModelMapName = (typeof MODEL_MAP_NAMES)[number];
+
+/** Per model map: the texture, its transform and its UV set (built by one loop in createFugitiveUniforms). */
+type ModelMapUniforms = { [K in ModelMapName]: { value: Texture | null } }
+  & { [K in ModelMapName as `${K}Transform`]: { value: Matrix3 } }
+  & { [K in ModelMapName as `${K}Channel`]: { value: number } };
+
+export interface FugitiveUniforms extends ModelMapUniforms {
   [name: string]: { value: unknown };
   // Maps. The atlas and mockup diffuse are sRGB (decoded by the GPU), the rest linear.
   atlasMap: { value: Texture | null };
@@ -70,29 +79,7 @@ export interface FugitiveUniforms {
   modelNormalYSign: { value: number };
   /** Linear sheen colour, sheen roughness (KHR_materials_sheen); colour 0: none. */
   modelSheenFactor: { value: Vector4 };
-  modelMap: { value: Texture | null };
-  modelMapTransform: { value: Matrix3 };
-  modelMapChannel: { value: number };
-  modelNormalMap: { value: Texture | null };
-  modelNormalMapTransform: { value: Matrix3 };
-  modelNormalMapChannel: { value: number };
-  modelMetalRoughMap: { value: Texture | null };
-  modelMetalRoughMapTransform: { value: Matrix3 };
-  modelMetalRoughMapChannel: { value: number };
-  modelAoMap: { value: Texture | null };
-  modelAoMapTransform: { value: Matrix3 };
-  modelAoMapChannel: { value: number };
-  modelSheenColorMap: { value: Texture | null };
-  modelSheenColorMapTransform: { value: Matrix3 };
-  modelSheenColorMapChannel: { value: number };
-  modelSheenRoughnessMap: { value: Texture | null };
-  modelSheenRoughnessMapTransform: { value: Matrix3 };
-  modelSheenRoughnessMapChannel: { value: number };
 }
-
-/** The model's own maps (issue 15 item 5), each with a `Transform` (KHR_texture_transform) and a `Channel` (UV set) uniform. */
-export const MODEL_MAP_NAMES = ['modelMap', 'modelNormalMap', 'modelMetalRoughMap', 'modelAoMap', 'modelSheenColorMap', 'modelSheenRoughnessMap'] as const;
-export type ModelMapName = (typeof MODEL_MAP_NAMES)[number];
 
 /** Silk-like defaults: weak white sheen, F0 of a dielectric fibre (n ≈ 1.55), moderately rough. */
 export const FIBRE_DEFAULTS = Object.freeze({

@@ -103,16 +103,19 @@ const baseSurface: SurfaceBytes = {
 const front = { position: [0, 1.1, 2.4] as [number, number, number], target: [0, 0.15, 0] as [number, number, number], fovDeg: 40 };
 const grazingCamera = { position: [0.1, 0.09, 2.6] as [number, number, number], target: [0, 0.12, 0] as [number, number, number], fovDeg: 40 };
 
+/** A warm spot, a cool directional fill and a daylight ambient (the first and the model-pbr-metal scenes). */
+const stageRig: BrdfScene['lights'] = [
+  { type: 'spot', kelvin: 3500, intensity: 9, position: [1.2, 2.2, 1.6], target: [0, 0, 0], angleDeg: 35, penumbra: 0.3 },
+  { type: 'directional', kelvin: 6600, intensity: 1.2, position: [-2, 3, 1], target: [0, 0, 0] },
+  { type: 'ambient', kelvin: 6500, intensity: 0.12 },
+];
+
 const scenes: BrdfScene[] = [
   {
     name: 'iso-f0-0.02',
     mode: 'mockup', useTangent: false, toneMapping: 'none', exposure: 1,
     surface: baseSurface, atlasSrgb8: [128, 128, 128],
-    lights: [
-      { type: 'spot', kelvin: 3500, intensity: 9, position: [1.2, 2.2, 1.6], target: [0, 0, 0], angleDeg: 35, penumbra: 0.3 },
-      { type: 'directional', kelvin: 6600, intensity: 1.2, position: [-2, 3, 1], target: [0, 0, 0] },
-      { type: 'ambient', kelvin: 6500, intensity: 0.12 },
-    ],
+    lights: stageRig,
     camera: front,
   },
   {
@@ -301,11 +304,7 @@ const scenes: BrdfScene[] = [
     mode: 'today', useTangent: false, toneMapping: 'none', exposure: 1,
     surface: baseSurface, atlasSrgb8: [200, 170, 120],
     modelPbr: { baseColorFactor: [0.9, 0.8, 0.7], metallic: 0.85, roughness: 0.35 }, // not 1: the test wants no black pixel, and a metal facing only the ambient is black
-    lights: [
-      { type: 'spot', kelvin: 3500, intensity: 9, position: [1.2, 2.2, 1.6], target: [0, 0, 0], angleDeg: 35, penumbra: 0.3 },
-      { type: 'directional', kelvin: 6600, intensity: 1.2, position: [-2, 3, 1], target: [0, 0, 0] },
-      { type: 'ambient', kelvin: 6500, intensity: 0.12 },
-    ],
+    lights: stageRig,
     camera: front,
   },
   {
