@@ -29,7 +29,7 @@ export { loadDetailCube, planDetailCube } from './loadDetailCube';
 export type { CubeSample, DetailCube, DetailCubePlan } from './loadDetailCube';
 export { assetPaths } from './assetPaths';
 export { zipStore, crc32, type ZipEntry } from './zipStore';
-export { unmixingFiles } from './unmixingFiles';
+export { unmixingFiles, tilePath } from './unmixingFiles';
 export type { AssetReference } from './assetPaths';
 export { displayOf, DEFAULT_DISPLAY } from './display';
 export { regionRulesOf, RegionRulesError } from './regionRules';

@@ -11,6 +11,11 @@ interface Level {
   rows: number;
 }
 
+/** unmixing.json's tiles.path with {map}, {level}, {x} and {y} filled in (a path relative to the index file). */
+export function tilePath(template: string, map: string, level: number, x: number, y: number): string {
+  return template.replace('{map}', map).replace('{level}', String(level)).replace('{x}', String(x)).replace('{y}', String(y));
+}
+
 const nonNegativeInt = (v: unknown): v is number => Number.isSafeInteger(v) && (v as number) >= 0;
 
 /** Files named by an unmixing.json's JSON value `index`; `file` names it in messages. */
@@ -45,7 +50,7 @@ export function unmixingFiles(index: unknown, file: string): string[] {
       for (const l of levels) {
         for (let y = 0; y < l.rows; y++) {
           for (let x = 0; x < l.columns; x++) {
-            const path = t.path.replace('{map}', m.id).replace('{level}', String(l.level)).replace('{x}', String(x)).replace('{y}', String(y));
+            const path = tilePath(t.path, m.id, l.level, x, y);
             add(`tiles (map ${m.id}, level ${l.level}, tile ${x}_${y})`, path);
           }
         }

@@ -117,7 +117,8 @@ export async function initCore(
   progress(0.1, 'decoding the base-colour textures');
   const sources = await Promise.all(prims.map((p) => baseColourSource(p, options.variant, deps.decodeImage)));
   // Issue 18: the model's own sheen (KHR_materials_sheen), for the texels outside the regions.
-  const sheen = await modelSheen(prims, sources.map((s) => s.material), deps.decodeImage);
+  const areas = prims.map(primitiveArea);
+  const sheen = await modelSheen(prims, sources.map((s) => s.material), deps.decodeImage, areas);
   if (sheen) {
     log(`sheen from KHR_materials_sheen of "${sheen.material}" (${(100 * sheen.share).toFixed(0)} % of the surface): colour ${sheen.sheen.colour.join(', ')} (linear), roughness ${sheen.sheen.roughness}; it applies to the whole model outside the regions`);
   }
@@ -128,8 +129,8 @@ export async function initCore(
   const metalNames = new Set<string>();
   let metalArea = 0;
   let totalArea = 0;
-  prims.forEach((p, i) => {
-    const a = primitiveArea(p);
+  prims.forEach((_, i) => {
+    const a = areas[i];
     totalArea += a;
     const m = sources[i].material;
     if (m && m.getMetallicFactor() >= 0.5 && !m.getMetallicRoughnessTexture()) {

@@ -48,11 +48,14 @@ export interface ModelSheen {
 }
 
 /** The dominant sheen of the primitives' (variant-chosen) materials, or null when none has KHR_materials_sheen. */
-export async function modelSheen(prims: readonly Primitive[], materials: readonly (Material | null)[], decodeImage: DecodeImage): Promise<ModelSheen | null> {
+/** `areas`: each primitive's primitiveArea, when the caller has them already. */
+export async function modelSheen(
+  prims: readonly Primitive[], materials: readonly (Material | null)[], decodeImage: DecodeImage, areas: readonly number[] = prims.map(primitiveArea),
+): Promise<ModelSheen | null> {
   const areaOf = new Map<Material, number>();
   let total = 0;
   prims.forEach((p, i) => {
-    const a = primitiveArea(p);
+    const a = areas[i];
     total += a;
     const m = materials[i];
     if (m && m.getExtension<Sheen>('KHR_materials_sheen')) areaOf.set(m, (areaOf.get(m) ?? 0) + a);

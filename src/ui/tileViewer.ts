@@ -2,6 +2,7 @@
 // it draws only the tiles of the level that matches the zoom and the part in view, fetching
 // each once (a bounded cache), so a map of any size costs what the screen shows. Self-contained:
 // the detail panel and the curator each mount one.
+import { tilePath } from '../dataset';
 
 export interface TileLevel {
   level: number;
@@ -91,7 +92,7 @@ export function createTileViewer(indexUrl: URL, index: TileIndex, options: TileV
   let destroyed = false;
 
   const urlOf = (level: number, x: number, y: number): string =>
-    new URL(index.path.replace('{map}', encodeURIComponent(map)).replace('{level}', String(level)).replace('{x}', String(x)).replace('{y}', String(y)), indexUrl).href;
+    new URL(tilePath(index.path, encodeURIComponent(map), level, x, y), indexUrl).href;
 
   const resolve = options.resolve ?? ((href: string) => href);
   const tileImage = (url: string): HTMLImageElement | null => {
