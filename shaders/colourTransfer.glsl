@@ -44,3 +44,58 @@ vec3 transferRegionColour(vec3 atlasLinear, int s) {
   lab = transferLab(lab, regionSourceMeanLab[s], regionSourceSdLab[s], regionTargetMeanLab[s], regionTargetSdLab[s]);
   return labToLinearSrgbInGamut(lab);
 }
+
+// Issue 14: per-texel restoration along the region's fading curve (the spectral modes' slot
+// fadeCurveSlot; -1: none). Each texel's own share of the object's light dose is read off the curve
+// by its chromaticity (shading does not move it), and the texel moves by the curve's change from that
+// share to the share times the dose ratio at t, per channel. Mirrors src/render/fadeRestore.ts.
+uniform int fadeCurveSlot;
+uniform vec4 fadeCurve[FADE_CURVE_SAMPLES]; // rgb: linear albedo; w: share of today's object dose
+uniform vec3 fadeCurveCalibration;
+uniform float fadeCurveDoseRatio;
+uniform float fadeCurveMeanShare;
+
+vec3 fadeCurveAt(float share) {
+  int i = 0;
+  for (int j = 0; j < FADE_CURVE_SAMPLES - 2; j++) {
+    if (share > fadeCurve[j + 1].w) i = j + 1;
+  }
+  float span = fadeCurve[i + 1].w - fadeCurve[i].w;
+  float f = clamp(span > 0.0 ? (share - fadeCurve[i].w) / span : 0.0, 0.0, 1.0);
+  return mix(fadeCurve[i].rgb, fadeCurve[i + 1].rgb, f);
+}
+
+float fadeShareOf(vec3 x) {
+  vec3 y = x * fadeCurveCalibration;
+  float sum = y.r + y.g + y.b;
+  if (!(sum > 1e-4)) return fadeCurveMeanShare;
+  vec2 p = y.rg / sum;
+  float best = 1e30;
+  float share = fadeCurveMeanShare;
+  vec3 c0 = fadeCurve[0].rgb;
+  vec2 a = c0.rg / (c0.r + c0.g + c0.b);
+  for (int i = 1; i < FADE_CURVE_SAMPLES; i++) {
+    vec3 c = fadeCurve[i].rgb;
+    vec2 b = c.rg / (c.r + c.g + c.b);
+    vec2 d = b - a;
+    float len2 = dot(d, d);
+    float f = len2 > 0.0 ? clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+    vec2 e = a + f * d - p;
+    float dist = dot(e, e);
+    if (dist < best) {
+      best = dist;
+      share = mix(fadeCurve[i - 1].w, fadeCurve[i].w, f);
+    }
+    a = b;
+  }
+  return share;
+}
+
+// x: the atlas colour in the region's relit albedo space (regionTransferMatrix applied); linear out, in gamut.
+vec3 restoreAlongCurve(vec3 x) {
+  float share = fadeShareOf(x);
+  vec3 from = fadeCurveAt(share);
+  vec3 to = fadeCurveAt(share * fadeCurveDoseRatio);
+  vec3 c = x * to / max(from, vec3(1e-4));
+  return inUnitCube(c) ? c : labToLinearSrgbInGamut(linearSrgbToLab(c));
+}

@@ -112,8 +112,10 @@ Surface regionSurface(Surface scan, vec3 atlasLinear, vec2 uv, vec2 uvDx, vec2 u
   Surface r = scan;
   if (regionMockupLayer[k] >= 0) r = mockupSurface(uv, uvDx, uvDy, k);
 #if FUGITIVE_MODE == 2
-  // Spectral and reference modes change the colour only: the surface channels stay.
-  r.diffuse = transferRegionColour(regionTransferMatrix[k] * atlasLinear, k);
+  // Spectral and reference modes change the colour only: the surface channels stay. The spectral
+  // model's region restores each texel along its fading curve (issue 14), the others by statistics.
+  vec3 x = regionTransferMatrix[k] * atlasLinear;
+  r.diffuse = k == fadeCurveSlot ? restoreAlongCurve(x) : transferRegionColour(x, k);
 #endif
   // RGB albedo relit through the region's known spectra (identity: the per-channel product).
   r.diffuse = regionAlbedoMatrix[k] * r.diffuse;

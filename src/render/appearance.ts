@@ -2,7 +2,8 @@
 // which evidence (a mockup layer, a spectral target at time t, a reference photo's statistics),
 // and the lights. Applying a state writes uniforms (and flips defines only when the mode changes).
 import { roughnessRotationEncoding, type LightSpec, type ObjectManifest } from '../dataset';
-import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, MAX_REGIONS, type FugitiveMaterial, type LightParams } from './material';
+import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, setFadeCurve, MAX_REGIONS, type FadeCurveParams, type FugitiveMaterial, type LightParams } from './material';
+import { curveCalibration } from './fadeRestore';
 import { viewAdaptationMatrixRgb, type LightSource, type ViewAdaptation } from '../colour';
 import { DEFAULT_DISPLAY } from '../spectral';
 import type { LabStats } from './colourTransfer';
@@ -28,6 +29,12 @@ export interface TargetProvider {
    * With `mapLight` the map's RGB is as captured under that light (not yet white-balanced).
    */
   relight?(regionIndex: number, light: LightSource, mapLight?: LightSource): ArrayLike<number> | null;
+  /**
+   * Issue 14: the region's fading curve under `light` (spectral evidence) and the object's dose at
+   * `tYears` over today's: the shader restores each texel along it by its own share of the dose.
+   * Null where the model has none (no dose today, another region).
+   */
+  fadingCurve?(regionIndex: number, tYears: number, light: LightSetting): { shares: ArrayLike<number>; rgb: ArrayLike<number>; meanShare: number; doseRatio: number } | null;
 }
 
 const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -46,6 +53,24 @@ function relitScanStats(sample: Float32Array, matrix: ArrayLike<number>): LabSta
   let stats = byMatrix.get(sample);
   if (!stats) byMatrix.set(sample, (stats = relitLabStats(sample, matrix)));
   return stats;
+}
+
+// The relit sample's mean linear colour per sample and matrix: the fading curve's calibration point.
+const relitMeanMemo = new WeakMap<ArrayLike<number>, WeakMap<Float32Array, [number, number, number]>>();
+function relitScanMean(sample: Float32Array, m: ArrayLike<number>): [number, number, number] {
+  let byMatrix = relitMeanMemo.get(m);
+  if (!byMatrix) relitMeanMemo.set(m, (byMatrix = new WeakMap()));
+  let mean = byMatrix.get(sample);
+  if (!mean) {
+    const sum = [0, 0, 0];
+    const n = sample.length / 3;
+    for (let i = 0; i < n; i++) {
+      const r = sample[i * 3], g = sample[i * 3 + 1], b = sample[i * 3 + 2];
+      for (let c = 0; c < 3; c++) sum[c] += m[c * 3] * r + m[c * 3 + 1] * g + m[c * 3 + 2] * b;
+    }
+    byMatrix.set(sample, (mean = [sum[0] / n, sum[1] / n, sum[2] / n]));
+  }
+  return mean;
 }
 
 function mul3(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
@@ -187,6 +212,7 @@ export function applyAppearance(
     setViewAdaptation(mat, view);
     setFibreSheen(mat, manifest.model.sheen); // issue 18: the model's own sheen outside the regions
     clearRegions(mat);
+    let fade: (FadeCurveParams & { slot: number }) | null = null;
     slots.forEach((ri, slot) => {
       const label = ri + 1;
       const fugitive = regions[ri].fugitive !== false;
@@ -236,6 +262,9 @@ export function applyAppearance(
             transferMatrix = mul3(m, balanceRowMajor);
             source = { count: source.count, meanLab: relitScan.meanLab as [number, number, number], sdLab: relitScan.sdLab as [number, number, number] };
             target = withSpreadFloor(spectral, source);
+            // Issue 14: the region restored texel by texel along the model's fading curve where it has one.
+            const curve = fade ? null : targets.fadingCurve?.(ri, state.timeYears, state.light) ?? null;
+            if (curve && sample) fade = { slot, ...curve, calibration: curveCalibration(curve, relitScanMean(sample, m)) };
           } else if (spectral) target = withSpreadFloor(spectral, source);
           else albedoMatrix = relight();
         } else if (kind === 'reference' && photoId) {
@@ -258,5 +287,8 @@ export function applyAppearance(
         sheen: mockup?.spec.sheen ?? regions[ri].sheen ?? manifest.model.sheen,
       });
     });
+    // (Assigned inside the forEach callback, which TypeScript's narrowing does not follow.)
+    const restore = fade as (FadeCurveParams & { slot: number }) | null;
+    setFadeCurve(mat, restore?.slot ?? -1, restore);
   }
 }

@@ -2,9 +2,9 @@
 // the region's spectra, so "Restored (mockup)" and "Restored (spectral)" show the same made state of
 // the fugitive region (before, the dress's mockup was olive against a turquoise spectral made state).
 // Region mean colour (CIELAB of the rendered pixels) in both modes at "made", under the daylight key.
-// The dress only: on the kimono the view shows the front, the region's most faded part, which the
-// relative transfer restores by the region's mean change, so in view it stays lighter than the uniform
-// mockup (9.4 in view, 5.8 over the whole region: tests/unit/render/captureWhiteBalance.test.ts).
+// On the kimono the view shows the front, the region's most faded part: restored by the region's mean
+// change it stayed lighter than the uniform mockup (9.4 in view); restored texel by texel along the
+// fading curve (each texel's own dose) it comes back to the made colour like the rest of the region.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { writeFileSync } from 'node:fs';
 import { encode } from 'fast-png';
@@ -36,7 +36,7 @@ async function madeIn(page: Page, mode: 'mockup' | 'spectral'): Promise<RgbaShot
   return canvasRgba(page);
 }
 
-describe.each(['dress'])('made state of %s by mockup and by spectral unmixing', (id) => {
+describe.each(['dress', 'kimono'])('made state of %s by mockup and by spectral unmixing', (id) => {
   it('agree within 6 CIEDE2000 (region mean, diffuse colour)', async () => {
     const page = await chromium.open(`object=${id}`);
     const mask = await fugitiveRegionMask(page);

@@ -6,6 +6,7 @@
 import { loadDetailCube, loadSpectraForObject, ManifestError, formatProblems, displayOf, resolveInsideFolder } from '../../dataset';
 import { activeBudget } from '../../render/budgetState';
 import type { SpectralModel, Timeline } from '../../spectral/timeline';
+import type { FadingCurve } from '../../spectral/timeline/fadingCurve';
 import type { DisplayConditions, HyperCube } from '../../spectral';
 import type { CubeSample } from '../../dataset';
 import type { ObjectScene } from '../../render/objectScene';
@@ -36,6 +37,12 @@ export interface LoadedSpectralEvidence extends SpectralEvidence {
   imageAt(tYears: number, kelvin: number, out: Uint8ClampedArray): Uint8ClampedArray;
   /** New display conditions (the curator's): the timeline's years are re-read at them. */
   setDisplay(display: DisplayConditions): void;
+  /**
+   * Issue 14: the region's fading curve under the light, in the shader's albedo space, out to the
+   * timeline's far end (and at least twice today's dose), with the object's dose at tYears over today's.
+   * Null where the object has no dose today.
+   */
+  fadingCurveAt(tYears: number, light: LightSetting): (FadingCurve & { doseRatio: number }) | null;
 }
 
 export type SpectralOutcome = { evidence: LoadedSpectralEvidence | null; unavailable: string | null };
@@ -103,7 +110,7 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
   // The timeline model (and the unmixing it runs) loads only for objects that have spectral evidence.
-  const { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, detailImageSrgb } = await import('../../spectral/timeline');
+  const { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await import('../../spectral/timeline');
   let model: SpectralModel;
   let timeline: Timeline;
   // The model keeps what it needs (abundances, doses); the cube itself is not kept past this call.
@@ -116,6 +123,7 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
   }
   const out = createDetailColourStats();
   let lastKey = '';
+  const curves = new Map<string, FadingCurve | null>();
   const evidence: LoadedSpectralEvidence = {
       model,
       timeline,
@@ -125,6 +133,21 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
         display = d;
         evidence.timeline = buildTimeline(model, d);
         lastKey = '';
+        curves.clear();
+      },
+      fadingCurveAt(tYears: number, light: LightSetting) {
+        const d0 = model.todayDoseLuxHours;
+        if (!(d0 > 0)) return null;
+        // Every texel's share times the dose ratio stays on the curve to the timeline's far end.
+        const maxShare = Math.max(2, (1.5 * doseAtYears(model, evidence.timeline.futureYears, display)) / d0);
+        const key = `${lightKey(light)}|${maxShare}`;
+        let curve = curves.get(key);
+        if (curve === undefined) {
+          curve = regionFadingCurve(model, lightSourceIlluminant(lightSourceOf(light)), maxShare);
+          if (curves.size > 64) curves.clear(); // a kelvin slider's worth of lights
+          curves.set(key, curve);
+        }
+        return curve ? { ...curve, doseRatio: doseAtYears(model, tYears, display) / d0 } : null;
       },
       todayDoseLuxHours: model.todayDoseLuxHours,
       // The kelvin on its own locus, as the key light has it (it was Planckian at every kelvin).
@@ -174,6 +197,7 @@ export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
         const at = evidence.statsAt(regionIndex, tYears, light);
         return at ? relativeTarget(scan, today, at) : null;
       },
+      fadingCurve: (regionIndex, tYears, light) => (regionIndex === evidence.regionIndex ? evidence.fadingCurveAt(tYears, light) : null),
       // The RGB maps of the modelled region (mockups, reference photos) relit through its endmember
       // spectra: any mix of them is relit exactly where the fit is (reflectance is linear in abundance).
       // mapLight: the light the map was captured under (a mockup's stated light; default D65, a

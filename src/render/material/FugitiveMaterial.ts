@@ -11,7 +11,7 @@
 // atlasMap: photogrammetry atlas, sRGB. segmentationMap: 8-bit label ids, NearestFilter, no mipmaps.
 import { GLSL3, RawShaderMaterial, DoubleSide, type Side } from 'three';
 import { createFugitiveUniforms, type FugitiveUniforms } from './fugitiveUniforms';
-import { MAX_LIGHTS, MAX_REGIONS } from './limits';
+import { FADE_CURVE_SAMPLES, MAX_LIGHTS, MAX_REGIONS } from './limits';
 import { FUGITIVE_FRAGMENT_SHADER, FUGITIVE_VERTEX_SHADER } from './shaderChunks';
 
 /** today: the scan's colour with fibre defaults; mockup: regions take their mockup's 13 channels;
@@ -98,6 +98,7 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
     // Array sizes: one definition in TS, injected so the shader's arrays match the uniforms.
     MAX_LIGHTS,
     MAX_REGIONS,
+    FADE_CURVE_SAMPLES,
     FUGITIVE_MODE: MODE_DEFINE[f.mode],
     TONE_MAPPING: TONE_DEFINE[f.toneMapping],
     DEBUG_OUTPUT: DEBUG_DEFINE[f.debugOutput],

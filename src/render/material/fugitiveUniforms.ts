@@ -3,10 +3,10 @@
 // allocates nothing; three.js uploads them as they are.
 import { Matrix3, Vector3, Vector4, type Texture } from 'three';
 
-import { MAX_LIGHTS, MAX_REGIONS } from './limits';
+import { FADE_CURVE_SAMPLES, MAX_LIGHTS, MAX_REGIONS } from './limits';
 import { SHEEN_ALBEDO_TABLE_F32 } from '../sheenReference';
 
-export { MAX_LIGHTS, MAX_REGIONS };
+export { FADE_CURVE_SAMPLES, MAX_LIGHTS, MAX_REGIONS };
 
 /** The model's own maps (issue 15 item 5), each with a `Transform` (KHR_texture_transform) and a `Channel` (UV set) uniform. */
 export const MODEL_MAP_NAMES = ['modelMap', 'modelNormalMap', 'modelMetalRoughMap', 'modelAoMap', 'modelSheenColorMap', 'modelSheenRoughnessMap'] as const;
@@ -62,6 +62,16 @@ export interface FugitiveUniforms extends ModelMapUniforms {
   regionTargetMeanLab: { value: Float32Array };
   regionTargetSdLab: { value: Float32Array };
   regionOverlayColour: { value: Float32Array };
+  /**
+   * Issue 14: per-texel restoration along the region's fading curve (spectral modes, fadeRestore.ts):
+   * the slot it applies to (-1: none), the curve (rgb albedo, share in .w), the scan-to-curve
+   * calibration, the object's dose ratio at t and the region's mean share (a black texel's).
+   */
+  fadeCurveSlot: { value: number };
+  fadeCurve: { value: Float32Array };
+  fadeCurveCalibration: { value: Vector3 };
+  fadeCurveDoseRatio: { value: number };
+  fadeCurveMeanShare: { value: number };
   // Lights (MAX_LIGHTS each) and the ambient term.
   lightCount: { value: number };
   lightType: { value: Int32Array };
@@ -129,6 +139,11 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     regionTargetMeanLab: { value: new Float32Array(MAX_REGIONS * 3) },
     regionTargetSdLab: { value: new Float32Array(MAX_REGIONS * 3).fill(1) },
     regionOverlayColour: { value: regionOverlayColour },
+    fadeCurveSlot: { value: -1 },
+    fadeCurve: { value: new Float32Array(FADE_CURVE_SAMPLES * 4) },
+    fadeCurveCalibration: { value: new Vector3(1, 1, 1) },
+    fadeCurveDoseRatio: { value: 1 },
+    fadeCurveMeanShare: { value: 1 },
     lightCount: { value: 0 },
     lightType: { value: new Int32Array(MAX_LIGHTS) },
     lightColour: { value: new Float32Array(MAX_LIGHTS * 3) },

@@ -5,3 +5,5 @@
 export const MAX_LIGHTS = 4;
 /** Region slots of the segmentation atlas a material shades (fugitive first). */
 export const MAX_REGIONS = 4;
+/** Samples of the region's fading curve (issue 14's per-texel restoration): the spectral model builds that many. */
+export { FADING_CURVE_SAMPLES as FADE_CURVE_SAMPLES } from '../../spectral/timeline/fadingCurve';

@@ -1,7 +1,7 @@
 // Fills FugitiveMaterial's region slots: which segmentation label a slot answers to, its mockup
 // layer and physical tiling, and its colour-transfer statistics (CIELAB, D65).
 import type { FugitiveUniforms } from './fugitiveUniforms';
-import { MAX_REGIONS } from './fugitiveUniforms';
+import { FADE_CURVE_SAMPLES, MAX_REGIONS } from './fugitiveUniforms';
 import type { LabStats } from '../colourTransfer';
 
 export type RotationEncoding = 'angle' | 'doubledAngle';
@@ -114,6 +114,7 @@ export function clearRegion(material: { uniforms: FugitiveUniforms }, slot: numb
 
 export function clearRegions(material: { uniforms: FugitiveUniforms }): void {
   for (let s = 0; s < MAX_REGIONS; s++) clearRegion(material, s);
+  material.uniforms.fadeCurveSlot.value = -1;
 }
 
 /**
@@ -124,4 +125,40 @@ export function setViewAdaptation(material: { uniforms: FugitiveUniforms }, rowM
   if (rowMajor.length !== 9 || !Array.from(rowMajor).every(Number.isFinite)) throw new RangeError('setViewAdaptation: expected 9 finite numbers (row-major)');
   const m = rowMajor;
   material.uniforms.viewAdaptation.value.set(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
+}
+
+/** Issue 14: per-texel restoration along a fading curve for one region slot (spectral modes). */
+export interface FadeCurveParams {
+  /** Curve shares (increasing from 0) and linear albedo, FADE_CURVE_SAMPLES of each (rgb: 3 per sample). */
+  shares: ArrayLike<number>;
+  rgb: ArrayLike<number>;
+  calibration: ArrayLike<number>;
+  doseRatio: number;
+  meanShare: number;
+}
+
+/** Restores slot `slot` along the curve; null: no slot does (every slot takes its statistics transfer). */
+export function setFadeCurve(material: { uniforms: FugitiveUniforms }, slot: number, p: FadeCurveParams | null): void {
+  const u = material.uniforms;
+  if (!p) {
+    u.fadeCurveSlot.value = -1;
+    return;
+  }
+  if (!(Number.isInteger(slot) && slot >= 0 && slot < MAX_REGIONS)) throw new RangeError(`setFadeCurve: slot must be 0..${MAX_REGIONS - 1}, got ${slot}`);
+  const n = FADE_CURVE_SAMPLES;
+  if (p.shares.length !== n || p.rgb.length !== n * 3) throw new RangeError(`setFadeCurve: the curve needs ${n} shares and ${n * 3} colour values, got ${p.shares.length} and ${p.rgb.length}`);
+  const numbers = [...Array.from(p.shares), ...Array.from(p.rgb), ...Array.from(p.calibration), p.doseRatio, p.meanShare];
+  if (p.calibration.length !== 3 || !numbers.every(Number.isFinite)) throw new RangeError('setFadeCurve: every share, colour, calibration factor and ratio must be a finite number');
+  for (let i = 1; i < n; i++) if (!(p.shares[i] > p.shares[i - 1])) throw new RangeError('setFadeCurve: shares must increase');
+  const v = u.fadeCurve.value;
+  for (let i = 0; i < n; i++) {
+    v[i * 4] = p.rgb[i * 3];
+    v[i * 4 + 1] = p.rgb[i * 3 + 1];
+    v[i * 4 + 2] = p.rgb[i * 3 + 2];
+    v[i * 4 + 3] = p.shares[i];
+  }
+  u.fadeCurveCalibration.value.set(p.calibration[0], p.calibration[1], p.calibration[2]);
+  u.fadeCurveDoseRatio.value = Math.max(0, p.doseRatio);
+  u.fadeCurveMeanShare.value = p.meanShare;
+  u.fadeCurveSlot.value = slot;
 }

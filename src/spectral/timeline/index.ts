@@ -35,3 +35,5 @@ export type {
 } from './buildSpectralModelFromObject';
 export { buildSpectralModelFromObject, ageingDoseLuxHours, doseLightSpd } from './buildSpectralModelFromObject';
 export type { DoseLight } from './buildSpectralModelFromObject';
+export type { FadingCurve } from './fadingCurve';
+export { regionFadingCurve, FADING_CURVE_SAMPLES } from './fadingCurve';

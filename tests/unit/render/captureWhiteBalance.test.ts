@@ -11,8 +11,10 @@ import { decode } from 'fast-png';
 import { describe, expect, it } from 'vitest';
 import { deltaE2000, lightLinearSrgb, relightMatrix, spectralProductLinearSrgb, xyzToRenderRgb, spectrumToXyz, xyzToLab, xyzToLinearSrgb, linearSrgbToXyz, WHITE_D65_XYZ, type LightSource, type Vec3Like } from '../../../src/colour';
 import type { ObjectManifest } from '../../../src/dataset';
-import { buildSpectralModelFromObject, buildTimeline, detailColourStats, lightTristimulus, type SpectralModel } from '../../../src/spectral/timeline';
+import { buildSpectralModelFromObject, buildTimeline, detailColourStats, lightTristimulus, regionFadingCurve, type SpectralModel } from '../../../src/spectral/timeline';
 import { regionLabStats, relativeTarget, type RegionLabStats } from '../../../src/render/colourTransfer';
+import { curveCalibration, restoredSampleStats } from '../../../src/render/fadeRestore';
+import { regionSamples } from '../../../src/render/regionSamples';
 import { mockupWhiteBalance } from '../../../src/render/objectMockups';
 import { captureWhiteXyz, whiteBalanceLinearSrgb } from '../../../src/render/material/whiteBalance';
 import { applyMatrix3ToRgba8 } from '../../../src/render/whiteBalancePixels';
@@ -89,20 +91,35 @@ describe.each(['kimono', 'dress'] as const)('demo %s: the unaged mockup white-ba
     const made = detailColourStats(model, -timeline.pastYears, model.display, 'D65', undefined, { adaptation: 'albedo' });
     const today = detailColourStats(model, 0, model.display, 'D65', undefined, { adaptation: 'albedo' });
 
-    // (c) What "Restored (spectral)" shows: the scan's region (balanced from the atlas's capture light) moved by the model.
+    // (c) What "Restored (spectral)" shows: the scan's region (balanced from the atlas's capture light and
+    // relit through the region's spectra, as the shader takes it) restored texel by texel along the model's
+    // fading curve; and, for the record, the region moved by the model's mean change (before issue 14's fix).
     const atlas = rgba8(join(dir, m.model.atlas.path));
     const labels = decode(readFileSync(join(dir, m.segmentation!.path)));
     const labelBytes = new Uint8Array(atlas.width * atlas.height);
     for (let i = 0; i < labelBytes.length; i++) labelBytes[i] = (labels.data as Uint8Array)[i * labels.channels];
     const atlasWb = m.model.captureIlluminant ? whiteBalanceLinearSrgb(captureWhiteXyz(m.model.captureIlluminant)) : [1, 0, 0, 0, 1, 0, 0, 0, 1];
     const scan = regionLabStats(applyMatrix3ToRgba8(atlas.data, columnMajor(atlasWb)), labelBytes, regionIndex + 1)[regionIndex + 1];
-    const shown = relativeTarget(scan, today, made);
+    const byMean = relativeTarget(scan, today, made);
+    const curve = regionFadingCurve(model, 'D65', 3)!;
+    const toAlbedo = relightMatrix(model.wavelengthsNm, model.endmembers.map((e) => e.values), { spd: 'D65' });
+    const sample = regionSamples(atlas.data, labelBytes, regionIndex + 1, columnMajor(atlasWb))[regionIndex + 1]!;
+    const relitSample = new Float32Array(sample.length);
+    const mean = [0, 0, 0];
+    for (let i = 0; i < sample.length; i += 3) {
+      for (let r = 0; r < 3; r++) {
+        relitSample[i + r] = toAlbedo[r * 3] * sample[i] + toAlbedo[r * 3 + 1] * sample[i + 1] + toAlbedo[r * 3 + 2] * sample[i + 2];
+        mean[r] += (3 * relitSample[i + r]) / sample.length;
+      }
+    }
+    const shown = restoredSampleStats({ shares: curve.shares, rgb: curve.rgb, calibration: curveCalibration(curve, mean), doseRatio: 0 }, relitSample, curve.meanShare);
 
     const d = (a: ArrayLike<number>, b: ArrayLike<number>) => deltaE2000(Array.from(a), Array.from(b));
     const fig = {
       ownBefore: d(before.meanLab, ownD65), ownAfter: d(after.meanLab, ownD65),
       white: d(whiteBefore, [100, 0, 0]),
       madeBefore: d(before.meanLab, made.meanLab), madeAfter: d(after.meanLab, made.meanLab),
+      byMeanAfter: d(after.meanLab, byMean.meanLab), byMeanRelit: d(relit.meanLab, byMean.meanLab),
       shownBefore: d(before.meanLab, shown.meanLab), shownAfter: d(after.meanLab, shown.meanLab),
       ownRelit: d(relit.meanLab, ownD65), madeRelit: d(relit.meanLab, made.meanLab), shownRelit: d(relit.meanLab, shown.meanLab),
       floor: d(ownD65, made.meanLab), ownClippedRelit: d(relit.meanLab, ownClipped), ownClippedAfter: d(after.meanLab, ownClipped),
@@ -111,7 +128,8 @@ describe.each(['kimono', 'dress'] as const)('demo %s: the unaged mockup white-ba
       + `  vs its own spectrum under D65 ${fig.ownBefore.toFixed(1)} -> ${fig.ownAfter.toFixed(2)} -> ${fig.ownRelit.toFixed(2)}; a white captured so ${fig.white.toFixed(1)} -> 0\n`
       + `  vs its own spectrum clipped to the sRGB gamut: Bradford ${fig.ownClippedAfter.toFixed(2)}, relit ${fig.ownClippedRelit.toFixed(2)}\n`
       + `  vs the spectral made state ${fig.madeBefore.toFixed(1)} -> ${fig.madeAfter.toFixed(1)} -> ${fig.madeRelit.toFixed(1)} (the swatch's own spectrum vs the made state: ${fig.floor.toFixed(1)})\n`
-      + `  vs "Restored (spectral)" as shown ${fig.shownBefore.toFixed(1)} -> ${fig.shownAfter.toFixed(1)} -> ${fig.shownRelit.toFixed(1)}`);
+      + `  vs "Restored (spectral)" as shown (each texel along the fading curve) ${fig.shownBefore.toFixed(1)} -> ${fig.shownAfter.toFixed(1)} -> ${fig.shownRelit.toFixed(1)}`
+      + ` (by the region's mean change: ${fig.byMeanAfter.toFixed(1)} -> ${fig.byMeanRelit.toFixed(1)})`);
     console.log(`[capture light] ${id}: data from ${obj.source}\n${rows[rows.length - 1]}`);
 
     for (let c = 0; c < 3; c++) expect(whiteAfterRgb[c], 'the capture white balances to D65').toBeCloseTo(1, 3);

@@ -116,3 +116,8 @@ export function detailExposure(obj: DemoObject): Float64Array {
 export function demoObjectDir(id: DemoId): string {
   return join(locate().datasets, id);
 }
+
+/** The generator's truth folder of a demo object (generated/truth, or the generated copy's). */
+export function demoTruthDir(id: DemoId): string {
+  return join(locate().truth, id);
+}

@@ -1,0 +1,100 @@
+// The region's fading curve under a light: the colour of the detail's fugitive region as made,
+// aged as one piece to a share s of the object's dose today (s = 0: as made, s = 1: the object's
+// dose today), in the shader's albedo space (the unadapted spectral product divided per channel by
+// the light's RGB, linear sRGB). The renderer reads each scan texel's own share off this curve
+// (issue 14: per-texel restoration), so a texel that had more light than the region's mean is
+// restored by its own change, not by the region's mean change.
+import { xyzToRenderRgb, type IlluminantOption } from '../../colour';
+import { AbundanceStepper } from './abundanceStepper';
+import { survivalAt } from './dyeFadingCurve';
+import { lightTristimulus, type LightOptions } from './lightTristimulus';
+import { transitionMatrix } from './stateTransition';
+import type { SpectralModel } from './spectralModel';
+
+/** Samples on the curve: the shader's uniform array holds this many. */
+export const FADING_CURVE_SAMPLES = 16;
+
+export interface FadingCurve {
+  /** shares[i]: dose over the object's dose today, increasing from 0 (as made). */
+  shares: Float64Array;
+  /** rgb[i * 3 + c]: the region's linear albedo at shares[i] under the light. */
+  rgb: Float64Array;
+  /** Mean share of the detail's region pixels today (their own doses over the object's): a black texel's. */
+  meanShare: number;
+}
+
+interface MadeMean {
+  abundances: Float64Array;
+  meanShare: number;
+}
+const madeMeans = new WeakMap<SpectralModel, MadeMean>();
+
+/** The mean abundances of the detail's region as made (every pixel restored to its own dose 0) and its mean share today. */
+function madeMean(model: SpectralModel): MadeMean {
+  let hit = madeMeans.get(model);
+  if (hit) return hit;
+  const { k, regionAbundances, regionPixels, todayDoseLuxHours } = model;
+  const { regionGroup, doseLuxHours } = model.pixelDoses;
+  const stepper = new AbundanceStepper(model).prepare(0);
+  const a = new Float64Array(k);
+  const sum = new Float64Array(k);
+  let share = 0;
+  const n = regionPixels.length;
+  for (let p = 0; p < n; p++) {
+    stepper.apply(regionAbundances, p * k, regionGroup[p], a);
+    for (let j = 0; j < k; j++) sum[j] += a[j];
+    share += todayDoseLuxHours > 0 ? doseLuxHours[regionPixels[p]] / todayDoseLuxHours : 1;
+  }
+  for (let j = 0; j < k; j++) sum[j] /= Math.max(1, n);
+  hit = { abundances: sum, meanShare: n > 0 ? share / n : 1 };
+  madeMeans.set(model, hit);
+  return hit;
+}
+
+/**
+ * The curve from share 0 to `maxShare` (at least 1), denser near 0 (shares grow as the square of
+ * the index): most texels sit between 0 and a little above 1, the future's long tail needs fewer.
+ * Null where the object has no dose today (nothing to read a share against).
+ */
+export function regionFadingCurve(
+  model: SpectralModel,
+  light: IlluminantOption,
+  maxShare: number,
+  lightOptions: LightOptions = { adaptation: 'albedo' },
+  samples = FADING_CURVE_SAMPLES,
+): FadingCurve | null {
+  const d0 = model.todayDoseLuxHours;
+  if (!(d0 > 0) || model.regionPixels.length === 0) return null;
+  if (!(maxShare >= 1) || !Number.isFinite(maxShare)) throw new RangeError(`regionFadingCurve: maxShare must be a finite number >= 1, got ${maxShare}`);
+  const { k, dyes, transitions } = model;
+  const table = lightTristimulus(model, light, lightOptions);
+  const made = madeMean(model);
+  const ratios = new Float64Array(dyes.length);
+  const T = new Float64Array(k * k);
+  const shares = new Float64Array(samples);
+  const rgb = new Float64Array(samples * 3);
+  const xyz: [number, number, number] = [0, 0, 0];
+  const out: [number, number, number] = [0, 0, 0];
+  // The made region aged as one piece to share `share`, into out.
+  const colourAt = (share: number): [number, number, number] => {
+    for (let d = 0; d < dyes.length; d++) ratios[d] = survivalAt(dyes[d], share * d0);
+    transitionMatrix(transitions, ratios, T);
+    xyz[0] = xyz[1] = xyz[2] = 0;
+    for (let t = 0; t < k; t++) {
+      let v = 0;
+      for (let s = 0; s < k; s++) v += T[t * k + s] * made.abundances[s];
+      xyz[0] += v * table.xyz[t * 3];
+      xyz[1] += v * table.xyz[t * 3 + 1];
+      xyz[2] += v * table.xyz[t * 3 + 2];
+    }
+    // The tables hold Y = 100 for a perfect white, which the renderer's RGB takes as (1, 1, 1).
+    return xyzToRenderRgb(xyz, out);
+  };
+  for (let i = 0; i < samples; i++) {
+    const u = i / (samples - 1);
+    const share = maxShare * u * u;
+    shares[i] = share;
+    rgb.set(colourAt(share), i * 3);
+  }
+  return { shares, rgb, meanShare: made.meanShare };
+}
