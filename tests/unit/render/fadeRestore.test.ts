@@ -17,6 +17,11 @@ import { curveAtShare, curveCalibration, restoreTexel, shareOfTexel, type CurveR
 import { relativeTarget, transferLab } from '../../../src/render/colourTransfer';
 import { MIN_SPREAD_KEPT } from '../../../src/render/appearance';
 import { demoObjectDir, demoTruthDir, loadDemoObject, type DemoId } from '../spectral-timeline/demoObjects';
+import { doseFromDisplay } from '../../../src/spectral';
+import { doseAtYears } from '../../../src/spectral/timeline';
+import { DyeFading } from '../../../tools/demo/dyeFading';
+import { kimonoGarment } from '../../../tools/demo/kimonoGarment';
+import { dressGarment } from '../../../tools/demo/dressGarment';
 
 interface Probe { x: number; y: number; label: number; exposure: number; shading: number; abundance0: number[] }
 
@@ -153,6 +158,48 @@ describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored a
     expect(count).toBeGreaterThan(50);
     expect(perTexel).toBeLessThan(2.5);
     expect(perTexel).toBeLessThan(0.6 * regionMean);
+  });
+});
+
+describe.each(['kimono', 'dress'] as const)('demo %s: into the future, each texel at its own rate', (id: DemoId) => {
+  it("ages the probe texels nearer the generator's truth than the region-mean transfer", () => {
+    const s = setup(id);
+    const obj = loadDemoObject(id);
+    const garment = id === 'kimono' ? kimonoGarment(obj.truth.seed) : dressGarment(obj.truth.seed + 1);
+    const fading = new DyeFading(garment.endmembers, garment.dyes);
+    const timeline = buildTimeline(s.model);
+    const years = timeline.futureYears;
+    // The same display light on both sides: the truth's most exposed place gets the display's dose over
+    // its own dose today, every texel its exposure's share of it (the generator's physics, first order).
+    const added = doseFromDisplay(s.model.display, years);
+    const truthDoseMlxh = (obj.truth.doseTodayLuxHours + added) / 1e6;
+    const doseRatio = doseAtYears(s.model, years) / s.model.todayDoseLuxHours;
+    const r: CurveRestore = { ...s.restore, doseRatio };
+    const at = detailColourStats(s.model, years, s.model.display, 'D65', undefined, { adaptation: 'albedo' });
+    const today = detailColourStats(s.model, 0, s.model.display, 'D65', undefined, { adaptation: 'albedo' });
+    const scanStats = relitLabStats(s.balancedSample, s.relight);
+    const before = relativeTarget(scanStats, today, at);
+    for (let c = 0; c < 3; c++) before.sdLab[c] = Math.max(before.sdLab[c], MIN_SPREAD_KEPT * scanStats.sdLab[c]);
+    const wl = s.endmemberCsv[0].map((row) => row[0]);
+    const aged = new Float64Array(garment.endmembers.length);
+    let perTexel = 0, regionMean = 0, change = 0, count = 0;
+    for (const p of s.probes) {
+      if (p.label !== s.regionLabel) continue;
+      fading.apply(Float64Array.from(p.abundance0), p.exposure * truthDoseMlxh, aged);
+      const reflectance = wl.map((_, i) => s.endmemberCsv.reduce((acc, e, j) => acc + aged[j] * e[i][1], 0));
+      const truthLab = xyzToLab(spectrumToXyz(wl, reflectance, { illuminant: 'D65' }).map((v) => v * p.shading) as [number, number, number]);
+      const x = s.texel(p.x, p.y);
+      perTexel += deltaE2000(labOf(restoreTexel(r, x, s.curve.meanShare)), truthLab);
+      regionMean += deltaE2000(transferLab(labOf(x), scanStats, before), truthLab);
+      change += deltaE2000(labOf(x), truthLab);
+      count++;
+    }
+    perTexel /= count;
+    regionMean /= count;
+    change /= count;
+    console.log(`[fade restore] ${id}: ${count} probe texels ${years.toFixed(0)} years on, mean CIEDE2000 against the truth: per texel ${perTexel.toFixed(2)}, region-mean transfer ${regionMean.toFixed(2)} (the truth's change from today ${change.toFixed(2)})`);
+    expect(change, 'the future is a visible change').toBeGreaterThan(1);
+    expect(perTexel).toBeLessThan(regionMean);
   });
 });
 
