@@ -8,21 +8,23 @@ import { createHash } from 'node:crypto';
 const root = import.meta.dirname;
 
 /**
- * Serves three.js's Draco and Basis decoders from the app's own origin (no CDN): in dev from
- * node_modules, in the build as files under decoders/ with stable names, as the loaders expect a folder.
+ * Serves three.js's Draco and Basis decoders, and xatlas (init's UV unwrapper, a worker script and its
+ * WASM), from the app's own origin (no CDN): in dev from node_modules, in the build as files under
+ * decoders/ with stable names, as the loaders expect a folder.
  */
 function ownOriginDecoders(): Plugin {
   const libs = resolve(root, 'node_modules/three/examples/jsm/libs');
   const folders: Record<string, string> = {
     draco: resolve(libs, 'draco/gltf'),
     basis: resolve(libs, 'basis'),
+    xatlas: resolve(root, 'node_modules/xatlasjs/dist'),
   };
   const files = (dir: string) => readdirSync(dir).filter((f) => /\.(js|wasm)$/.test(f));
   return {
     name: 'fadeatlas-own-origin-decoders',
     configureServer(server) {
       server.middlewares.use((req, res, next) => {
-        const m = /^\/decoders\/(draco|basis)\/([\w.-]+)$/.exec((req.url ?? '').split('?')[0]);
+        const m = /^\/decoders\/(draco|basis|xatlas)\/([\w.-]+)$/.exec((req.url ?? '').split('?')[0]);
         const dir = m && folders[m[1]];
         if (!m || !dir || !files(dir).includes(m[2])) return next();
         res.setHeader('content-type', m[2].endsWith('.wasm') ? 'application/wasm' : 'text/javascript');

@@ -17,11 +17,14 @@ import { proposeRegions, type Proposal } from './proposeRegions';
 import { moveUvSetToZero, dropBaseColour, relaxForReaders } from './rewriteModel';
 import { InitError } from './initError';
 import { layOutPages } from './pageLayout';
+import { unwrapPrimitives, type Unwrapper } from './unwrap';
 
 export interface InitCoreOptions {
   id?: string;
   title?: string;
   uv?: number;
+  /** A fresh UV layout even where a set fits (`--uv new`). */
+  unwrap?: boolean;
   variant?: string;
   atlasSize: number;
   fugitive: string[];
@@ -36,6 +39,8 @@ export interface InitDeps {
   /** NodeIO or WebIO, with every extension and the Draco and meshopt decoders registered. */
   io: PlatformIO;
   decodeImage: DecodeImage;
+  /** xatlas, for models without a UV set that holds one atlas (absent: such a model is an error saying so). */
+  unwrap?: Unwrapper;
 }
 
 export interface InitResult {
@@ -105,9 +110,7 @@ export async function initCore(
   for (const mesh of root.listMeshes()) for (const p of mesh.listPrimitives()) if (p.getMode() === 4 && p.getAttribute('POSITION')) prims.push(p);
   if (prims.length === 0) throw new InitError(`${modelPath}: has no triangle meshes`);
   const untextured = prims.filter((p) => !p.getAttribute('TEXCOORD_0'));
-  if (untextured.length) {
-    throw new InitError(`${modelPath}: ${untextured.length} of ${prims.length} primitives have no UV set (TEXCOORD_0); init cannot unwrap a mesh yet (no maintained UV-unwrapping library is installed): unwrap it in the modelling tool`);
-  }
+  if (options.unwrap && options.uv !== undefined) throw new InitError(`--uv ${options.uv} and --uv new: name one UV set, or ask for a fresh layout`);
   const variants = variantNames(document);
   if (options.variant !== undefined && !variants.includes(options.variant)) {
     throw new InitError(`--variant ${options.variant}: the model has ${variants.length ? `the variants ${variants.map((v) => `"${v}"`).join(', ')}` : 'no KHR_materials_variants'}`);
@@ -147,11 +150,30 @@ export async function initCore(
   progress(0.2, 'measuring the UV sets');
   const sets = uvSetsOf(prims);
   const uvStats = sets.map((s) => uvSetStats(prims, s));
-  for (const s of uvStats) {
-    log(`  UV set ${s.set}: ${(100 * s.inRange).toFixed(1)} % of coordinates in 0..1, ${(100 * s.overlap).toFixed(1)} % of covered texels overlap, covers ${(100 * s.coverage).toFixed(1)} % of the square${fits(s) ? '' : ' (does not fit an atlas)'}`);
+  const describe = (s: UvSetStats): string => `${(100 * s.inRange).toFixed(1)} % of coordinates in 0..1, ${(100 * s.overlap).toFixed(1)} % of covered texels overlap, covers ${(100 * s.coverage).toFixed(1)} % of the square`;
+  for (const s of uvStats) log(`  UV set ${s.set}: ${describe(s)}${fits(s) ? '' : ' (does not fit an atlas)'}`);
+  // A fresh layout by xatlas where no set can hold the atlas (or none exists, or --uv new asks for one).
+  const unwrap = async (why: string): Promise<UvSetStats> => {
+    if (!deps.unwrap) throw new InitError(`${modelPath}: ${why}, and this init has no UV unwrapper: add a non-overlapping UV set in the modelling tool${sets.length ? ', or force one with --uv N' : ''}`);
+    progress(0.2, 'unwrapping the model (a fresh UV layout)');
+    const r = await unwrapPrimitives(document, prims, deps.unwrap, { atlasSize: options.atlasSize, gutterPx: options.gutterPx });
+    const stats = uvSetStats(prims, r.set);
+    uvStats.push(stats);
+    log(`  ${why}: unwrapped ${prims.length} primitive${prims.length === 1 ? '' : 's'} with ${r.name} in ${(r.ms / 1000).toFixed(1)} s (${r.pieces} piece${r.pieces === 1 ? '' : 's'}; ${r.verticesBefore} vertices, ${r.verticesAfter} after splitting at the new seams)`);
+    log(`  UV set ${stats.set} (fresh): ${describe(stats)}`);
+    if (!fits(stats)) warn(`the fresh UV layout (set ${stats.set}) overlaps or leaves 0..1: ${describe(stats)}`);
+    return stats;
+  };
+  for (const [i, prim] of prims.entries()) {
+    const src = sources[i];
+    if (src.texture && !prim.getAttribute(`TEXCOORD_${src.texCoord}`)) warn(`a primitive of material "${src.material?.getName() || 'unnamed'}" has a base-colour texture on UV set ${src.texCoord} but no TEXCOORD_${src.texCoord}: its texture cannot be placed, the bake reads it through the atlas's own layout`);
   }
   let chosen: UvSetStats | null;
-  if (options.uv !== undefined) {
+  if (options.unwrap) {
+    chosen = await unwrap('a fresh UV layout was asked for (--uv new)');
+  } else if (untextured.length) {
+    chosen = await unwrap(`${untextured.length} of ${prims.length} primitives have no UV set (TEXCOORD_0)`);
+  } else if (options.uv !== undefined) {
     chosen = uvStats.find((s) => s.set === options.uv) ?? null;
     if (!chosen) throw new InitError(`--uv ${options.uv}: not every primitive has TEXCOORD_${options.uv} (sets on all: ${sets.join(', ') || 'none'})`);
     if (!fits(chosen)) warn(`UV set ${chosen.set} was chosen with --uv but overlaps or leaves 0..1; overlapping texels will hold the last surface drawn`);
@@ -164,10 +186,7 @@ export async function initCore(
         log(`  UV set ${sets[0]} holds one texture page per material: laid the ${new Set(sources.map((s) => s.material)).size} pages out side by side as UV set ${paged}`);
       }
     }
-    if (!chosen) {
-      throw new InitError(`${modelPath}: no UV set fits one atlas (each must lie in 0..1 with at most 5 % overlapping texels; see the figures above). ` +
-        'init cannot unwrap a mesh yet: add a non-overlapping UV set in the modelling tool, or force one with --uv N');
-    }
+    if (!chosen) chosen = await unwrap('no UV set fits one atlas (each must lie in 0..1 with at most 5 % overlapping texels; see the figures above)');
   }
   const set = chosen.set;
 

@@ -4,6 +4,7 @@ import { initCore, InitError, type InitCoreOptions } from '../init';
 import type { ObjectManifest } from '../dataset';
 import { decodeImageInBrowser } from './initImages';
 import { initIo } from './initIo';
+import { xatlasWeb } from './xatlasWeb';
 import { serveJobs, USER_ERROR_PREFIX } from './protocol';
 
 export interface InitJob {
@@ -36,7 +37,7 @@ serveJobs<InitJob, InitJobResult>(self as unknown as Parameters<typeof serveJobs
     const result = await initCore(
       { name: job.model.slice(slash + 1), bytes, read: async (p) => byPath.get(folder + p) ?? null },
       job.options,
-      { io: await initIo(bytes, job.decoderBase), decodeImage: decodeImageInBrowser },
+      { io: await initIo(bytes, job.decoderBase), decodeImage: decodeImageInBrowser, unwrap: xatlasWeb(job.decoderBase) },
       (line) => log.push(line),
       (f, stage) => progress(f, stage),
     );

@@ -115,6 +115,12 @@ const SHAPES: Shape[] = [
     },
   },
   {
+    name: 'a GLB with no UV set at all (a fresh layout by xatlas)',
+    async make(dir) {
+      return { model: await writeGlb(noUvModel(), dir, 'bare.glb'), colours: NO_UV_COLOURS.map(factorToSrgb8) };
+    },
+  },
+  {
     name: 'an OBJ with two texture pages',
     async make(dir) {
       for (const [name, bytes] of objFiles()) writeFileSync(join(dir, name), bytes);
@@ -122,6 +128,22 @@ const SHAPES: Shape[] = [
     },
   },
 ];
+
+const NO_UV_COLOURS = [[0.7, 0.12, 0.05], [0.05, 0.25, 0.55]];
+
+/** Two folded quads of two factor materials, with no TEXCOORD at all: init must unwrap them. */
+function noUvModel(): ReturnType<typeof newDoc>['doc'] {
+  const { doc, mesh } = newDoc();
+  NO_UV_COLOURS.forEach((c, k) => {
+    const p = quad(doc, k, k + 1, 0, 1);
+    p.setAttribute('TEXCOORD_0', null);
+    const xyz = Float32Array.from(p.getAttribute('POSITION')!.getArray()!);
+    xyz[2] = xyz[11] = 0.3 * k; // lift one edge: not a plane
+    p.getAttribute('POSITION')!.setArray(xyz);
+    mesh.addPrimitive(p.setMaterial(matte(doc, `c${k}`).setBaseColorFactor([c[0], c[1], c[2], 1])));
+  });
+  return doc;
+}
 
 /** The OBJ export: two quads side by side, each with its own material and texture page. */
 function objFiles(): [string, Uint8Array][] {
@@ -257,6 +279,18 @@ describe('init -> validate -> bake -> open in the browser, per model shape', () 
       console.log(`${shape.name}: ${meshes.length} part(s) on their own material; ${expectColours(shot, colours, absent)}`);
       expect(errorsOf(page)).toEqual([]);
     });
+  });
+
+  it('a GLB with no UV set dropped on the page: init unwraps it in the browser (xatlas in a worker) and the curator shows both colours', async () => {
+    const dir = mkdtempSync(join(temp, 'bare-drop-'));
+    const model = await writeGlb(noUvModel(), dir, 'bare-drop.glb');
+    await dropFiles(page, [{ name: 'bare-drop.glb', bytes: new Uint8Array(readFileSync(model)) }]);
+    await page.waitForFunction(() => ['done', 'failed'].includes(document.querySelector('.init-status')?.getAttribute('data-state') ?? ''), undefined, { timeout: 120_000 });
+    expect(await alertText(), 'init failed in the browser').toBe('');
+    await page.waitForFunction(() => window.fadeatlas.getState().objectId === 'bare-drop' && window.fadeatlas.getState().state === 'ready' && !!window.fadeatlasCurator, undefined, { timeout: 60_000 });
+    const shot = await diffuseShot('dropped-bare');
+    console.log(`dropped GLB without UVs: ${expectColours(shot, NO_UV_COLOURS.map(factorToSrgb8))}`);
+    expect(errorsOf(page)).toEqual([]);
   });
 
   it('the OBJ with its .mtl and both pages dropped on the page: init in the Worker, the curator shows both pages', async () => {

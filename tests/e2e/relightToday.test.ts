@@ -11,6 +11,8 @@ import type { Page } from 'playwright-core';
 import { deltaE2000, linearToSrgb, mat3Invert, relightMatrix, spectralAlbedoLinearSrgb, spectrumToXyz, srgb8ToLab, srgbToLinear, xyzToRenderRgb, type LightSource, type Mat3, type Vec3 } from '../../src/colour';
 import { shadePixel } from '../../src/render/brdfReference';
 import { captureWhiteXyz, whiteBalanceLinearSrgb } from '../../src/render/material/whiteBalance';
+import { FADE_CURVE_SAMPLES } from '../../src/render/material/limits';
+import { restoreTexel, type CurveRestore } from '../../src/render/fadeRestore';
 import type { LightParams } from '../../src/render/material/lightParams';
 import { cottonReflectance, dyedReflectance, FIBRE_WAVELENGTHS_NM as wl, silkReflectance, type AbsorberId } from '../../tools/demo/fibreSpectra';
 import { openPage, useChromium, waitForReady } from './chromium';
@@ -125,4 +127,46 @@ describe("today's mode relit through the region's spectra (SwiftShader)", () => 
     console.log(['today\'s mode, region mean against the exact spectral product (CIEDE2000):', ...rows].join('\n'));
     expect(rows.length).toBe(20);
   });
+});
+
+// Issue 14: the spectral modes' per-texel restoration, the shader (restoreAlongCurve) against its CPU
+// twin (fadeRestore.ts). The curve is the kimono green's fading family under D65 (f = 1 as made, the
+// indigo going first), shares 0..3 as the model samples them; texels on the curve at several shares
+// and shadings, and one off it, restored to "as made" and aged on to 1.6 times today's dose.
+describe('per-texel restoration along a fading curve (SwiftShader against the CPU twin)', () => {
+  const kimono = REGIONS[1];
+  const samples = FADE_CURVE_SAMPLES;
+  const shares = Array.from({ length: samples }, (_, i) => 3 * (i / (samples - 1)) ** 2);
+  // f falls with the dose share as first order would: the curve is a real dye mix's path, not a straight line.
+  const colourAt = (share: number): Vec3 => Array.from(xyzToRenderRgb(spectrumToXyz(wl, dyedReflectance(kimono.substrate, kimono.dyes(Math.exp(-0.9 * share))), { illuminant: 'D65' }))) as Vec3;
+  const rgb = shares.flatMap((s) => colourAt(s));
+  const identity = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  const lights = lightsFor({ spd: 'D65' });
+  // moves: whether the texel changes away from today (a bluer texel than the curve's unfaded end reads as unfaded: it stays).
+  const cases: { name: string; atlas: Vec3; moves: boolean }[] = [
+    { name: 'on the curve at share 0.5', atlas: colourAt(0.5), moves: true },
+    { name: 'on the curve at share 1.2, in a fold (x 0.55)', atlas: colourAt(1.2).map((v) => 0.55 * v) as Vec3, moves: true },
+    { name: 'on the curve at share 2.2', atlas: colourAt(2.2), moves: true },
+    { name: 'off the curve (bluer than as made)', atlas: [0.12, 0.2, 0.2], moves: false },
+  ];
+  for (const doseRatio of [0, 1, 1.6]) {
+    it(`dose ratio ${doseRatio}: every texel within 1/255 per channel of the twin`, async () => {
+      const fade = { shares, rgb, calibration: [1.02, 0.99, 1], doseRatio, meanShare: 0.6 };
+      for (const c of cases) {
+        const atlasSrgb8 = c.atlas.map((v) => Math.round(255 * linearToSrgb(v))) as [number, number, number];
+        const gpu = columns(await render({ atlasSrgb8, albedoMatrix: identity, lights, relightScan: false, fade }), 4, 55);
+        const atlasLinear = atlasSrgb8.map((v) => srgbToLinear(v / 255)) as Vec3;
+        const restore: CurveRestore = { shares, rgb, calibration: fade.calibration, doseRatio };
+        const restored = restoreTexel(restore, atlasLinear, fade.meanShare);
+        expect(Math.max(...restored), `${c.name}: the case stays inside the gamut (no gamut mapping)`).toBeLessThan(1);
+        const cpu = cpuSrgb8(restored, lights);
+        const moved = Math.max(...[0, 1, 2].map((k) => Math.abs(cpuSrgb8(atlasLinear, lights)[k] - cpu[k])));
+        expect(gpu.spread, 'the region is flat').toBeLessThanOrEqual(1);
+        for (let k = 0; k < 3; k++) expect(Math.abs(gpu.mean[k] - cpu[k]), `${c.name} channel ${k}: gpu ${gpu.mean.map((v) => v.toFixed(1))} cpu ${cpu}`).toBeLessThanOrEqual(1);
+        // Today gives the texel back; as made and beyond it moves (or this compares nothing).
+        if (doseRatio === 1 || !c.moves) expect(moved, c.name).toBeLessThanOrEqual(0);
+        else expect(moved, c.name).toBeGreaterThan(3);
+      }
+    }, 120_000);
+  }
 });

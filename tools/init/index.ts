@@ -7,6 +7,7 @@ import { existsSync } from 'node:fs';
 import { initCore, modelKindOf, InitError, DEFAULT_ATLAS_SIZE, type InitCoreOptions, type InitResult } from '../../src/init';
 import { folderReader, modelIo } from './readModel';
 import { decodeImage } from './decodeImage';
+import { xatlasNode } from './xatlasNode';
 
 export { InitError, DEFAULT_ATLAS_SIZE } from '../../src/init';
 
@@ -16,7 +17,8 @@ export interface InitOptions extends InitCoreOptions {
 
 export const INIT_USAGE = `  init <model.glb | model.gltf | model.obj>  make an object folder from a model: one base-colour atlas
                                            (kept or baked), the model as GLB, object.json with proposed regions
-      --out DIR  --id ID  --title TEXT  --uv N  --variant NAME  --atlas-size PX  --fugitive c1,c2  --metres-per-unit M`;
+      --out DIR  --id ID  --title TEXT  --uv N|new  --variant NAME  --atlas-size PX  --fugitive c1,c2  --metres-per-unit M
+                                           (--uv new: a fresh UV layout by xatlas, as when no set fits)`;
 
 /** What init made (the core's result) and where the CLI wrote it. */
 export interface InitReport extends Pick<InitResult, 'manifest' | 'atlas' | 'uvSet' | 'uvStats' | 'proposal' | 'coverage' | 'rgba' | 'warnings'> {
@@ -43,7 +45,12 @@ export function parseInitArgs(args: string[]): { model: string; options: InitOpt
     if (a === '--out') options.out = value();
     else if (a === '--id') options.id = value();
     else if (a === '--title') options.title = value();
-    else if (a === '--uv') options.uv = whole(0, 7);
+    else if (a === '--uv') {
+      if (args[i + 1] === 'new') {
+        i++;
+        options.unwrap = true;
+      } else options.uv = whole(0, 7);
+    }
     else if (a === '--variant') options.variant = value();
     else if (a === '--atlas-size') options.atlasSize = whole(16, 8192);
     else if (a === '--gutter') options.gutterPx = whole(0, 64);
@@ -67,7 +74,7 @@ export async function runInit(modelPath: string, options: InitOptions, log: (lin
   const result = await initCore(
     { name: modelPath, bytes: new Uint8Array(await readFile(modelPath)), read: folderReader(dirname(modelPath)) },
     options,
-    { io: await modelIo(), decodeImage },
+    { io: await modelIo(), decodeImage, unwrap: xatlasNode },
     log,
   );
   const folder = resolve(options.out ?? join('public', 'datasets', result.id));

@@ -3,8 +3,11 @@
 // label map marks the left half as region 1 (relit through its albedo matrix), the right half not.
 // No specular (fibre specular 0), no ambient: one directional
 // light along the normal, so the test's CPU side can compute each half's colour.
+// Also the spectral modes' per-texel restoration (issue 14): in the transfer mode with a fading curve on
+// region 1, the left half shows the atlas colour restored along the curve (shaders/colourTransfer.glsl),
+// which the test compares with the CPU twin (src/render/fadeRestore.ts).
 import { DataTexture, Mesh, NearestFilter, NoColorSpace, OrthographicCamera, PlaneGeometry, RGBAFormat, Scene, SRGBColorSpace, UnsignedByteType, WebGLRenderer, WebGLRenderTarget } from 'three';
-import { FugitiveMaterial, setLights, setRegion, whiteBalanceMatrix, type LightParams } from '../../../src/render/material';
+import { FugitiveMaterial, setFadeCurve, setLights, setRegion, whiteBalanceMatrix, type FadeCurveParams, type LightParams } from '../../../src/render/material';
 
 const WIDTH = 160;
 const HEIGHT = 40;
@@ -19,6 +22,8 @@ export interface RelightCase {
   relightScan: boolean;
   /** The atlas's capture light (default D65): atlasWhiteBalance, applied before the region's relighting. */
   captureIlluminant?: { kelvin: number; locus: 'planckian' | 'daylight' };
+  /** The spectral modes' restoration along this curve on region 1 (transfer mode; albedoMatrix then applies after it). */
+  fade?: FadeCurveParams;
 }
 
 export interface RelightResult {
@@ -68,8 +73,9 @@ function setup(): (c: RelightCase) => RelightResult {
     material.uniforms.atlasMap.value = atlas;
     whiteBalanceMatrix(c.captureIlluminant ?? { name: 'D65' }, material.uniforms.atlasWhiteBalance.value);
     setRegion(material, 0, { label: 1, albedoMatrix: c.albedoMatrix });
+    setFadeCurve(material, 0, c.fade ?? null);
     setLights(material, c.lights);
-    material.setFeatures({ mode: 'today', relightScan: c.relightScan });
+    material.setFeatures(c.fade ? { mode: 'transfer', relightScan: false } : { mode: 'today', relightScan: c.relightScan });
     const bytes = new Uint8Array(WIDTH * HEIGHT * 4);
     renderer.setRenderTarget(target);
     renderer.setClearColor(0x000000, 0);
