@@ -1,15 +1,14 @@
-// `npm test` after the demo: Vitest's two projects as two processes side by side. The e2e project
-// runs one file at a time (one Chromium on SwiftShader already fills most of 2 cores) and the unit
-// project cannot share its run with a different worker count, so in one `vitest run` the unit
-// files waited for the browser files (or the other way round). As two processes they overlap. On
-// 2 cores that is only part of a gain: the unit files (502 s beside the browser, 214 s alone) slow
-// the browser files running beside them (curator 149 -> 212 s), since SwiftShader uses both cores.
+// `npm test` after the demo: Vitest's two projects, one after the other: the unit project (about
+// 2 min), then the e2e project (one file at a time: one Chromium on SwiftShader already fills 2 cores).
+// They ran side by side until session 10, which cost more than it saved: on this 2-core machine the
+// unit files took 446 s beside the browser files and 115 s alone, and the browser files 1553 s beside
+// them and 827 s alone (SwiftShader's threads and the unit workers fight for the same cores), so the
+// whole run took 28 min side by side and about 18 one after the other.
 //
-// The e2e output streams live; the unit output is held and printed whole when that project ends,
-// so the two reporters never interleave. The exit status is non-zero when either project fails.
-// A failing project's failure report (Vitest's "Failed Tests" / "Unhandled Errors" part) is printed
-// again as the very last thing, since a CI log often keeps only its tail and the unit report ends
-// long before the browser files do.
+// Both outputs stream live. The exit status is non-zero when either project fails. A failing
+// project's failure report (Vitest's "Failed Tests" / "Unhandled Errors" part) is printed again as the
+// very last thing, since a CI log often keeps only its tail and the unit report ends long before the
+// browser files do.
 // Arguments (`npm test -- tests/unit/colour`) run one plain `vitest run` with them instead.
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
@@ -25,18 +24,25 @@ interface Run {
   output: string;
 }
 
-function run(name: string, args: string[], live: boolean): Promise<Run> {
+/** Runs vitest with args, its output streamed live and kept (for the failure report at the end). */
+function run(name: string, args: string[]): Promise<Run> {
   const started = performance.now();
   return new Promise((done) => {
     const child = spawn(process.execPath, [vitest, 'run', ...args], {
       cwd: root,
-      stdio: live ? 'inherit' : ['ignore', 'pipe', 'pipe'],
-      // The held output is a pipe: keep the colours a terminal would show (any FORCE_COLOR forces them, even '0').
-      env: process.stdout.isTTY && !live && !('NO_COLOR' in process.env) ? { ...process.env, FORCE_COLOR: '1' } : process.env,
+      stdio: ['ignore', 'pipe', 'pipe'],
+      // The output goes through a pipe: keep the colours a terminal would show (any FORCE_COLOR forces them, even '0').
+      env: process.stdout.isTTY && !('NO_COLOR' in process.env) ? { ...process.env, FORCE_COLOR: '1' } : process.env,
     });
     const chunks: Buffer[] = [];
-    child.stdout?.on('data', (c: Buffer) => chunks.push(c));
-    child.stderr?.on('data', (c: Buffer) => chunks.push(c));
+    child.stdout?.on('data', (c: Buffer) => {
+      chunks.push(c);
+      process.stdout.write(c);
+    });
+    child.stderr?.on('data', (c: Buffer) => {
+      chunks.push(c);
+      process.stderr.write(c);
+    });
     const stop = (): void => {
       child.kill('SIGINT');
     };
@@ -53,21 +59,18 @@ function run(name: string, args: string[], live: boolean): Promise<Run> {
 
 const extra = process.argv.slice(2);
 if (extra.length > 0) {
-  const only = await run('vitest', extra, true);
+  const only = await run('vitest', extra);
   process.exit(only.code);
 }
 
-console.log('tests: the unit project runs beside the e2e project; its report follows when it ends.\n');
-const unit = run('unit', ['--project', 'unit'], false).then((r) => {
-  process.stdout.write(`\n──── unit project (${r.seconds.toFixed(0)} s, exit ${r.code}) ────\n${r.output}\n──── end of the unit project ────\n\n`);
-  return r;
-});
-const e2e = run('e2e', ['--project', 'e2e'], true);
-const results = await Promise.all([unit, e2e]);
+console.log('tests: the unit project, then the e2e project.\n');
+const results: Run[] = [];
+results.push(await run('unit', ['--project', 'unit']));
+console.log(`\n──── unit project: ${results[0].code === 0 ? 'passed' : 'FAILED'} in ${results[0].seconds.toFixed(0)} s; the e2e project follows ────\n`);
+results.push(await run('e2e', ['--project', 'e2e']));
 for (const r of results) {
-  if (r.code === 0 || r.output === '') continue; // the e2e output streamed live: its report is already last
-  const failures = failureReport(r.output);
-  process.stdout.write(`\n──── why the ${r.name} project failed ────\n${failures}\n`);
+  if (r.code === 0) continue;
+  process.stdout.write(`\n──── why the ${r.name} project failed ────\n${failureReport(r.output)}\n`);
 }
 for (const r of results) console.log(`tests: ${r.name} project ${r.code === 0 ? 'passed' : `FAILED (exit ${r.code})`} in ${r.seconds.toFixed(0)} s`);
 process.exit(results.some((r) => r.code !== 0) ? 1 : 0);
