@@ -3,7 +3,7 @@
 // WebP, OpenEXR, Radiance HDR), each against the bake of the same folder with the re-written GLB or
 // the PNG of the same pixels.
 import { describe, expect, it } from 'vitest';
-import { copyFileSync, cpSync, existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { copyFileSync, cpSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -17,12 +17,10 @@ import { newDoc, quad, solidPng, writeGlb } from '../../support/modelFixtures';
 import { decodeSegmentationPng } from '../../../src/segmentation';
 import { srgbToLinear } from '../../../src/colour';
 
-const data = fileURLToPath(new URL('../../../../shared/data/', import.meta.url));
-const cloth = join(data, 'gltf-sheencloth', 'SheenCloth.gltf');
-const chair = join(data, 'gltf-sheenchair', 'SheenChair.gltf');
-// The one test that reads ../shared/data (as tests/unit/init/khronos.test.ts does): it needs a real export.
-if (!existsSync(chair)) console.log(`skipping the SheenChair bake test: ${chair} is absent (the Khronos sample lives in ../shared/data)`);
-if (!existsSync(cloth)) console.log(`skipping the SheenCloth bake test: ${cloth} is absent (the Khronos sample lives in ../shared/data)`);
+// The Khronos samples' copies in the repo (tests/e2e/fixtures/khronos-*, each with its SOURCE.md and licence).
+const data = fileURLToPath(new URL('../../e2e/fixtures/', import.meta.url));
+const cloth = join(data, 'khronos-sheencloth', 'SheenCloth.gltf');
+const chair = join(data, 'khronos-sheenchair', 'SheenChair.gltf');
 
 const tmp = (): string => mkdtempSync(join(tmpdir(), 'fadeatlas-bakeraw-'));
 const quiet = (): void => {};
@@ -62,12 +60,12 @@ const agreement = (a: Uint8Array, b: Uint8Array): number => {
 const labelled = (a: Uint8Array): number => a.reduce((n, v) => n + (v ? 1 : 0), 0);
 
 describe('bake reads models as exported', () => {
-  it.skipIf(!existsSync(cloth))('SheenCloth.gltf itself (required KHR_texture_transform, external .bin and PNGs) bakes to the labels of init\'s re-written GLB', async () => {
+  it('SheenCloth.gltf itself (required KHR_texture_transform, external .bin and PNGs) bakes to the labels of init\'s re-written GLB', async () => {
     const folder = join(tmp(), 'cloth');
     await runInit(cloth, opts(folder, { atlasSize: 128 }), quiet);
     setJson(folder, (j) => j.regions.forEach((r, i) => (r.fugitive = i === 0)));
     const viaGlb = await bakeLabels(folder);
-    const source = join(data, 'gltf-sheencloth');
+    const source = join(data, 'khronos-sheencloth');
     for (const f of readdirSync(source)) if (/\.(gltf|bin|png)$/.test(f)) copyFileSync(join(source, f), join(folder, f));
     expect(JSON.parse(readFileSync(join(folder, 'SheenCloth.gltf'), 'utf8')).extensionsRequired).toContain('KHR_texture_transform');
     setJson(folder, (j) => (j.model.gltf = 'SheenCloth.gltf'));
@@ -77,10 +75,10 @@ describe('bake reads models as exported', () => {
     expect(agreement(raw, viaGlb)).toBe(1);
   }, 60_000);
 
-  it.skipIf(!existsSync(chair))('SheenChair.gltf itself ("./" image URIs, tiled TEXCOORD_0) is read by bake, which warns that its UVs leave 0..1', async () => {
+  it('SheenChair.gltf itself ("./" image URIs, tiled TEXCOORD_0) is read by bake, which warns that its UVs leave 0..1', async () => {
     const folder = join(tmp(), 'chair');
     await runInit(chair, opts(folder, { atlasSize: 64 }), quiet);
-    const source = join(data, 'gltf-sheenchair');
+    const source = join(data, 'khronos-sheenchair');
     for (const f of readdirSync(source)) if (/\.(gltf|bin|png)$/.test(f)) copyFileSync(join(source, f), join(folder, f));
     expect(readFileSync(join(folder, 'SheenChair.gltf'), 'utf8')).toContain('"./chair_fabric_albedo.png"');
     setJson(folder, (j) => {

@@ -1,8 +1,8 @@
-// The three Khronos samples in ../shared/data through fadeatlas init: each folder validates and its
+// The three Khronos samples (copies in tests/e2e/fixtures/khronos-*, from ../shared/data) through fadeatlas init: each folder validates and its
 // atlas shows the sample's own colours, against values computed here independently of the bake
 // (the texture's mean in linear light x the material factor; the sofa's factors), in CIEDE2000.
 import { describe, expect, it } from 'vitest';
-import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -15,9 +15,8 @@ import { rgba8OfPng } from '../../../tools/pngRgba';
 import { rasteriseUvCoverage } from '../../../src/segmentation';
 import { deltaE2000, srgb8ToLab, srgbToLinear, linearToSrgb } from '../../../src/colour';
 
-const data = fileURLToPath(new URL('../../../../shared/data/', import.meta.url));
-const present = existsSync(join(data, 'gltf-sheenchair')) && existsSync(join(data, 'gltf-glamvelvetsofa')) && existsSync(join(data, 'gltf-sheencloth'));
-if (!present) console.log(`skipping the Khronos init tests: ${data} (gltf-sheenchair, gltf-glamvelvetsofa, gltf-sheencloth) is absent`);
+// The samples live in the repo (tests/e2e/fixtures/khronos-*, each with its SOURCE.md and licence).
+const fixtures = fileURLToPath(new URL('../../e2e/fixtures/', import.meta.url));
 
 const SIZE = 256;
 const opts = (out: string, extra: Partial<InitOptions> = {}): InitOptions => ({ out, atlasSize: SIZE, fugitive: [], gutterPx: 2, seed: 1, ...extra });
@@ -55,10 +54,10 @@ async function maskOf(file: string, meshIndex: number, set: number): Promise<Uin
   return rasteriseUvCoverage(uv, idx, SIZE, SIZE, 'centre');
 }
 
-describe.skipIf(!present)('fadeatlas init on the Khronos samples', () => {
+describe('fadeatlas init on the Khronos samples', () => {
   it('SheenChair: bakes on its 0..1 UV set (TEXCOORD_1); the fabric shows chair_fabric_albedo x factor, both variants', async () => {
-    const chair = join(data, 'gltf-sheenchair', 'SheenChair.gltf');
-    const albedo = meanLinearOfPng(join(data, 'gltf-sheenchair', 'chair_fabric_albedo.png'));
+    const chair = join(fixtures, 'khronos-sheenchair', 'SheenChair.gltf');
+    const albedo = meanLinearOfPng(join(fixtures, 'khronos-sheenchair', 'chair_fabric_albedo.png'));
     const fabric = await maskOf(chair, 0, 1);
     for (const [variant, factor] of [[undefined, [0.883, 0.035, 0]], ['Peacock Velvet', [0, 0.094, 0.099]]] as const) {
       const r = await runInit(chair, opts(join(tmp(), 'chair'), { variant }), () => {});
@@ -74,7 +73,7 @@ describe.skipIf(!present)('fadeatlas init on the Khronos samples', () => {
   }, 60000);
 
   it('GlamVelvetSofa: colour only in factors; each part of the atlas shows its material factor, default and Pale Pink', async () => {
-    const sofa = join(data, 'gltf-glamvelvetsofa', 'GlamVelvetSofa.glb');
+    const sofa = join(fixtures, 'khronos-glamvelvetsofa', 'GlamVelvetSofa.glb');
     const doc = await new NodeIO().registerExtensions(ALL_EXTENSIONS).read(sofa);
     const factorOf = (name: string): number[] => doc.getRoot().listMaterials().find((m) => m.getName() === name)!.getBaseColorFactor().slice(0, 3);
     const masks = await Promise.all([0, 1, 2].map((m) => maskOf(sofa, m, 0)));
@@ -93,12 +92,12 @@ describe.skipIf(!present)('fadeatlas init on the Khronos samples', () => {
   }, 60000);
 
   it('SheenCloth: the 30x tiled, flipped texture (KHR_texture_transform) averages to its own colour; the 11 cm size is flagged', async () => {
-    const cloth = join(data, 'gltf-sheencloth', 'SheenCloth.gltf');
+    const cloth = join(fixtures, 'khronos-sheencloth', 'SheenCloth.gltf');
     const r = await runInit(cloth, opts(join(tmp(), 'cloth')), () => {});
     const all = new Uint8Array(SIZE * SIZE);
     for (let i = 0; i < all.length; i++) all[i] = r.coverage[i];
     const got = toSrgb8(meanLinear(r.rgba, all));
-    const want = toSrgb8(meanLinearOfPng(join(data, 'gltf-sheencloth', 'technicalFabricSmall_basecolor_256.png')));
+    const want = toSrgb8(meanLinearOfPng(join(fixtures, 'khronos-sheencloth', 'technicalFabricSmall_basecolor_256.png')));
     const d = dE(got, want);
     console.log(`SheenCloth: atlas mean ${got} vs texture mean ${want}, ΔE00 ${d.toFixed(2)}`);
     expect(d).toBeLessThan(2);
