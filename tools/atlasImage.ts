@@ -1,12 +1,13 @@
 // Reads an object's atlas for the CLI as the app reads it: PNG (fast-png, 8-bit), JPEG and WebP
 // (sharp, as init's texture decoder), OpenEXR and Radiance HDR (the app's own float decoder,
 // src/render/floatImage.ts: three.js's loaders, clamped to 0..1 and sRGB-encoded, as the app packs a
-// colour map). The header is read first: size against object.json and the budget, before any decoder.
+// colour map; in a child process with a time limit, tools/floatDecode.ts, as the page runs it in a
+// worker with one). The header is read first: size against object.json and the budget, before any decoder.
 import { decode } from 'fast-png';
 import {
   BudgetError, DEFAULT_BUDGET, checkImageFile, checkBudget, pngDecodedBytes, type ImageFormat, type ObjectManifest, type ResourceBudget,
 } from '../src/dataset';
-import { decodeFloatImage } from '../src/render/floatImage';
+import { decodeFloatImageLimited } from './floatDecode';
 import { decodeImage } from './init/decodeImage';
 import { rgba8OfPng } from './pngRgba';
 import type { ObjectFolder } from './objectFolder';
@@ -29,7 +30,7 @@ export interface AtlasPixels {
 const FORMAT_NAME: Record<ImageFormat, string> = { png: 'PNG', jpeg: 'JPEG', webp: 'WebP', exr: 'OpenEXR', hdr: 'Radiance HDR' };
 
 /** RGBA8 of the atlas bytes (already header-checked), in the app's interpretation of each format. */
-async function decodeAtlas(bytes: Uint8Array, format: ImageFormat, path: string): Promise<{ rgba: Uint8Array; width: number; height: number }> {
+async function decodeAtlas(bytes: Uint8Array, format: ImageFormat, path: string, floatTimeoutMs?: number): Promise<{ rgba: Uint8Array; width: number; height: number }> {
   const fail = (reason: string): never => {
     throw new AtlasReadError(`model.atlas.path: ${path} is not a readable ${FORMAT_NAME[format]} (${reason})`);
   };
@@ -53,8 +54,7 @@ async function decodeAtlas(bytes: Uint8Array, format: ImageFormat, path: string)
     }
   }
   try {
-    const copy = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
-    const { data, width, height } = await decodeFloatImage({ kind: format, bytes: copy, srgbStorage: true });
+    const { data, width, height } = await decodeFloatImageLimited(format, bytes, floatTimeoutMs);
     return { rgba: data, width, height };
   } catch (e) {
     throw new AtlasReadError(`model.atlas.path: ${path} ${(e as Error).message}`);
@@ -63,6 +63,8 @@ async function decodeAtlas(bytes: Uint8Array, format: ImageFormat, path: string)
 
 export async function readAtlasRgba(
   folder: ObjectFolder, manifest: ObjectManifest, budget: Readonly<ResourceBudget> = DEFAULT_BUDGET,
+  /** The OpenEXR / HDR decode's time limit (tools/floatDecode.ts; default CLI_FLOAT_DECODE_TIMEOUT_MS). */
+  floatTimeoutMs?: number,
 ): Promise<AtlasPixels> {
   const path = manifest.model.atlas.path;
   const bytes = await folder.read(path, 'model.atlas.path');
@@ -80,7 +82,7 @@ export async function readAtlasRgba(
     if (e instanceof AtlasReadError) throw e;
     throw new AtlasReadError(`model.atlas.path: ${path} ${e instanceof BudgetError ? `refused: ${e.message}` : (e as Error).message}`);
   }
-  const decoded = await decodeAtlas(bytes, format, path);
+  const decoded = await decodeAtlas(bytes, format, path, floatTimeoutMs);
   if (decoded.width !== widthPx || decoded.height !== heightPx) throw sizeProblem(decoded.width, decoded.height);
   return { ...decoded, format };
 }
