@@ -17,7 +17,8 @@ import { createAutomationApi, unavailableApi } from './automationApi';
 import { createCompareWipe } from './compareWipe';
 import { createCuratorMount } from './curatorMount';
 import { installDropTarget } from './dropTarget';
-import { droppedModel } from './droppedModel';
+import { droppedModel, type InitRerunOptions } from './droppedModel';
+import type { MadeModels } from './curatorMount';
 import type { DroppedFile } from './droppedObject';
 import { createInitStatus } from './initStatus';
 import { startKioskMode } from './kioskMode';
@@ -95,7 +96,10 @@ export async function boot(): Promise<void> {
   let readyFail!: (e: unknown) => void;
   const ready = new Promise<void>((ok, fail) => ((readyOk = ok), (readyFail = fail)));
   ready.catch(() => undefined); // the page shows the error; an unawaited ready must not be "unhandled"
-  const curator = createCuratorMount({ viewer, viewport: page.viewport, store, session, api: () => api });
+  // The model init last made an object of (a drop), kept so the curator can run init on it again
+  // with other options; rerun is set once the drop target is installed.
+  const made: MadeModels = { last: null, rerun: async () => { throw new Error('no model was dropped'); } };
+  const curator = createCuratorMount({ viewer, viewport: page.viewport, store, session, api: () => api, made });
   const api = createAutomationApi({
     ready,
     store,
@@ -127,10 +131,9 @@ export async function boot(): Promise<void> {
     if (kioskMode) element<HTMLElement>('open-files-label').hidden = true;
     else {
       const initStatus = createInitStatus(page.viewport);
-      // An object folder opens as it is; a model alone is made into one by init (in a Worker) and
-      // opened in the curator workbench, to tune its regions and export the folder.
-      const openFiles = async (files: DroppedFile[]): Promise<void> => {
-        if (files.some((f) => f.path.split('/').pop() === 'object.json')) return session.openDropped(files);
+      // A model alone is made into an object by init (in a Worker) and opened in the curator
+      // workbench, to tune its regions and export the folder; the curator may run it again.
+      const runInit = async (files: DroppedFile[], options?: InitRerunOptions): Promise<void> => {
         let name = '';
         try {
           name = droppedModel(files)?.path ?? '';
@@ -139,12 +142,22 @@ export async function boot(): Promise<void> {
         }
         if (name) initStatus.start(name);
         try {
-          const made = await session.openModel(files, (f, stage) => initStatus.progress(f, stage));
-          initStatus.done(name, made.result.ms, made.manifest.regions?.length ?? 0, made.result.warnings);
+          const result = await session.openModel(files, (f, stage) => initStatus.progress(f, stage), options);
+          initStatus.done(name, result.result.ms, result.manifest.regions?.length ?? 0, result.result.warnings);
+          made.last = { files, name, objectId: result.manifest.id, variants: result.result.variants, uvSets: result.result.uvSets, options: result.result.options };
         } catch (e) {
           initStatus.fail();
           throw e;
         }
+      };
+      made.rerun = async (options) => {
+        if (!made.last) throw new Error('no model was dropped in this session');
+        await runInit(made.last.files, options);
+      };
+      // An object folder opens as it is; a model alone goes through init.
+      const openFiles = async (files: DroppedFile[]): Promise<void> => {
+        if (files.some((f) => f.path.split('/').pop() === 'object.json')) return session.openDropped(files);
+        await runInit(files);
         try {
           await curator.mount();
         } catch (e) {

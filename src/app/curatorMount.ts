@@ -8,6 +8,9 @@ import type { FadeatlasApi } from './api';
 import type { AppState } from './appState';
 import type { Store } from './store';
 import type { ObjectSession } from './objectSession';
+import type { InitRerunOptions } from './droppedModel';
+import type { DroppedFile } from './droppedObject';
+import type { MadeModelInfo } from '../ui/curator/port';
 
 export interface CuratorMount {
   mount(): Promise<void>;
@@ -15,7 +18,13 @@ export interface CuratorMount {
   mounted(): boolean;
 }
 
-export function createCuratorMount(o: { viewer: Viewer; viewport: HTMLElement; store: Store<AppState>; session: ObjectSession; api: () => FadeatlasApi }): CuratorMount {
+/** The model a drop made the open object from (boot.ts keeps it), and init run on it again. */
+export interface MadeModels {
+  last: (MadeModelInfo & { files: DroppedFile[] }) | null;
+  rerun(options: InitRerunOptions): Promise<void>;
+}
+
+export function createCuratorMount(o: { viewer: Viewer; viewport: HTMLElement; store: Store<AppState>; session: ObjectSession; api: () => FadeatlasApi; made: MadeModels }): CuratorMount {
   const { viewer, store, session } = o;
   let unmountWorkbench: (() => void) | null = null;
   let container: HTMLElement | null = null;
@@ -52,6 +61,13 @@ export function createCuratorMount(o: { viewer: Viewer; viewport: HTMLElement; s
           alert: showAlert,
           display: () => store.get().object?.display ?? DEFAULT_DISPLAY,
           setDisplay: (d) => session.setDisplay(d),
+          // Only while the open object is the one the last drop made (another object may have opened since).
+          madeModel: () => {
+            const last = o.made.last;
+            if (!last || store.get().object?.scene.manifest.id !== last.objectId) return null;
+            return { name: last.name, objectId: last.objectId, variants: last.variants, uvSets: last.uvSets, options: last.options };
+          },
+          rerunInit: (options) => o.made.rerun(options),
         };
         unmountWorkbench = mountCurator(port);
       })().finally(() => {

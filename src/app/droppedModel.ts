@@ -2,6 +2,7 @@
 // model (.glb, .gltf + files, .obj + .mtl + images), `fadeatlas init` runs on it in a Worker (the
 // same core as the CLI, src/init) and the object folder it makes is served from memory like a dropped one.
 import { MODEL_EXTENSIONS, DEFAULT_ATLAS_SIZE } from '../init/constants';
+import type { InitCoreOptions, InitRerunOptions } from '../init';
 import type { ObjectManifest } from '../dataset';
 import { registerVirtualFolder } from '../render/virtualFiles';
 import { initInWorker, type InitJobResult } from '../workers/initJob';
@@ -27,8 +28,13 @@ export interface MadeObject {
   result: InitJobResult;
 }
 
+export type { InitRerunOptions };
+
+/** The drop's defaults: as the CLI's (2048 atlas, seed 1), gutter 4. */
+export const DROP_INIT_DEFAULTS: InitCoreOptions = { atlasSize: DEFAULT_ATLAS_SIZE, fugitive: [], gutterPx: 4, seed: 1 };
+
 /** Runs init on `model` (with the drop's other files beside it) in a Worker; registers the folder it makes. */
-export async function initDroppedModel(files: DroppedFile[], model: DroppedFile, onProgress: (fraction: number, stage?: string) => void): Promise<MadeObject> {
+export async function initDroppedModel(files: DroppedFile[], model: DroppedFile, onProgress: (fraction: number, stage?: string) => void, options: InitRerunOptions = {}): Promise<MadeObject> {
   const slash = model.path.lastIndexOf('/');
   const folder = slash >= 0 ? model.path.slice(0, slash + 1) : '';
   // Only the model's folder (and below) can be named by it: the rest of the drop stays on the page.
@@ -38,7 +44,7 @@ export async function initDroppedModel(files: DroppedFile[], model: DroppedFile,
     {
       model: model.path,
       files: read,
-      options: { atlasSize: DEFAULT_ATLAS_SIZE, fugitive: [], gutterPx: 4, seed: 1 },
+      options: { ...DROP_INIT_DEFAULTS, ...options },
       decoderBase: new URL('decoders/', document.baseURI).href,
     },
     onProgress,

@@ -15,7 +15,7 @@ import { objectOpened } from './actions';
 import { loadEvidence, summarise, targetsOf } from './evidence';
 import { fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
 import { openDroppedFiles, type DroppedFile } from './droppedObject';
-import { droppedModel, initDroppedModel, type MadeObject } from './droppedModel';
+import { droppedModel, initDroppedModel, type InitRerunOptions, type MadeObject } from './droppedModel';
 import { modeChoicesFor, timelineFor } from './timeline';
 
 export interface ObjectSessionOptions {
@@ -37,7 +37,7 @@ export interface ObjectSession {
   loadObject(id: string): Promise<void>;
   openDropped(files: DroppedFile[]): Promise<void>;
   /** Runs init on a dropped model in a Worker and opens the object it makes (kept in memory). */
-  openModel(files: DroppedFile[], onProgress: (fraction: number, stage?: string) => void): Promise<MadeObject>;
+  openModel(files: DroppedFile[], onProgress: (fraction: number, stage?: string) => void, options?: InitRerunOptions): Promise<MadeObject>;
   /** Called after every successful object load (and once now, if one is open). */
   onObjectChange(fn: (scene: ObjectScene) => void): () => void;
   readonly objectListenerCount: number;
@@ -158,13 +158,13 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
         const dropped = await openDroppedFiles(files);
         return { manifest: dropped.manifest, baseUrl: dropped.baseUrl, pickerValue: `dropped:${dropped.manifest.id}` };
       }),
-    async openModel(files, onProgress) {
+    async openModel(files, onProgress, options) {
       let made: MadeObject | undefined;
       await open(async () => {
         const model = droppedModel(files);
         if (!model) throw new ObjectLoadError([STRINGS.noObjectInDrop(files.length)]);
         update((s) => ({ ...s, loadingTitle: STRINGS.initRunning(model.path) }));
-        made = await initDroppedModel(files, model, onProgress);
+        made = await initDroppedModel(files, model, onProgress, options);
         // The made object opens in the curator workbench, which edits its pixels.
         return { manifest: made.manifest, baseUrl: made.baseUrl, pickerValue: `dropped:${made.manifest.id}`, editable: true };
       });

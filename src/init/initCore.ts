@@ -35,6 +35,9 @@ export interface InitCoreOptions {
 
 export { DEFAULT_ATLAS_SIZE } from './constants';
 
+/** What a curator may change when init runs again on a dropped model (the rest stays the drop's defaults). */
+export type InitRerunOptions = Partial<Pick<InitCoreOptions, 'variant' | 'uv' | 'unwrap' | 'atlasSize' | 'metresPerUnit'>>;
+
 export interface InitDeps {
   /** NodeIO or WebIO, with every extension and the Draco and meshopt decoders registered. */
   io: PlatformIO;
@@ -58,6 +61,10 @@ export interface InitResult {
   warnings: string[];
   /** The bounding box's largest side in metres. */
   sizeM: number;
+  /** The model's KHR_materials_variants names (for a variant picker). */
+  variants: string[];
+  /** The UV sets every primitive of the model has (before any fresh layout). */
+  modelUvSets: number[];
 }
 
 /** Stages of a run, for a progress bar: a fraction of the whole and what is being done. */
@@ -279,5 +286,5 @@ export async function initCore(
     log(`  ${c.id.padEnd(4)} ${(100 * c.share).toFixed(1).padStart(5)} %  sRGB (${c.meanSrgb8.join(', ')})  h ${b.h[0]}..${b.h[1]}  s ${b.s[0]}..${b.s[1]}  v ${b.v[0]}..${b.v[1]}${fugitive.has(c.id) ? '  fugitive' : ''}`);
   }
   progress(1, 'done');
-  return { id, kind, manifest, files, atlas: atlasMode, uvSet: set, uvStats, proposal, coverage, rgba, warnings, sizeM };
+  return { id, kind, manifest, files, atlas: atlasMode, uvSet: set, uvStats, proposal, coverage, rgba, warnings, sizeM, variants, modelUvSets: sets };
 }

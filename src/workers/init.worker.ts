@@ -23,6 +23,10 @@ export interface InitJobResult {
   log: string[];
   warnings: string[];
   ms: number;
+  /** The model's variants and UV sets, and the options init ran with (the curator's re-run offers them). */
+  variants: string[];
+  uvSets: number[];
+  options: InitCoreOptions;
 }
 
 serveJobs<InitJob, InitJobResult>(self as unknown as Parameters<typeof serveJobs>[0], async (job, progress) => {
@@ -42,7 +46,7 @@ serveJobs<InitJob, InitJobResult>(self as unknown as Parameters<typeof serveJobs
       (f, stage) => progress(f, stage),
     );
     const files = [...result.files].map(([path, b]) => ({ path, bytes: b }));
-    return { result: { manifest: result.manifest, files, log, warnings: result.warnings, ms: performance.now() - t0 }, transfer: files.map((f) => f.bytes.buffer as ArrayBuffer) };
+    return { result: { manifest: result.manifest, files, log, warnings: result.warnings, ms: performance.now() - t0, variants: result.variants, uvSets: result.modelUvSets, options: job.options }, transfer: files.map((f) => f.bytes.buffer as ArrayBuffer) };
   } catch (e) {
     throw e instanceof InitError ? new Error(USER_ERROR_PREFIX + e.message) : e;
   }

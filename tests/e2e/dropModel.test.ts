@@ -102,6 +102,39 @@ describe('dropping a model file', () => {
     await page.screenshot({ path: new URL('dropModel-exported.png', results).pathname });
   });
 
+  it('runs init again from the curator with other options: the Peacock Velvet variant at 512 px', async () => {
+    const regionMeans = (): Promise<[number, number, number][]> => page.evaluate(() => window.fadeatlasCurator!.regions().map((r) => {
+      const h = /#([0-9a-f]{6})/.exec(r.label)![1];
+      return [0, 2, 4].map((k) => parseInt(h.slice(k, k + 2), 16)) as [number, number, number];
+    }));
+    // The default (Mango Velvet) chair has an orange cluster; the peacock one has none.
+    const orange = (c: [number, number, number]): boolean => c[0] > 150 && c[0] > c[2] + 80;
+    expect((await regionMeans()).some(orange)).toBe(true);
+    // Far down the workbench's scrolling panel: clicked by event rather than by position.
+    await page.locator('.lil-gui .lil-title', { hasText: 'Made from a model (init)' }).dispatchEvent('click');
+    const folder = page.locator('.lil-gui', { has: page.locator('.lil-title', { hasText: 'Made from a model (init)' }) }).last();
+    await folder.locator('.lil-controller', { hasText: 'variant' }).locator('select').selectOption('Peacock Velvet');
+    await folder.locator('.lil-controller', { hasText: 'atlas size' }).locator('select').selectOption('512');
+    const before = await page.evaluate(() => (document.querySelector('.init-status') as HTMLElement).dataset.ms);
+    await folder.getByRole('button', { name: 'Run init again' }).dispatchEvent('click');
+    await page.waitForFunction((ms) => {
+      const el = document.querySelector('.init-status') as HTMLElement;
+      return el.dataset.state === 'done' && el.dataset.ms !== ms && window.fadeatlas.getState().state === 'ready';
+    }, before, { timeout: 150_000 });
+    expect(await alertText(page)).toBe('');
+    const state = await page.evaluate(() => window.fadeatlas.getState());
+    expect(state.objectId).toBe('sheenchair');
+    const means = await regionMeans();
+    console.log(`after "Run init again" with Peacock Velvet at 512 px: cluster means ${means.map((m) => m.join(',')).join(' | ')}`);
+    expect(means.some(orange), 'the mango fabric is gone').toBe(false);
+    // The peacock velvet (factor 0, 0.094, 0.099 x the albedo): a dark teal cluster, blue and green over red.
+    expect(means.some((c) => c[1] > c[0] + 15 && c[2] > c[0] + 15)).toBe(true);
+    const atlas = await page.evaluate(() => window.fadeatlas.debug.session());
+    expect(atlas.editable).toBe(true);
+    expect(errorsOf(page)).toEqual([]);
+    await page.screenshot({ path: new URL('dropModel-rerun.png', results).pathname });
+  });
+
   it('a bad model file says what is wrong and keeps the chair open', async () => {
     await dropFiles(page, [{ name: 'broken.glb', bytes: new TextEncoder().encode('glTF but not really a binary glTF') }]);
     await page.waitForFunction(() => /broken\.glb/.test(document.querySelector('[role="alert"]')?.textContent ?? ''), undefined, { timeout: 60_000 });

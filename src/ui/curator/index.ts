@@ -22,6 +22,7 @@ import { boxProxy } from './boxProxy';
 import { fnv1a, type CuratorDebug } from './curatorDebug';
 import { mountReadouts } from './readouts';
 import { mountPlausibility } from './plausibilityPanel';
+import { mountInitPanel } from './initPanel';
 import { mountChart } from './colourfulnessChart';
 import { injectLilGuiStyles } from './lilGuiStyles';
 import { regionAreaStats } from '../../segmentation';
@@ -363,6 +364,7 @@ export function mountCurator(host: CuratorPort): () => void {
   const unmixPanel = mountUnmixPanel(gui, host);
   mountReadouts(gui, host, () => scene);
   const unmountPlausibility = mountPlausibility(gui, host);
+  const unmountInitPanel = mountInitPanel(gui, host);
   const unmountChart = mountChart(gui, host, {
     beforeRun: () => preview.detach(),
     afterRun: () => syncPreview(),
@@ -439,6 +441,7 @@ export function mountCurator(host: CuratorPort): () => void {
     unmountAppearance();
     unmountChart();
     unmountPlausibility();
+    unmountInitPanel();
     unmixPanel.dispose();
     unmountExportView();
     canvas.removeEventListener('pointerdown', onPointerDown);

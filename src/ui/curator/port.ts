@@ -7,6 +7,20 @@ import type { Viewer } from '../../render/viewer';
 import type { ObjectScene } from '../../render/objectScene';
 import type { LabStats } from '../../render/colourTransfer';
 import type { AdaptationSetting, AppearanceState, LightSetting, ModeName } from '../../render/modes';
+import type { InitCoreOptions, InitRerunOptions } from '../../init';
+
+/** The model init made the open object from (a drop in this session): what init can run again with. */
+export interface MadeModelInfo {
+  /** The model's path in the drop. */
+  name: string;
+  objectId: string;
+  variants: string[];
+  /** UV sets every primitive of the model has. */
+  uvSets: number[];
+  /** The options the open object was made with. */
+  options: InitCoreOptions;
+}
+
 
 /** The open object's spectral model, as far as the curator reads it. */
 export interface CuratorSpectral {
@@ -44,4 +58,8 @@ export interface CuratorPort {
   display(): DisplayConditions;
   /** Sets them: the timeline, the spectral target and the mockup choice follow. Throws a RangeError on bad values. */
   setDisplay(display: DisplayConditions): void;
+  /** The open object's model, where init made it from a drop in this session; else null. */
+  madeModel(): MadeModelInfo | null;
+  /** Runs init again on that model with these options and opens what it makes (the page's progress line shows it); rejects as a drop would. */
+  rerunInit(options: InitRerunOptions): Promise<void>;
 }
