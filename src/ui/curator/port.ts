@@ -7,7 +7,17 @@ import type { Viewer } from '../../render/viewer';
 import type { ObjectScene } from '../../render/objectScene';
 import type { LabStats } from '../../render/colourTransfer';
 import type { AdaptationSetting, AppearanceState, LightSetting, ModeName } from '../../render/modes';
-import type { InitCoreOptions, InitRerunOptions } from '../../init';
+
+/** The init options a curator sees and can change (a part of src/init's InitCoreOptions; ui does not import init). */
+export interface InitRunOptions {
+  variant?: string;
+  uv?: number;
+  /** A fresh UV layout (xatlas). */
+  unwrap?: boolean;
+  atlasSize: number;
+  metresPerUnit?: number;
+}
+export type InitRerunOptions = Partial<InitRunOptions>;
 
 /** The model init made the open object from (a drop in this session): what init can run again with. */
 export interface MadeModelInfo {
@@ -18,7 +28,7 @@ export interface MadeModelInfo {
   /** UV sets every primitive of the model has. */
   uvSets: number[];
   /** The options the open object was made with. */
-  options: InitCoreOptions;
+  options: InitRunOptions;
 }
 
 
