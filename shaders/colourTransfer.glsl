@@ -47,19 +47,23 @@ vec3 transferRegionColour(vec3 atlasLinear, int s) {
 
 // Issue 14: per-texel restoration along the region's fading curve (the spectral modes' slot
 // fadeCurveSlot; -1: none). Each texel's own share of the object's light dose is read off the curve
-// by its chromaticity (shading does not move it), and the texel moves by the curve's change from that
+// by its chromaticity (shading does not move it; tabulated over chromaticity), and the texel moves by the curve's change from that
 // share to the share times the dose ratio at t, per channel. Mirrors src/render/fadeRestore.ts.
 uniform int fadeCurveSlot;
 uniform vec4 fadeCurve[FADE_CURVE_SAMPLES]; // rgb: linear albedo; w: share of today's object dose
+// The curve's projection tabulated over chromaticity (fadeRestore.ts's shareTableOf, R32F, read by
+// texelFetch and interpolated here as sampleShareTable does): window origin (r, g) and side.
+uniform highp sampler2D fadeShareTable;
+uniform vec3 fadeShareWindow;
 uniform vec3 fadeCurveCalibration;
 uniform float fadeCurveDoseRatio;
 uniform float fadeCurveMeanShare;
 
+// The curve's shares grow as the square of the index (setFadeCurve checks it): the segment holding a
+// share is found without a search, then interpolated linearly in share as fadeRestore.ts's curveAtShare does.
 vec3 fadeCurveAt(float share) {
-  int i = 0;
-  for (int j = 0; j < FADE_CURVE_SAMPLES - 2; j++) {
-    if (share > fadeCurve[j + 1].w) i = j + 1;
-  }
+  float last = fadeCurve[FADE_CURVE_SAMPLES - 1].w;
+  int i = clamp(int(floor(float(FADE_CURVE_SAMPLES - 1) * sqrt(max(share, 0.0) / last))), 0, FADE_CURVE_SAMPLES - 2);
   float span = fadeCurve[i + 1].w - fadeCurve[i].w;
   float f = clamp(span > 0.0 ? (share - fadeCurve[i].w) / span : 0.0, 0.0, 1.0);
   return mix(fadeCurve[i].rgb, fadeCurve[i + 1].rgb, f);
@@ -70,25 +74,16 @@ float fadeShareOf(vec3 x) {
   float sum = y.r + y.g + y.b;
   if (!(sum > 1e-4)) return fadeCurveMeanShare;
   vec2 p = y.rg / sum;
-  float best = 1e30;
-  float share = fadeCurveMeanShare;
-  vec3 c0 = fadeCurve[0].rgb;
-  vec2 a = c0.rg / (c0.r + c0.g + c0.b);
-  for (int i = 1; i < FADE_CURVE_SAMPLES; i++) {
-    vec3 c = fadeCurve[i].rgb;
-    vec2 b = c.rg / (c.r + c.g + c.b);
-    vec2 d = b - a;
-    float len2 = dot(d, d);
-    float f = len2 > 0.0 ? clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-    vec2 e = a + f * d - p;
-    float dist = dot(e, e);
-    if (dist < best) {
-      best = dist;
-      share = mix(fadeCurve[i - 1].w, fadeCurve[i].w, f);
-    }
-    a = b;
-  }
-  return share;
+  int n = textureSize(fadeShareTable, 0).x;
+  float size = float(n);
+  vec2 c = clamp((p - fadeShareWindow.xy) / fadeShareWindow.z * size - 0.5, 0.0, size - 1.0);
+  ivec2 i = min(ivec2(floor(c)), ivec2(n - 2));
+  vec2 f = c - vec2(i);
+  float s00 = texelFetch(fadeShareTable, i, 0).r;
+  float s10 = texelFetch(fadeShareTable, i + ivec2(1, 0), 0).r;
+  float s01 = texelFetch(fadeShareTable, i + ivec2(0, 1), 0).r;
+  float s11 = texelFetch(fadeShareTable, i + ivec2(1, 1), 0).r;
+  return mix(mix(s00, s10, f.x), mix(s01, s11, f.x), f.y);
 }
 
 // x: the atlas colour in the region's relit albedo space (regionTransferMatrix applied); linear out, in gamut.

@@ -115,7 +115,12 @@ Surface regionSurface(Surface scan, vec3 atlasLinear, vec2 uv, vec2 uvDx, vec2 u
   // Spectral and reference modes change the colour only: the surface channels stay. The spectral
   // model's region restores each texel along its fading curve (issue 14), the others by statistics.
   vec3 x = regionTransferMatrix[k] * atlasLinear;
-  r.diffuse = k == fadeCurveSlot ? restoreAlongCurve(x) : transferRegionColour(x, k);
+#ifdef FADE_CURVE
+  // The spectral modes: the other slots' transfer matrix is their white balance (appearance.ts).
+  r.diffuse = k == fadeCurveSlot ? restoreAlongCurve(x) : x;
+#else
+  r.diffuse = transferRegionColour(x, k);
+#endif
 #endif
   // RGB albedo relit through the region's known spectra (identity: the per-channel product).
   r.diffuse = regionAlbedoMatrix[k] * r.diffuse;

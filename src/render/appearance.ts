@@ -2,7 +2,7 @@
 // which evidence (a mockup layer, a spectral target at time t, a reference photo's statistics),
 // and the lights. Applying a state writes uniforms (and flips defines only when the mode changes).
 import { roughnessRotationEncoding, type LightSpec, type ObjectManifest } from '../dataset';
-import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, setFadeCurve, MAX_REGIONS, type FadeCurveParams, type FugitiveMaterial, type LightParams } from './material';
+import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, setFadeCurve, MAX_REGIONS, type FadeCurveParams, type FugitiveMaterial, type LightParams, type RegionSlotParams } from './material';
 import { curveCalibration } from './fadeRestore';
 import { viewAdaptationMatrixRgb, type LightSource, type ViewAdaptation } from '../colour';
 import { DEFAULT_DISPLAY } from '../spectral';
@@ -213,6 +213,7 @@ export function applyAppearance(
     setFibreSheen(mat, manifest.model.sheen); // issue 18: the model's own sheen outside the regions
     clearRegions(mat);
     let fade: (FadeCurveParams & { slot: number }) | null = null;
+    const params: RegionSlotParams[] = [];
     slots.forEach((ri, slot) => {
       const label = ri + 1;
       const fugitive = regions[ri].fugitive !== false;
@@ -273,7 +274,7 @@ export function applyAppearance(
         }
       }
       const range = mockup?.spec.maps.roughness.rotationRange;
-      setRegion(mat, slot, {
+      params[slot] = {
         label,
         mockupLayer: mockup ? mockup.layer : -1,
         uvRepeat: mockup?.uvRepeat ?? [1, 1],
@@ -285,10 +286,15 @@ export function applyAppearance(
         target,
         // Issue 18: the mockup's sheen where it shows, else the region's, else the model's.
         sheen: mockup?.spec.sheen ?? regions[ri].sheen ?? manifest.model.sheen,
-      });
+      };
     });
     // (Assigned inside the forEach callback, which TypeScript's narrowing does not follow.)
     const restore = fade as (FadeCurveParams & { slot: number }) | null;
+    // With a fading curve the shader runs no statistics transfer (FADE_CURVE): every other slot shows
+    // its atlas colour white-balanced, as today's mode does, through its transfer matrix.
+    if (restore) params.forEach((p, slot) => { if (slot !== restore.slot) p.transferMatrix = balanceRowMajor; });
+    params.forEach((p, slot) => setRegion(mat, slot, p));
+    mat.setFeatures({ fadeCurve: !!restore });
     setFadeCurve(mat, restore?.slot ?? -1, restore);
   }
 }

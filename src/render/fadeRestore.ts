@@ -31,7 +31,8 @@ const MIN_CURVE = 1e-4;
  * mean share instead assumes the patch saw the light the whole garment saw; on the kimono it did not.)
  */
 export function curveCalibration(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number> }, scanMeanLinear: ArrayLike<number>): [number, number, number] {
-  const share = shareOfTexel({ shares: curve.shares, rgb: curve.rgb, calibration: [1, 1, 1], doseRatio: 1 }, scanMeanLinear, 1);
+  const sum = scanMeanLinear[0] + scanMeanLinear[1] + scanMeanLinear[2];
+  const share = sum > DARK_SUM ? projectedShare(curve, scanMeanLinear[0] / sum, scanMeanLinear[1] / sum) : 1;
   const c = curveAtShare(curve, share, [0, 0, 0]);
   return [0, 1, 2].map((i) => (scanMeanLinear[i] > MIN_CURVE && c[i] > MIN_CURVE ? c[i] / scanMeanLinear[i] : 1)) as [number, number, number];
 }
@@ -49,19 +50,14 @@ export function curveAtShare(curve: { shares: ArrayLike<number>; rgb: ArrayLike<
 }
 
 /**
- * The share of the object's dose the curve puts a texel at (linear colour in the scan's space):
- * the nearest point of the curve's chromaticity polyline to the calibrated texel's chromaticity.
+ * The share at chromaticity (p0, p1): the nearest point of the curve's chromaticity polyline, its
+ * share interpolated along the segment it falls on. The share table is made of these.
  */
-export function shareOfTexel(r: CurveRestore, x: ArrayLike<number>, fallbackShare: number): number {
-  const w = r.calibration;
-  const y0 = x[0] * w[0], y1 = x[1] * w[1], y2 = x[2] * w[2];
-  const sum = y0 + y1 + y2;
-  if (!(sum > DARK_SUM)) return fallbackShare;
-  const p0 = y0 / sum, p1 = y1 / sum;
-  const { shares, rgb } = r;
+export function projectedShare(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number> }, p0: number, p1: number): number {
+  const { shares, rgb } = curve;
   const n = shares.length;
   let best = Infinity;
-  let bestShare = fallbackShare;
+  let bestShare = shares[0];
   let a0 = 0, a1 = 0;
   for (let i = 0; i < n; i++) {
     const s = rgb[i * 3] + rgb[i * 3 + 1] + rgb[i * 3 + 2];
@@ -82,6 +78,75 @@ export function shareOfTexel(r: CurveRestore, x: ArrayLike<number>, fallbackShar
     a1 = b1;
   }
   return bestShare;
+}
+
+/** Cells a side of the share table: the texel's chromaticity -> its share, read bilinearly. */
+export const SHARE_TABLE_SIZE = 64;
+
+/**
+ * The curve's projection tabulated over a square of chromaticity around it (the curve's extent and
+ * as much again on every side): the shader reads a texel's share with four texel fetches instead of
+ * projecting onto 15 segments (SwiftShader: the projection cost more than the rest of the fragment).
+ * Cell (i, j) holds the share at chromaticity origin + ((i, j) + 0.5) extent / size; a chromaticity
+ * outside the square reads its border.
+ */
+export interface ShareTable {
+  size: number;
+  /** Chromaticity (r, g) of the square's corner, and its side. */
+  origin: [number, number];
+  extent: number;
+  /** shares[j * size + i]: i along r, j along g. */
+  shares: Float32Array;
+}
+
+const tables = new WeakMap<object, ShareTable>();
+
+/** The share table of a curve (made once per colour array). */
+export function shareTableOf(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number> }, size = SHARE_TABLE_SIZE): ShareTable {
+  const key = curve.rgb as unknown as object;
+  const hit = tables.get(key);
+  if (hit && hit.size === size) return hit;
+  const n = curve.shares.length;
+  let r0 = Infinity, r1 = -Infinity, g0 = Infinity, g1 = -Infinity;
+  for (let i = 0; i < n; i++) {
+    const s = curve.rgb[i * 3] + curve.rgb[i * 3 + 1] + curve.rgb[i * 3 + 2];
+    const r = curve.rgb[i * 3] / s, g = curve.rgb[i * 3 + 1] / s;
+    r0 = Math.min(r0, r); r1 = Math.max(r1, r);
+    g0 = Math.min(g0, g); g1 = Math.max(g1, g);
+  }
+  const extent = 3 * Math.max(r1 - r0, g1 - g0, 0.02);
+  const origin: [number, number] = [(r0 + r1) / 2 - extent / 2, (g0 + g1) / 2 - extent / 2];
+  const shares = new Float32Array(size * size);
+  for (let j = 0; j < size; j++) {
+    for (let i = 0; i < size; i++) shares[j * size + i] = projectedShare(curve, origin[0] + ((i + 0.5) * extent) / size, origin[1] + ((j + 0.5) * extent) / size);
+  }
+  const table = { size, origin, extent, shares };
+  tables.set(key, table);
+  return table;
+}
+
+/** Bilinear read of the table at chromaticity (p0, p1), clamped to its border cells (as the shader reads it). */
+export function sampleShareTable(t: ShareTable, p0: number, p1: number): number {
+  const { size, shares } = t;
+  const x = Math.min(size - 1, Math.max(0, ((p0 - t.origin[0]) / t.extent) * size - 0.5));
+  const y = Math.min(size - 1, Math.max(0, ((p1 - t.origin[1]) / t.extent) * size - 0.5));
+  const i = Math.min(size - 2, Math.floor(x)), j = Math.min(size - 2, Math.floor(y));
+  const fx = x - i, fy = y - j;
+  const a = shares[j * size + i], b = shares[j * size + i + 1], c = shares[(j + 1) * size + i], d = shares[(j + 1) * size + i + 1];
+  return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy;
+}
+
+/**
+ * The share of the object's dose the curve puts a texel at (linear colour in the scan's space):
+ * the calibrated texel's chromaticity read off the curve's share table (its nearest point on the
+ * curve's chromaticity polyline, tabulated).
+ */
+export function shareOfTexel(r: CurveRestore, x: ArrayLike<number>, fallbackShare: number): number {
+  const w = r.calibration;
+  const y0 = x[0] * w[0], y1 = x[1] * w[1], y2 = x[2] * w[2];
+  const sum = y0 + y1 + y2;
+  if (!(sum > DARK_SUM)) return fallbackShare;
+  return sampleShareTable(shareTableOf(r), y0 / sum, y1 / sum);
 }
 
 /** One texel (linear, in the scan's relit space) at the curve restore's time; out may alias x. */

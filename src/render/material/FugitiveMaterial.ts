@@ -45,6 +45,13 @@ export interface FugitiveFeatures {
    */
   relightScan: boolean;
   /**
+   * Issue 14, the spectral modes: the spectral region (fadeCurveSlot) is restored texel by texel along
+   * its fading curve, and every other slot shows its atlas colour through its transfer matrix alone
+   * (the white balance), without the statistics transfer: SwiftShader runs both sides of a branch, so
+   * the transfer would cost every fugitive fragment. Only in the transfer mode.
+   */
+  fadeCurve: boolean;
+  /**
    * Issue 15 item 5: 0 = the atlas-driven material; otherwise MODEL_PBR_BITS: this mesh holds no
    * fugitive texel and is drawn with its own glTF material's inputs (modelPbr.glsl, bound by
    * src/render/modelMaterial.ts), under the same lights, in every mode.
@@ -90,6 +97,7 @@ export const DEFAULT_FEATURES: Readonly<FugitiveFeatures> = Object.freeze({
   environmentMaxLod: 0,
   sheen: false,
   relightScan: false,
+  fadeCurve: false,
   modelPbr: 0,
 });
 
@@ -114,6 +122,7 @@ function definesFor(f: FugitiveFeatures): Record<string, string | number> {
     if (f.modelPbr & MODEL_PBR_BITS.sheen) d.USE_SHEEN = '';
   }
   if (f.relightScan && f.mode === 'today') d.RELIGHT_SCAN = '';
+  if (f.fadeCurve && f.mode === 'transfer') d.FADE_CURVE = '';
   if (f.environmentMaxLod > 0) {
     d.USE_ENVIRONMENT = '';
     d.ENVMAP_MAX_LOD = f.environmentMaxLod.toFixed(1);
@@ -140,6 +149,13 @@ export class FugitiveMaterial extends RawShaderMaterial {
     // Our shader encodes sRGB and tone maps itself; three.js must not add either.
     this.toneMapped = false;
     this.currentFeatures = f;
+  }
+
+  /** Also frees the per-material share table of the spectral modes' restoration (setFadeCurve). */
+  override dispose(): void {
+    this.uniforms.fadeShareTable.value?.dispose();
+    this.uniforms.fadeShareTable.value = null;
+    super.dispose();
   }
 
   get features(): Readonly<FugitiveFeatures> {

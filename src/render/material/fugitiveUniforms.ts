@@ -1,7 +1,7 @@
 // Every uniform FugitiveMaterial's shaders read, built in one factory as three.js `{ value }`
 // entries. Arrays are typed arrays written in place by setLights / setRegion, so updating them
 // allocates nothing; three.js uploads them as they are.
-import { Matrix3, Vector3, Vector4, type Texture } from 'three';
+import { Matrix3, Vector3, Vector4, type DataTexture, type Texture } from 'three';
 
 import { FADE_CURVE_SAMPLES, MAX_LIGHTS, MAX_REGIONS } from './limits';
 import { SHEEN_ALBEDO_TABLE_F32 } from '../sheenReference';
@@ -69,6 +69,10 @@ export interface FugitiveUniforms extends ModelMapUniforms {
    */
   fadeCurveSlot: { value: number };
   fadeCurve: { value: Float32Array };
+  /** The curve's share table (fadeRestore.ts's shareTableOf) as an R32F texture, made by setFadeCurve; null until then. */
+  fadeShareTable: { value: DataTexture | null };
+  /** The table's chromaticity window: origin r, origin g, side. */
+  fadeShareWindow: { value: Vector3 };
   fadeCurveCalibration: { value: Vector3 };
   fadeCurveDoseRatio: { value: number };
   fadeCurveMeanShare: { value: number };
@@ -141,6 +145,8 @@ export function createFugitiveUniforms(): FugitiveUniforms {
     regionOverlayColour: { value: regionOverlayColour },
     fadeCurveSlot: { value: -1 },
     fadeCurve: { value: new Float32Array(FADE_CURVE_SAMPLES * 4) },
+    fadeShareTable: { value: null },
+    fadeShareWindow: { value: new Vector3(0, 0, 1) },
     fadeCurveCalibration: { value: new Vector3(1, 1, 1) },
     fadeCurveDoseRatio: { value: 1 },
     fadeCurveMeanShare: { value: 1 },

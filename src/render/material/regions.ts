@@ -1,7 +1,9 @@
 // Fills FugitiveMaterial's region slots: which segmentation label a slot answers to, its mockup
 // layer and physical tiling, and its colour-transfer statistics (CIELAB, D65).
 import type { FugitiveUniforms } from './fugitiveUniforms';
+import { DataTexture, FloatType, NearestFilter, RedFormat } from 'three';
 import { FADE_CURVE_SAMPLES, MAX_REGIONS } from './fugitiveUniforms';
+import { shareTableOf } from '../fadeRestore';
 import type { LabStats } from '../colourTransfer';
 
 export type RotationEncoding = 'angle' | 'doubledAngle';
@@ -149,14 +151,37 @@ export function setFadeCurve(material: { uniforms: FugitiveUniforms }, slot: num
   if (p.shares.length !== n || p.rgb.length !== n * 3) throw new RangeError(`setFadeCurve: the curve needs ${n} shares and ${n * 3} colour values, got ${p.shares.length} and ${p.rgb.length}`);
   const numbers = [...Array.from(p.shares), ...Array.from(p.rgb), ...Array.from(p.calibration), p.doseRatio, p.meanShare];
   if (p.calibration.length !== 3 || !numbers.every(Number.isFinite)) throw new RangeError('setFadeCurve: every share, colour, calibration factor and ratio must be a finite number');
-  for (let i = 1; i < n; i++) if (!(p.shares[i] > p.shares[i - 1])) throw new RangeError('setFadeCurve: shares must increase');
+  // The shader finds a share's segment from the index directly: shares[i] = shares[n - 1] (i / (n - 1))^2, as regionFadingCurve samples them.
+  const last = p.shares[n - 1];
+  for (let i = 0; i < n; i++) {
+    const want = last * (i / (n - 1)) ** 2;
+    if (!(last > 0) || Math.abs(p.shares[i] - want) > 1e-9 * last) throw new RangeError(`setFadeCurve: shares must grow as the square of the index from 0 to the last (shares[${i}] is ${p.shares[i]}, not ${want})`);
+  }
   const v = u.fadeCurve.value;
   for (let i = 0; i < n; i++) {
-    v[i * 4] = p.rgb[i * 3];
-    v[i * 4 + 1] = p.rgb[i * 3 + 1];
-    v[i * 4 + 2] = p.rgb[i * 3 + 2];
+    const r = p.rgb[i * 3], g = p.rgb[i * 3 + 1], b = p.rgb[i * 3 + 2];
+    if (!(Math.abs(r + g + b) > 1e-9)) throw new RangeError(`setFadeCurve: sample ${i} is black; its chromaticity is undefined`);
+    v[i * 4] = r;
+    v[i * 4 + 1] = g;
+    v[i * 4 + 2] = b;
     v[i * 4 + 3] = p.shares[i];
   }
+  // The share table: one R32F texture per material, its pixels replaced when the curve changes.
+  const table = shareTableOf(p);
+  let tex = u.fadeShareTable.value;
+  if (!tex || tex.image.width !== table.size) {
+    tex?.dispose();
+    tex = new DataTexture(new Float32Array(table.size * table.size), table.size, table.size, RedFormat, FloatType);
+    tex.minFilter = tex.magFilter = NearestFilter;
+    tex.generateMipmaps = false;
+    u.fadeShareTable.value = tex;
+  }
+  if (tex.userData.table !== table) {
+    (tex.image.data as Float32Array).set(table.shares);
+    tex.userData.table = table;
+    tex.needsUpdate = true;
+  }
+  u.fadeShareWindow.value.set(table.origin[0], table.origin[1], table.extent);
   u.fadeCurveCalibration.value.set(p.calibration[0], p.calibration[1], p.calibration[2]);
   u.fadeCurveDoseRatio.value = Math.max(0, p.doseRatio);
   u.fadeCurveMeanShare.value = p.meanShare;

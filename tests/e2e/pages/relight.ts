@@ -75,7 +75,7 @@ function setup(): (c: RelightCase) => RelightResult {
     setRegion(material, 0, { label: 1, albedoMatrix: c.albedoMatrix });
     setFadeCurve(material, 0, c.fade ?? null);
     setLights(material, c.lights);
-    material.setFeatures(c.fade ? { mode: 'transfer', relightScan: false } : { mode: 'today', relightScan: c.relightScan });
+    material.setFeatures(c.fade ? { mode: 'transfer', relightScan: false, fadeCurve: true } : { mode: 'today', relightScan: c.relightScan, fadeCurve: false });
     const bytes = new Uint8Array(WIDTH * HEIGHT * 4);
     renderer.setRenderTarget(target);
     renderer.setClearColor(0x000000, 0);
