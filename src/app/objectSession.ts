@@ -201,6 +201,8 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       const current = store.get().object;
       if (!current) return;
       current.scene.manifest = manifest;
+      // A region's fugitive flag decides which meshes draw their own material (editable scenes: the curator's).
+      if (current.scene.labels.data) current.scene.reclassify();
       edit((obj) => ({ ...obj, revision: obj.revision + 1 }));
     },
   };

@@ -102,6 +102,31 @@ describe('dropping a model file', () => {
     await page.screenshot({ path: new URL('dropModel-exported.png', results).pathname });
   });
 
+  it('the curator marks a cluster fugitive: the meshes it covers take the atlas-driven material, the others keep their own, and back', async () => {
+    type Row = { mesh: string; own: string | null };
+    const meshes = (): Promise<Row[]> => page.evaluate(() => window.fadeatlas.debug.meshMaterials().map((m) => ({ mesh: m.mesh, own: m.own })));
+    const before = await meshes();
+    expect(before.filter((m) => m.own === null), 'made: nothing fugitive, every mesh on its own material').toEqual([]);
+    // The largest cluster (the velvet) marked fugitive through its checkbox in the rules folder.
+    const shares = await page.evaluate(() => window.fadeatlasCurator!.regions().map((r) => Number(/([0-9.]+) % of the atlas/.exec(r.label)?.[1] ?? 0)));
+    const ri = shares.indexOf(Math.max(...shares));
+    const box = page.locator('.lil-gui', { has: page.locator(':scope > .lil-title', { hasText: new RegExp(`^${ri + 1}\\. `) }) }).locator('.lil-controller', { hasText: 'fugitive (fades)' }).locator('input[type="checkbox"]').first();
+    const setChecked = (on: boolean): Promise<void> => box.evaluate((el, on) => {
+      (el as HTMLInputElement).checked = on;
+      el.dispatchEvent(new Event('change', { bubbles: true }));
+    }, on);
+    await setChecked(true);
+    await page.evaluate(() => window.fadeatlas.frame());
+    const marked = await meshes();
+    console.log(`cluster ${ri + 1} fugitive: ${marked.map((m) => `${m.mesh} ${m.own ?? '(atlas)'}`).join(', ')}`);
+    expect(marked.find((m) => /fabric/i.test(m.mesh))?.own, 'the velvet mesh').toBeNull();
+    expect(marked.filter((m) => m.own !== null).length, 'wood, metal and label keep their own').toBeGreaterThanOrEqual(2);
+    await setChecked(false);
+    await page.evaluate(() => window.fadeatlas.frame());
+    expect((await meshes()).filter((m) => m.own === null), 'unmarked again: every mesh on its own material').toEqual([]);
+    expect(errorsOf(page)).toEqual([]);
+  });
+
   it('runs init again from the curator with other options: the Peacock Velvet variant at 512 px', async () => {
     const regionMeans = (): Promise<[number, number, number][]> => page.evaluate(() => window.fadeatlasCurator!.regions().map((r) => {
       const h = /#([0-9a-f]{6})/.exec(r.label)![1];

@@ -166,6 +166,11 @@ export function mountCurator(host: CuratorPort): () => void {
       const f = rulesFolder.addFolder(`${ri + 1}. ${region.label}`);
       regionFolders.push(f);
       f.add(region, 'priority', -10, 10, 1).onChange(onRulesEdited);
+      // Whether the region fades: at once in the view (its meshes take the atlas-driven material or
+      // their own glTF one) and in the exported object.json; the labels stay as they are.
+      f.add(region, 'fugitive').name('fugitive (fades)').onChange(() => {
+        if (scene) host.setManifest(manifestWithRules(scene.manifest, regions));
+      });
       region.boxes.forEach((box, bi) => {
         const bf = f.addFolder(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);
         const p = boxProxy(box);

@@ -42,5 +42,19 @@ describe('manifestWithRules', () => {
     expect(manifest.regions![0].rule.boxes).toHaveLength(1);
     const v = validateObject(JSON.parse(JSON.stringify(out)));
     expect(v.ok, JSON.stringify(!v.ok && v.problems)).toBe(true);
+    // An unchanged fugitive flag keeps its spelling (absent stays absent).
+    expect('fugitive' in out.regions![0]).toBe(false);
+  });
+
+  it('writes a changed fugitive flag, and only a changed one', () => {
+    const regions = editableRegions(manifest);
+    expect(regions.map((r) => r.fugitive)).toEqual([true, true]); // absent: fugitive
+    regions[1].fugitive = false;
+    const out = manifestWithRules(manifest, regions);
+    expect(out.regions![1].fugitive).toBe(false);
+    expect('fugitive' in out.regions![0]).toBe(false);
+    const back = editableRegions(out);
+    back[1].fugitive = true;
+    expect(manifestWithRules(out, back).regions![1].fugitive).toBe(true);
   });
 });
