@@ -74,6 +74,18 @@ async function objectMask(shot: RgbaShot): Promise<Uint8Array> {
   return mask;
 }
 
+/** Mean colour (averaged in linear light) of the pixels under `mask` (8-bit RGBA, one byte per pixel), and their number. */
+function maskMean(data: ArrayLike<number>, mask: Uint8Array): { mean: Rgb; count: number } {
+  const sum = [0, 0, 0];
+  let count = 0;
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    count++;
+    for (let c = 0; c < 3; c++) sum[c] += srgbToLinear(data[i * 4 + c] / 255);
+  }
+  return { mean: toSrgb8(sum.map((v) => v / count)), count };
+}
+
 async function openMade(model: string, id: string, extra: Partial<InitOptions> = {}): Promise<RgbaShot> {
   const folder = join(mkdtempSync(join(temp, `${id}-`)), id);
   await runInit(model, { out: folder, id, atlasSize: 512, fugitive: [], gutterPx: 2, seed: 1, ...extra }, () => {});
@@ -115,15 +127,7 @@ describe('the Khronos samples as exported, through init -> validate -> bake, ope
     });
     const lit = await canvasRgba(page);
     writeFileSync(new URL('khronosSamples-glamvelvetsofa-lit.png', results), pngOf(lit));
-    const mask = await objectMask(lit);
-    const sum = [0, 0, 0];
-    let n = 0;
-    for (let i = 0; i < mask.length; i++) {
-      if (!mask[i]) continue;
-      n++;
-      for (let c = 0; c < 3; c++) sum[c] += srgbToLinear(lit.data[i * 4 + c] / 255);
-    }
-    const litMean = toSrgb8(sum.map((v) => v / n));
+    const litMean = maskMean(lit.data, await objectMask(lit)).mean;
     const lab = srgb8ToLab(litMean);
     rows.push(`lit, the sofa's pixels average ${litMean} (L*a*b* ${lab.map((v) => v.toFixed(1))})`);
     console.log(`GlamVelvetSofa: ${rows.join('; ')}`);
@@ -135,21 +139,11 @@ describe('the Khronos samples as exported, through init -> validate -> bake, ope
   it('SheenCloth: its 30x tiled technical fabric, averaged on screen to the texture\'s own mean', async () => {
     const dir = join(fixtures, 'khronos-sheencloth');
     const png = decode(readFileSync(join(dir, 'technicalFabricSmall_basecolor_256.png')));
-    const rgba = rgba8OfPng(png)!;
-    const sum = [0, 0, 0];
-    for (let i = 0; i < png.width * png.height; i++) for (let c = 0; c < 3; c++) sum[c] += srgbToLinear(rgba[4 * i + c] / 255);
-    const want = toSrgb8(sum.map((s) => s / (png.width * png.height)));
+    const want = maskMean(rgba8OfPng(png)!, new Uint8Array(png.width * png.height).fill(1)).mean;
     // 7 cm across in file units: a garment's scale, so the camera frames it as one.
     const shot = await openMade(join(dir, 'SheenCloth.gltf'), 'sheencloth', { metresPerUnit: 10 });
     const mask = await objectMask(shot);
-    const mean = [0, 0, 0];
-    let n = 0;
-    for (let i = 0; i < mask.length; i++) {
-      if (!mask[i]) continue;
-      n++;
-      for (let c = 0; c < 3; c++) mean[c] += srgbToLinear(shot.data[i * 4 + c] / 255);
-    }
-    const got = toSrgb8(mean.map((v) => v / n));
+    const { mean: got, count: n } = maskMean(shot.data, mask);
     const d = deltaE2000(srgb8ToLab(got), srgb8ToLab(want));
     console.log(`SheenCloth: the cloth's pixels (${(100 * n / mask.length).toFixed(1)} % of the canvas) average ${got} against the texture's mean ${want}: ΔE00 ${d.toFixed(2)}`);
     expect(n / mask.length).toBeGreaterThan(0.02);
