@@ -3,7 +3,7 @@
 // and the lights. Applying a state writes uniforms (and flips defines only when the mode changes).
 import { roughnessRotationEncoding, type LightSpec, type ObjectManifest } from '../dataset';
 import { setLights, setRegion, clearRegions, setViewAdaptation, setFibreSheen, setFadeCurve, MAX_REGIONS, type FadeCurveParams, type FugitiveMaterial, type LightParams, type RegionSlotParams } from './material';
-import { curveCalibration } from './fadeRestore';
+import { curveCalibration, scanAgreesWithCurve } from './fadeRestore';
 import { viewAdaptationMatrixRgb, type LightSource, type ViewAdaptation } from '../colour';
 import { DEFAULT_DISPLAY } from '../spectral';
 import type { LabStats } from './colourTransfer';
@@ -264,8 +264,10 @@ export function applyAppearance(
             source = { count: source.count, meanLab: relitScan.meanLab as [number, number, number], sdLab: relitScan.sdLab as [number, number, number] };
             target = withSpreadFloor(spectral, source);
             // Issue 14: the region restored texel by texel along the model's fading curve where it has one.
+            // (Not where the scan disagrees with the model on how faded the region is: then the mean change.)
             const curve = fade ? null : targets.fadingCurve?.(ri, state.timeYears, state.light) ?? null;
-            if (curve && sample) fade = { slot, ...curve, calibration: curveCalibration(curve, relitScanMean(sample, m)) };
+            const scanMean = curve && sample ? relitScanMean(sample, m) : null;
+            if (curve && scanMean && scanAgreesWithCurve(curve, scanMean)) fade = { slot, ...curve, calibration: curveCalibration(curve, scanMean) };
           } else if (spectral) target = withSpreadFloor(spectral, source);
           else albedoMatrix = relight();
         } else if (kind === 'reference' && photoId) {

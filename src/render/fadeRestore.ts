@@ -37,6 +37,27 @@ export function curveCalibration(curve: { shares: ArrayLike<number>; rgb: ArrayL
   return [0, 1, 2].map((i) => (scanMeanLinear[i] > MIN_CURVE && c[i] > MIN_CURVE ? c[i] / scanMeanLinear[i] : 1)) as [number, number, number];
 }
 
+/**
+ * How far the scan may disagree with the model on how faded the region is on the whole: the scan's
+ * mean read off the curve (its projected share) against the detail's mean share, as a factor.
+ */
+export const CURVE_AGREEMENT_FACTOR = 4;
+
+/**
+ * Whether the scan lies on the model's curve well enough to read each texel's dose off it: its mean,
+ * projected onto the curve, within CURVE_AGREEMENT_FACTOR of the detail's mean share. Where it is not
+ * (the scan's mean beyond the curve's unfaded end while the model says the region has faded: the
+ * model fades the colour along another path than the object did), the renderer moves the region by
+ * the model's mean change instead. On the rich world's dress (tests/unit/render/fadeRestoreRich.test.ts)
+ * reading texels off such a curve was worse than the mean change (3.42 against 2.80 CIEDE2000).
+ */
+export function scanAgreesWithCurve(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number>; meanShare: number }, scanMeanLinear: ArrayLike<number>): boolean {
+  const sum = scanMeanLinear[0] + scanMeanLinear[1] + scanMeanLinear[2];
+  if (!(sum > DARK_SUM) || !(curve.meanShare > 0)) return false;
+  const share = projectedShare(curve, scanMeanLinear[0] / sum, scanMeanLinear[1] / sum);
+  return share >= curve.meanShare / CURVE_AGREEMENT_FACTOR && share <= curve.meanShare * CURVE_AGREEMENT_FACTOR;
+}
+
 /** Linear interpolation of the curve's colour at a share (clamped to its ends), written into out. */
 export function curveAtShare(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number> }, share: number, out: [number, number, number]): [number, number, number] {
   const { shares, rgb } = curve;

@@ -13,7 +13,7 @@ import { deltaE2000, linearSrgbToXyz, relightMatrix, spectrumToXyz, srgbToLinear
 import { buildSpectralModelFromObject, buildTimeline, detailColourStats, regionFadingCurve, type FadingCurve, type SpectralModel } from '../../../src/spectral/timeline';
 import { regionSamples, relitLabStats } from '../../../src/render/regionSamples';
 import { captureWhiteXyz, whiteBalanceLinearSrgb } from '../../../src/render/material/whiteBalance';
-import { curveAtShare, curveCalibration, restoreTexel, shareOfTexel, type CurveRestore } from '../../../src/render/fadeRestore';
+import { curveAtShare, curveCalibration, restoreTexel, scanAgreesWithCurve, shareOfTexel, type CurveRestore } from '../../../src/render/fadeRestore';
 import { relativeTarget, transferLab } from '../../../src/render/colourTransfer';
 import { MIN_SPREAD_KEPT } from '../../../src/render/appearance';
 import { demoObjectDir, demoTruthDir, loadDemoObject, type DemoId } from '../spectral-timeline/demoObjects';
@@ -125,6 +125,9 @@ describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored a
     const trueShare = mt * s.doseScale;
     console.log(`[fade restore] ${id}: ${n} texels, share read off the curve: mean ${me.toFixed(3)} (the HSI detail's ${s.curve.meanShare.toFixed(3)}), true share mean ${trueShare.toFixed(3)} (exposure ${mt.toFixed(3)} x ${s.doseScale.toFixed(3)}), correlation ${corr.toFixed(3)}`);
     expect(n).toBeGreaterThan(1000);
+    // The renderer restores texel by texel only where the scan lies on the model's curve: the demo's does.
+    const scanMean = [0, 1, 2].map((c) => s.relitSample.reduce((acc, v, i) => (i % 3 === c ? acc + v : acc), 0) / (s.relitSample.length / 3));
+    expect(scanAgreesWithCurve(s.curve, scanMean)).toBe(true);
     // The kimono's exposure varies a lot over the garment (front, sleeves, folds): its shares must follow it.
     // The dress's turquoise lies outside sRGB: its least faded texels are clipped in the 8-bit scan, and
     // their chromaticity says less about their dose.

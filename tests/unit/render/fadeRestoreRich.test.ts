@@ -1,0 +1,122 @@
+// Issue 14's per-texel restoration against a world with richer physics than the app assumes
+// (tools/demo/richWorld.ts: two-constant Kubelka-Munk threads under a Saunderson surface, fold
+// shading, per-pixel stretched-exponential rates, a coloured photoproduct, substrate yellowing,
+// band-dependent noise), not the demo generator whose linear mixing the app shares. Its hyperspectral
+// detail's ground pixels stand in for scan texels: each pixel's colour under D65 (shade and noise
+// included) is restored along the fading curve of the app's model built from the world's files, and
+// compared per pixel with the world's own truth for that pixel. The app has no yellowing term, so
+// "as made" is compared with the truth at dose 0 and today's age (the yellowing kept). Where the scan
+// does not lie on the model's curve (scanAgreesWithCurve) the renderer falls back to the region's mean
+// change; the test checks that decision both ways: where it restores texel by texel that beats the
+// mean change, and where it refuses, texel by texel would have been worse.
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { deltaE2000, linearSrgbToXyz, spectrumToXyz, xyzToLab, xyzToRenderRgb } from '../../../src/colour';
+import { doseFromDisplay, readEnvi } from '../../../src/spectral';
+import { buildSpectralModelFromObject, detailColourStats, doseAtYears, regionFadingCurve } from '../../../src/spectral/timeline';
+import { curveCalibration, restoreTexel, scanAgreesWithCurve, shareOfTexel, type CurveRestore } from '../../../src/render/fadeRestore';
+import { relativeTarget, transferLab } from '../../../src/render/colourTransfer';
+import { relitLabStats } from '../../../src/render/regionSamples';
+import { MIN_SPREAD_KEPT } from '../../../src/render/appearance';
+import { buildRichObject, dressRichSpec, kimonoRichSpec, pixelSpectrumAt, RichWorld, writeRichObject, type RichTruth } from '../../../tools/demo/richWorld';
+
+const PIXEL_MM = 2.5; // as richWorld.test.ts: 52 x 68 pixels
+type Lab = [number, number, number];
+const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+function setup(id: 'kimono' | 'dress') {
+  const world = new RichWorld(id === 'kimono' ? kimonoRichSpec() : dressRichSpec());
+  const obj = buildRichObject(world, PIXEL_MM);
+  const dir = join(mkdtempSync(join(tmpdir(), `fadeatlas-rich-restore-${id}-`)), id);
+  writeRichObject(obj, dir);
+  const truth = JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8')) as RichTruth;
+  const manifest = JSON.parse(readFileSync(join(dir, 'spectral.json'), 'utf8'));
+  const cube = readEnvi(readFileSync(join(dir, 'hsi/detail.hdr'), 'utf8'), readFileSync(join(dir, 'hsi/detail.raw')));
+  const texts: Record<string, string> = {};
+  for (const s of manifest.spectra) {
+    texts[s.path] = readFileSync(join(dir, s.path), 'utf8');
+    for (const d of s.dyes) texts[d.path] = readFileSync(join(dir, d.path), 'utf8');
+  }
+  const label = obj.detail.truth.label;
+  const regionMask = Uint8Array.from(label, (v) => (v === 1 ? 1 : 0));
+  // The dye composition given (object.json cannot state it; richWorld.test.ts's "given" model): the colour model alone is tested.
+  const g = world.garment;
+  const fugitive = g.dyes.filter((d) => d.kPerMlxh > 0).map((d) => d.id);
+  const holds: Record<string, string[]> = {};
+  for (const e of g.endmembers) holds[e.id] = e.dyes.filter((d) => fugitive.includes(d));
+  const model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionMask, dyes: { dyeIds: fugitive, holds } });
+  const bands = cube.wavelengths;
+  // The ground's pixels as the scan would hold them today: their D65 colour, shade and noise included.
+  const pixels: number[] = [];
+  for (let p = 0; p < label.length; p++) if (label[p] === 1) pixels.push(p);
+  const linearOf = (spectrum: ArrayLike<number>): [number, number, number] => Array.from(xyzToRenderRgb(spectrumToXyz(bands, spectrum, { illuminant: 'D65' }))) as [number, number, number];
+  const scan = new Float32Array(pixels.length * 3);
+  pixels.forEach((p, i) => scan.set(linearOf(cube.data.subarray(p * cube.bands, (p + 1) * cube.bands)), i * 3));
+  return { obj, truth, model, pixels, scan, linearOf, exposure: obj.detail.truth.exposure };
+}
+
+const labOf = (linear: ArrayLike<number>): Lab => xyzToLab(linearSrgbToXyz([linear[0], linear[1], linear[2]])) as Lab;
+
+describe.each(['kimono', 'dress'] as const)('rich %s: the detail\'s pixels restored along the fading curve', (id) => {
+  it('where the scan lies on the model\'s curve, each pixel restored by its own share comes nearer the world\'s truth than the mean change; where it does not, the app keeps the mean change, rightly', () => {
+    const { obj, truth, model, pixels, scan, linearOf, exposure } = setup(id);
+    const curve = regionFadingCurve(model, 'D65', 4)!;
+    const mean = [0, 1, 2].map((c) => pixels.reduce((s, _, i) => s + scan[i * 3 + c], 0) / pixels.length);
+    const base: CurveRestore = { shares: curve.shares, rgb: curve.rgb, calibration: curveCalibration(curve, mean), doseRatio: 1 };
+    const scanStats = relitLabStats(scan, IDENTITY);
+    const today = detailColourStats(model, 0, model.display, 'D65', undefined, { adaptation: 'albedo' });
+
+    // Shares against the true exposure.
+    const shares = pixels.map((_, i) => shareOfTexel(base, scan.subarray(i * 3, i * 3 + 3), curve.meanShare));
+    const ex = pixels.map((p) => exposure[p]);
+    const avg = (v: number[]) => v.reduce((a, b) => a + b, 0) / v.length;
+    const ms = avg(shares), me = avg(ex);
+    const cov = avg(shares.map((s, i) => (s - ms) * (ex[i] - me)));
+    const corr = cov / Math.sqrt(avg(shares.map((s) => (s - ms) ** 2)) * avg(ex.map((e) => (e - me) ** 2)));
+
+    const cases: { name: string; years: number; truthAt: (p: number) => Float64Array }[] = [
+      { name: 'as made (today\'s yellowing kept)', years: -1e6, truthAt: (p) => pixelSpectrumAt(obj, p, 0, truth.ageYears) },
+      {
+        name: '25 years on',
+        years: 25,
+        truthAt: (p) => pixelSpectrumAt(obj, p, truth.doseTodayLuxHours + doseFromDisplay(truth.display, 25), truth.ageYears + 25),
+      },
+    ];
+    const results: { name: string; perTexel: number; regionMean: number; unchanged: number }[] = [];
+    const rows: string[] = [`share vs true exposure: correlation ${corr.toFixed(3)} over ${pixels.length} pixels`];
+    for (const c of cases) {
+      const dose = doseAtYears(model, c.years);
+      const at = detailColourStats(model, c.years, model.display, 'D65', undefined, { adaptation: 'albedo' });
+      const byMean = relativeTarget(scanStats, today, at);
+      for (let k = 0; k < 3; k++) byMean.sdLab[k] = Math.max(byMean.sdLab[k], MIN_SPREAD_KEPT * scanStats.sdLab[k]);
+      const r: CurveRestore = { ...base, doseRatio: dose / model.todayDoseLuxHours };
+      let perTexel = 0, regionMean = 0, unchanged = 0;
+      pixels.forEach((p, i) => {
+        const x = scan.subarray(i * 3, i * 3 + 3);
+        const want = labOf(linearOf(c.truthAt(p)));
+        perTexel += deltaE2000(labOf(restoreTexel(r, x, curve.meanShare)), want);
+        regionMean += deltaE2000(transferLab(labOf(x), scanStats, byMean), want);
+        unchanged += deltaE2000(labOf(x), want);
+      });
+      const n = pixels.length;
+      rows.push(`${c.name}: per pixel ${(perTexel / n).toFixed(2)}, region-mean transfer ${(regionMean / n).toFixed(2)}, no change ${(unchanged / n).toFixed(2)} (mean CIEDE2000 against the truth)`);
+      results.push({ name: c.name, perTexel: perTexel / n, regionMean: regionMean / n, unchanged: unchanged / n });
+    }
+    const agrees = scanAgreesWithCurve(curve, mean);
+    console.log(`[fade restore, rich world] ${id}: the scan ${agrees ? 'lies' : 'does not lie'} on the model's curve; ${rows.join('; ')}`);
+    if (agrees) {
+      for (const r of results) {
+        expect(r.perTexel, `${r.name}: per pixel against the region-mean transfer`).toBeLessThan(r.regionMean);
+        expect(r.perTexel, `${r.name}: per pixel against no change at all`).toBeLessThan(r.unchanged);
+      }
+      expect(corr).toBeGreaterThan(0.5);
+    } else {
+      // Refused: reading texels off this curve would have restored worse than the mean change.
+      expect(results[0].perTexel).toBeGreaterThan(results[0].regionMean);
+    }
+    // The kimono (indigo over yellow, its green going yellow-brown) is the case the method is for.
+    if (id === 'kimono') expect(agrees).toBe(true);
+  }, 120_000);
+});
