@@ -64,8 +64,7 @@ export function createCuratorMount(o: { viewer: Viewer; viewport: HTMLElement; s
           // Only while the open object is the one the last drop made (another object may have opened since).
           madeModel: () => {
             const last = o.made.last;
-            if (!last || store.get().object?.scene.manifest.id !== last.objectId) return null;
-            return { name: last.name, objectId: last.objectId, variants: last.variants, uvSets: last.uvSets, options: last.options };
+            return last && store.get().object?.scene.manifest.id === last.objectId ? last : null;
           },
           rerunInit: (options) => o.made.rerun(options),
         };

@@ -104,10 +104,6 @@ export function cutIntoPieces(triangles: Uint32Array, maxVertices: number): { ve
   return pieces;
 }
 
-function readVec3(acc: Accessor, i: number, el: number[]): number[] {
-  return acc.getElement(i, el);
-}
-
 /** Copies accessor `acc` through `origin` (new vertex -> old vertex) into a new float or same-type accessor. */
 function gather(document: Document, acc: Accessor, origin: Uint32Array): Accessor {
   const size = acc.getElementSize();
@@ -162,7 +158,7 @@ export async function unwrapPrimitives(
     for (const cut of cutIntoPieces(trianglesOf(prim), MAX_PIECE_VERTICES)) {
       const positions = new Float32Array(cut.vertex.length * 3);
       for (let i = 0; i < cut.vertex.length; i++) {
-        const [x, y, z] = readVec3(position, cut.vertex[i], el);
+        const [x, y, z] = position.getElement(cut.vertex[i], el);
         positions[i * 3] = m[0] * x + m[4] * y + m[8] * z + m[12];
         positions[i * 3 + 1] = m[1] * x + m[5] * y + m[9] * z + m[13];
         positions[i * 3 + 2] = m[2] * x + m[6] * y + m[10] * z + m[14];

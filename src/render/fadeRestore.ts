@@ -5,8 +5,8 @@
 // has the colour of its neighbour in light, darker), so the weave and the folds keep their contrast;
 // the ratio keeps them exactly. At t = today every texel is the scan itself.
 // The CPU twin of shaders/colourTransfer.glsl's restoreAlongCurve; the renderer measures with it.
-import { labCompand, SRGB_TO_XYZ_MATRIX, WHITE_D65_XYZ } from '../colour';
 import type { LabStats } from './colourTransfer';
+import { relitLabStats } from './regionSamples';
 
 export interface CurveRestore {
   /** Curve shares (dose over the object's dose today), increasing from 0. */
@@ -170,11 +170,15 @@ export function shareOfTexel(r: CurveRestore, x: ArrayLike<number>, fallbackShar
   return sampleShareTable(shareTableOf(r), y0 / sum, y1 / sum);
 }
 
+// The curve's colours at a texel's two shares (restoreTexel runs once per texel of a sample).
+const FROM: [number, number, number] = [0, 0, 0];
+const TO: [number, number, number] = [0, 0, 0];
+
 /** One texel (linear, in the scan's relit space) at the curve restore's time; out may alias x. */
 export function restoreTexel(r: CurveRestore, x: ArrayLike<number>, fallbackShare: number, out: [number, number, number] = [0, 0, 0]): [number, number, number] {
   const share = shareOfTexel(r, x, fallbackShare);
-  const from = curveAtShare(r, share, [0, 0, 0]);
-  const to = curveAtShare(r, share * r.doseRatio, [0, 0, 0]);
+  const from = curveAtShare(r, share, FROM);
+  const to = curveAtShare(r, share * r.doseRatio, TO);
   const x0 = x[0], x1 = x[1], x2 = x[2];
   out[0] = (x0 * to[0]) / Math.max(from[0], MIN_CURVE);
   out[1] = (x1 * to[1]) / Math.max(from[1], MIN_CURVE);
@@ -182,31 +186,19 @@ export function restoreTexel(r: CurveRestore, x: ArrayLike<number>, fallbackShar
   return out;
 }
 
-const M = SRGB_TO_XYZ_MATRIX;
-const WX = WHITE_D65_XYZ[0] / 100, WY = WHITE_D65_XYZ[1] / 100, WZ = WHITE_D65_XYZ[2] / 100;
-
 /**
  * CIELAB statistics of a region sample (linear RGB, 3 floats a texel, already in the scan's relit
  * space) restored along the curve: what the shader shows of the region, before its gamut mapping.
  */
 export function restoredSampleStats(r: CurveRestore, sample: ArrayLike<number>, fallbackShare: number): LabStats & { count: number } {
   const n = Math.floor(sample.length / 3);
-  const s = new Float64Array(6);
+  const restored = new Float32Array(n * 3);
   const x: [number, number, number] = [0, 0, 0];
   for (let i = 0; i < n; i++) {
     x[0] = sample[i * 3]; x[1] = sample[i * 3 + 1]; x[2] = sample[i * 3 + 2];
-    restoreTexel(r, x, fallbackShare, x);
-    const fx = labCompand((M[0] * x[0] + M[1] * x[1] + M[2] * x[2]) / WX);
-    const fy = labCompand((M[3] * x[0] + M[4] * x[1] + M[5] * x[2]) / WY);
-    const fz = labCompand((M[6] * x[0] + M[7] * x[1] + M[8] * x[2]) / WZ);
-    const L = 116 * fy - 16, A = 500 * (fx - fy), B = 200 * (fy - fz);
-    s[0] += L; s[1] += A; s[2] += B; s[3] += L * L; s[4] += A * A; s[5] += B * B;
+    restored.set(restoreTexel(r, x, fallbackShare, x), i * 3);
   }
-  const meanLab: [number, number, number] = [0, 0, 0];
-  const sdLab: [number, number, number] = [0, 0, 0];
-  for (let c = 0; c < 3; c++) {
-    meanLab[c] = n ? s[c] / n : 0;
-    sdLab[c] = n ? Math.sqrt(Math.max(0, s[3 + c] / n - meanLab[c] * meanLab[c])) : 0;
-  }
-  return { count: n, meanLab, sdLab };
+  return { count: n, ...relitLabStats(restored, IDENTITY3) };
 }
+
+const IDENTITY3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];

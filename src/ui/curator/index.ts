@@ -10,7 +10,7 @@ import { SegmentationPreview, MAX_PREVIEW_REGIONS } from '../../render/segmentat
 import { JobCancelledError, type RunningJob } from '../../workers/client';
 import type { SegmentationJobResult } from '../../workers/segmentation.worker';
 import { segmentInWorker, editableParts } from '../../render/objectScene';
-import { editableRegions, manifestWithRules, regionRules, type EditableRegion } from './rulesModel';
+import { editableRegions, manifestWithFugitive, manifestWithRules, regionRules, type EditableRegion } from './rulesModel';
 import { boxAroundHsv, DEFAULT_TOLERANCE, texelHsv, uvToTexel, type HsvTolerance } from './pickBox';
 import { createProgressRow } from './progressRow';
 import { mountSegmentationIo } from './segmentationIo';
@@ -169,7 +169,7 @@ export function mountCurator(host: CuratorPort): () => void {
       // Whether the region fades: at once in the view (its meshes take the atlas-driven material or
       // their own glTF one) and in the exported object.json; the labels stay as they are.
       f.add(region, 'fugitive').name('fugitive (fades)').onChange(() => {
-        if (scene) host.setManifest(manifestWithRules(scene.manifest, regions));
+        if (scene) host.setManifest(manifestWithFugitive(scene.manifest, region.id, region.fugitive));
       });
       region.boxes.forEach((box, bi) => {
         const bf = f.addFolder(`box ${bi + 1}${box.h[0] > box.h[1] ? ' (hue wraps)' : ''}`);

@@ -29,6 +29,11 @@ export function regionRules(regions: readonly EditableRegion[]): RegionRule[] {
   return regions.map((r) => ({ id: r.id, priority: r.priority, boxes: r.boxes.map(copyBox) }));
 }
 
+/** The manifest with one region's fugitive flag set (its rule as the manifest has it: unapplied box edits stay out). */
+export function manifestWithFugitive(manifest: ObjectManifest, id: string, fugitive: boolean): ObjectManifest {
+  return { ...manifest, regions: (manifest.regions ?? []).map((r) => (r.id === id ? { ...r, fugitive } : r)) };
+}
+
 /** The manifest with each region's boxes, priority and fugitive flag replaced by the edited ones (matched by id; an unchanged flag keeps its spelling). */
 export function manifestWithRules(manifest: ObjectManifest, regions: readonly EditableRegion[]): ObjectManifest {
   const byId = new Map(regions.map((r) => [r.id, r]));

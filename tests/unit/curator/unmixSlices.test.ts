@@ -1,7 +1,7 @@
 // Splitting a cube's pixels over workers, and the curator's rules written back into a manifest.
 import { describe, expect, it } from 'vitest';
 import { pixelSlices } from '../../../src/ui/curator/unmixRunner';
-import { editableRegions, manifestWithRules } from '../../../src/ui/curator/rulesModel';
+import { editableRegions, manifestWithFugitive, manifestWithRules } from '../../../src/ui/curator/rulesModel';
 import { validateObject, type ObjectManifest } from '../../../src/dataset';
 
 describe('pixelSlices', () => {
@@ -56,5 +56,14 @@ describe('manifestWithRules', () => {
     const back = editableRegions(out);
     back[1].fugitive = true;
     expect(manifestWithRules(out, back).regions![1].fugitive).toBe(true);
+  });
+
+  it('the fugitive checkbox sets the flag alone: box edits not yet applied stay out of the manifest', () => {
+    const regions = editableRegions(manifest);
+    regions[0].boxes.push({ h: [100, 120], s: [0, 1], v: [0, 1] }); // edited, not applied
+    const out = manifestWithFugitive(manifest, 'a', false);
+    expect(out.regions![0].fugitive).toBe(false);
+    expect(out.regions![0].rule.boxes).toEqual(manifest.regions![0].rule.boxes);
+    expect(out.regions![1]).toBe(manifest.regions![1]);
   });
 });
