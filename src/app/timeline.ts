@@ -54,6 +54,13 @@ export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectral
   const w = manifest.ageing?.spectralWeighting;
   notes.push(w ? STRINGS.modelWeighting(lightName(w.lamp), lightName(w.display), w.bPerNm, w.source ?? '') : STRINGS.modelUnweighted);
   if (spectral) {
+    const choice = spectral.model.mixingChoice;
+    const rmse = (v: number | null): string | null => (v === null ? null : v.toFixed(4));
+    if (choice.arealSeriesRmse !== null) {
+      notes.push(choice.mixing === 'ks'
+        ? STRINGS.modelMixingKs(rmse(choice.ksSeriesRmse)!, rmse(choice.arealSeriesRmse)!, !!spectral.model.ks?.composition.product)
+        : STRINGS.modelMixingAreal(rmse(choice.ksSeriesRmse), rmse(choice.arealSeriesRmse)!));
+    }
     notes.push(STRINGS.modelKinetics(spectral.model.dyes.map((c) => `${c.dyeId}: ${c.kineticsName}`).join(', ')));
     notes.push(STRINGS.modelBand(spectral.timeline.bandLevel));
     notes.push(madeFromText(spectral.model.madeFrom));

@@ -55,6 +55,11 @@ export function scanAgreesWithCurve(curve: { shares: ArrayLike<number>; rgb: Arr
   const sum = scanMeanLinear[0] + scanMeanLinear[1] + scanMeanLinear[2];
   if (!(sum > DARK_SUM) || !(curve.meanShare > 0)) return false;
   const share = projectedShare(curve, scanMeanLinear[0] / sum, scanMeanLinear[1] / sum);
+  // A texel moves by the per-channel ratio of two points of the curve, which means nothing where a
+  // channel of the curve is at or below 0 (a colour outside the display's gamut: the rich world's
+  // Kubelka-Munk turquoise, whose red the curve takes through 0 near the scan's share).
+  const at = curveAtShare(curve, share, [0, 0, 0]);
+  if (!(Math.min(at[0], at[1], at[2]) > MIN_CURVE)) return false;
   return share >= curve.meanShare / CURVE_AGREEMENT_FACTOR && share <= curve.meanShare * CURVE_AGREEMENT_FACTOR;
 }
 

@@ -66,7 +66,7 @@ export type { DyedMockup, UnitKsInput } from './kubelkaMunk/unitKsSpectra';
 export { unitKsFromMockups } from './kubelkaMunk/unitKsSpectra';
 export { fibreReflectance } from './kubelkaMunk/fibreReflectance';
 export type { KsUnmixerOptions, KsUnmixResult } from './kubelkaMunk/ksUnmixer';
-export { KsUnmixer, unmixKs } from './kubelkaMunk/ksUnmixer';
+export { KsUnmixer, unmixKs, ksBandWeights } from './kubelkaMunk/ksUnmixer';
 export type { SpdSamples } from './effectiveDose';
 export { effectiveDose, damagePerLuxHour, relativeDamageResponsivity } from './effectiveDose';
 export type { PredictedColourDifference } from './kinetics/predictedColourDifference';

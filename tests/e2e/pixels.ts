@@ -1,5 +1,6 @@
 // Pixel measures the browser tests share.
 import { decode, encode } from 'fast-png';
+import { deltaE2000, srgb8ToLab } from '../../src/colour';
 import type { Page } from 'playwright-core';
 
 export interface DecodedShot {
@@ -82,4 +83,39 @@ export async function fugitiveRegionMask(page: Page, shot: (page: Page) => Promi
   await setTint([1, 0.2, 0.6]);
   await page.evaluate(() => window.fadeatlas.setMode('original', { overlay: false, diffuseOnly: false }));
   return changed(red, blue, 30);
+}
+
+/** The mask shrunk by r pixels (a square window), so a region's edge pixels do not count. */
+export function erodeMask(mask: Uint8Array, w: number, h: number, r: number): Uint8Array {
+  const out = new Uint8Array(mask.length);
+  for (let y = r; y < h - r; y++) {
+    for (let x = r; x < w - r; x++) {
+      let all = 1;
+      for (let dy = -r; dy <= r && all; dy++) for (let dx = -r; dx <= r && all; dx++) all = mask[(y + dy) * w + x + dx];
+      out[y * w + x] = all;
+    }
+  }
+  return out;
+}
+
+/** CIEDE2000 between the masked pixels' mean CIELAB in a and b, and the 95th percentile per pixel. */
+export function compareRegion(a: RgbaShot, b: RgbaShot, mask: Uint8Array): { meanDe: number; p95De: number; pixels: number } {
+  const sumA = [0, 0, 0];
+  const sumB = [0, 0, 0];
+  const des: number[] = [];
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    const la = srgb8ToLab([a.data[i * 4], a.data[i * 4 + 1], a.data[i * 4 + 2]]);
+    const lb = srgb8ToLab([b.data[i * 4], b.data[i * 4 + 1], b.data[i * 4 + 2]]);
+    for (let c = 0; c < 3; c++) {
+      sumA[c] += la[c];
+      sumB[c] += lb[c];
+    }
+    des.push(deltaE2000(la, lb));
+  }
+  const n = des.length;
+  des.sort((x, y) => x - y);
+  const meanA = sumA.map((v) => v / n) as [number, number, number];
+  const meanB = sumB.map((v) => v / n) as [number, number, number];
+  return { meanDe: deltaE2000(meanA, meanB), p95De: des[Math.floor(0.95 * (n - 1))], pixels: n };
 }

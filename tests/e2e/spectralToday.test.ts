@@ -4,45 +4,10 @@
 // CIEDE2000 between the region's mean colour in the two renders.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { deltaE2000, srgb8ToLab } from '../../src/colour';
 import { useChromium } from './chromium';
-import { canvasRgba, fugitiveRegionMask, type RgbaShot } from './pixels';
+import { canvasRgba, compareRegion as compare, erodeMask as erode, fugitiveRegionMask, type RgbaShot } from './pixels';
 
 const chromium = useChromium({ beforeAll, afterAll });
-
-function erode(mask: Uint8Array, w: number, h: number, r: number): Uint8Array {
-  const out = new Uint8Array(mask.length);
-  for (let y = r; y < h - r; y++) {
-    for (let x = r; x < w - r; x++) {
-      let all = 1;
-      for (let dy = -r; dy <= r && all; dy++) for (let dx = -r; dx <= r && all; dx++) all = mask[(y + dy) * w + x + dx];
-      out[y * w + x] = all;
-    }
-  }
-  return out;
-}
-
-/** CIEDE2000 between the masked pixels' mean CIELAB in a and b, and the 95th percentile per pixel. */
-function compare(a: RgbaShot, b: RgbaShot, mask: Uint8Array): { meanDe: number; p95De: number; pixels: number } {
-  const sumA = [0, 0, 0];
-  const sumB = [0, 0, 0];
-  const des: number[] = [];
-  for (let i = 0; i < mask.length; i++) {
-    if (!mask[i]) continue;
-    const la = srgb8ToLab([a.data[i * 4], a.data[i * 4 + 1], a.data[i * 4 + 2]]);
-    const lb = srgb8ToLab([b.data[i * 4], b.data[i * 4 + 1], b.data[i * 4 + 2]]);
-    for (let c = 0; c < 3; c++) {
-      sumA[c] += la[c];
-      sumB[c] += lb[c];
-    }
-    des.push(deltaE2000(la, lb));
-  }
-  const n = des.length;
-  des.sort((x, y) => x - y);
-  const meanA = sumA.map((v) => v / n) as [number, number, number];
-  const meanB = sumB.map((v) => v / n) as [number, number, number];
-  return { meanDe: deltaE2000(meanA, meanB), p95De: des[Math.floor(0.95 * (n - 1))], pixels: n };
-}
 
 async function render(page: Page, mode: 'original' | 'spectral', light: number | string): Promise<RgbaShot> {
   await page.evaluate(

@@ -15,11 +15,29 @@ export interface KsUnmixerOptions {
   unitKs: readonly ArrayLike<number>[];
   /** Reflectance of the undyed substrate, on the same bands. */
   substrate: ArrayLike<number>;
+  /** Added to the substrate's K/S on every band (a baseline the basis amounts are counted from); default none. */
+  baselineKs?: ArrayLike<number>;
+  /**
+   * Weight of each band's K/S residual (default 1): K/S magnifies reflectance noise and anything
+   * mixed by area (undyed fibre between dyed threads) without bound where a pixel is dark, so a
+   * weight of 1 / |dK/S/dR| at a typical reflectance of the pixels (ksBandWeights) keeps the dark
+   * bands from deciding the shade.
+   */
+  bandWeights?: ArrayLike<number>;
   saunderson?: SaundersonConstants;
   /** Solve a shade factor per pixel (default true); false reads every pixel as fully lit. */
   shade?: boolean;
   /** Range the shade factor is kept in (default 0.05..1.5). */
   shadeRange?: readonly [number, number];
+  /**
+   * Dyes only absorb: a pixel brightened by 1 / shade may reflect at most this many times the
+   * undyed substrate on any band (where it reflects above 2 %). Default 1.1 (noise, a fibre a little
+   * brighter than the swatch); Infinity turns the bound off. Without it, a dark pixel brightened
+   * until its bands clip at reflectance 1 reads as undyed in a deep shadow (the clipped bands' K/S
+   * residual is then the substrate's, which is small): a spurious optimum the rich world's folds
+   * fell into (shade 0.05-0.12 where the truth is 0.66-0.7).
+   */
+  substrateBrightness?: number;
 }
 
 const MAX_SHADE_ITERATIONS = 12;
@@ -35,10 +53,13 @@ export class KsUnmixer {
   private readonly subset: SubsetSolver;
   private readonly nnls: NnlsGramSolver;
   private readonly substrateKs: Float64Array;
+  private readonly weights: Float64Array;
   private readonly saunderson: SaundersonConstants | undefined;
   private readonly useShade: boolean;
   private readonly tMin: number;
   private readonly tMax: number;
+  private readonly substrateR: Float64Array;
+  private readonly brightness: number;
   private readonly b: Float64Array;
   private readonly bd: Float64Array;
   private readonly z: Float64Array;
@@ -54,20 +75,26 @@ export class KsUnmixer {
   constructor(options: KsUnmixerOptions) {
     const bands = options.substrate.length;
     this.bands = bands;
-    this.system = buildGramSystem(options.unitKs, bands);
+    const w = options.bandWeights;
+    if (w && w.length !== bands) throw new RangeError(`bandWeights has ${w.length} values for ${bands} bands`);
+    this.weights = Float64Array.from({ length: bands }, (_, b) => (w ? w[b] : 1));
+    this.system = buildGramSystem(w ? options.unitKs.map((row) => Float64Array.from(row, (v, b) => v * this.weights[b])) : options.unitKs, bands);
     this.k = this.system.k;
     this.subset = createSubsetSolver(this.system);
     this.nnls = new NnlsGramSolver(this.system, this.subset);
     this.saunderson = options.saunderson;
     this.substrateKs = Float64Array.from(options.substrate, (r, i) => {
       if (!(r > 0 && r <= 1.5)) throw new RangeError(`substrate[${i}] (${r}) must be a reflectance factor above 0`);
-      return ksFromReflectance(this.saunderson ? internalReflectance(r, this.saunderson) : r);
+      return ksFromReflectance(this.saunderson ? internalReflectance(r, this.saunderson) : r) + (options.baselineKs ? options.baselineKs[i] : 0);
     });
     this.useShade = options.shade ?? true;
     const [sMin, sMax] = options.shadeRange ?? [0.05, 1.5];
     if (!(sMin > 0 && sMax > sMin)) throw new RangeError(`shadeRange (${sMin}, ${sMax}) must satisfy 0 < min < max`);
     this.tMin = 1 / sMax;
     this.tMax = 1 / sMin;
+    this.substrateR = Float64Array.from(options.substrate);
+    this.brightness = options.substrateBrightness ?? 1.1;
+    if (!(this.brightness > 0)) throw new RangeError(`substrateBrightness (${this.brightness}) must be above 0`);
     const k = this.k;
     this.b = new Float64Array(k);
     this.bd = new Float64Array(k);
@@ -117,8 +144,9 @@ export class KsUnmixer {
         dri = 0;
       }
       const one = 1 - ri;
-      const y = (one * one) / (2 * ri) - sub[band];
-      const yp = (-(1 - ri * ri) / (2 * ri * ri)) * dri;
+      const w = this.weights[band];
+      const y = ((one * one) / (2 * ri) - sub[band]) * w;
+      const yp = (-(1 - ri * ri) / (2 * ri * ri)) * dri * w;
       yy += y * y;
       yd += y * yp;
       dd += yp * yp;
@@ -146,7 +174,7 @@ export class KsUnmixer {
       if (ri < MIN_REFLECTANCE) ri = MIN_REFLECTANCE;
       else if (ri > 1) ri = 1;
       const one = 1 - ri;
-      const y = (one * one) / (2 * ri) - sub[band];
+      const y = ((one * one) / (2 * ri) - sub[band]) * this.weights[band];
       yy += y * y;
       for (let i = 0; i < k; i++) b[i] += rows[i][band] * y;
     }
@@ -185,6 +213,16 @@ export class KsUnmixer {
       this.lastRmse = Math.sqrt(Math.max(0, f) / this.bands);
       return 1;
     }
+    // The brightest the pixel may be made: no band above substrateBrightness x the substrate.
+    let tMax = this.tMax;
+    if (Number.isFinite(this.brightness)) {
+      for (let band = 0; band < this.bands; band++) {
+        const observed = data[offset + band];
+        if (observed > 0.02) tMax = Math.min(tMax, (this.brightness * this.substrateR[band]) / observed);
+      }
+      tMax = Math.max(tMax, this.tMin);
+      if (tMax < 1) t = tMax;
+    }
     this.evaluate(data, offset, t, b, bd);
     this.nnls.solve(b, this.yy, c);
     let f = this.objective(b, c);
@@ -210,7 +248,7 @@ export class KsUnmixer {
       if (Math.abs(step) <= 1e-7) break;
       let accepted = false;
       for (let halving = 0; halving < 6; halving++) {
-        const trial = Math.min(this.tMax, Math.max(this.tMin, t * Math.exp(step)));
+        const trial = Math.min(tMax, Math.max(this.tMin, t * Math.exp(step)));
         if (trial === t) break;
         this.evaluate(data, offset, trial, this.bTrial, this.bdTrial);
         this.nnls.solve(this.bTrial, this.yy, this.cTrial);
@@ -264,4 +302,19 @@ export function unmixKs(
     rmse[p] = unmixer.lastRmse;
   }
   return { concentrations, shade, rmse };
+}
+
+/**
+ * Band weights for KsUnmixer from a typical reflectance of the pixels (e.g. their mean): the
+ * inverse of K/S's slope there, 1 / |dK/S/dR| = 2 R^2 / (1 - R^2), scaled to a largest weight of 1.
+ */
+export function ksBandWeights(typicalReflectance: ArrayLike<number>): Float64Array {
+  const w = Float64Array.from(typicalReflectance, (r) => {
+    const v = Math.min(0.99, Math.max(MIN_REFLECTANCE, r));
+    return (2 * v * v) / (1 - v * v);
+  });
+  let max = 0;
+  for (let i = 0; i < w.length; i++) max = Math.max(max, w[i]);
+  for (let i = 0; i < w.length; i++) w[i] /= max;
+  return w;
 }

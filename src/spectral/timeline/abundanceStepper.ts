@@ -12,6 +12,44 @@ import { survivalAt } from './dyeFadingCurve';
 import { transitionMatrix } from './stateTransition';
 import type { SpectralModel } from './spectralModel';
 
+/**
+ * Per dose group g, each dye's survival ratio q[g * dyes + d] = S_d(group's dose at the time) /
+ * S_d(group's dose today) for the object at doseLuxHours, times ratioScale[d] when given; restoring[g]
+ * is 1 where some ratio is above 1, made[g] where the group is taken back to its own dose 0. Shared
+ * by the areal and the Kubelka-Munk steppers.
+ */
+export function groupSurvivalRatios(
+  model: Pick<SpectralModel, 'dyes' | 'todayDoseLuxHours' | 'pixelDoses'>,
+  doseLuxHours: number,
+  ratioScale: ArrayLike<number> | undefined,
+  q: Float64Array,
+  restoring: Uint8Array,
+  made: Uint8Array,
+): { identity: boolean; anyRestoring: boolean } {
+  const { dyes, todayDoseLuxHours } = model;
+  const dyeCount = dyes.length;
+  const shift = doseLuxHours - todayDoseLuxHours;
+  const groupDose = model.pixelDoses.groupDoseLuxHours;
+  let anyRestoring = false;
+  for (let g = 0; g < groupDose.length; g++) {
+    const from = groupDose[g];
+    // The pixel's share of the object's dose, kept; with no dose today every pixel takes the object's.
+    const to = todayDoseLuxHours > 0 ? from * (Math.max(0, doseLuxHours) / todayDoseLuxHours) : Math.max(0, from + shift);
+    let r = 0;
+    for (let d = 0; d < dyeCount; d++) {
+      const now = survivalAt(dyes[d], from);
+      // A dye gone today cannot be scaled back; it stays gone (q = 1) rather than dividing by 0.
+      const v = (now > 1e-9 ? survivalAt(dyes[d], to) / now : 1) * (ratioScale ? ratioScale[d] : 1);
+      q[g * dyeCount + d] = v;
+      if (v > 1) r = 1;
+    }
+    restoring[g] = r;
+    made[g] = r && to === 0 ? 1 : 0;
+    if (r) anyRestoring = true;
+  }
+  return { identity: shift === 0 && !ratioScale, anyRestoring };
+}
+
 export class AbundanceStepper {
   readonly k: number;
   readonly groups: number;
@@ -24,7 +62,7 @@ export class AbundanceStepper {
   /** No pixel moves (the prepared time is today). */
   identity = true;
   anyRestoring = false;
-  private readonly ratios: Float64Array;
+  private readonly groupRatios: Float64Array;
   private readonly amounts: Float64Array;
   private readonly masks: Int32Array;
   private readonly withoutDye: Int32Array;
@@ -39,11 +77,13 @@ export class AbundanceStepper {
     this.matrices = new Float64Array(this.groups * this.k * this.k);
     this.restoringGroup = new Uint8Array(this.groups);
     this.madeGroup = new Uint8Array(this.groups);
-    this.ratios = new Float64Array(this.dyeCount);
+    this.groupRatios = new Float64Array(this.groups * this.dyeCount);
     this.amounts = new Float64Array(this.dyeCount);
     this.masks = Int32Array.from(model.endmembers, (e) => e.dyeMask);
     this.withoutDye = model.transitions.withoutDye;
-    this.unfaded = model.unfadedAmounts;
+    // Areal amounts are shares of the pixel: in the Kubelka-Munk model (whose unfaded amounts are
+    // concentrations) the abundance maps cap a dye at the whole pixel.
+    this.unfaded = model.mixing === 'ks' ? new Float64Array(this.dyeCount).fill(1) : model.unfadedAmounts;
     this.substrate = model.substrateIndex;
   }
 
@@ -52,28 +92,12 @@ export class AbundanceStepper {
    * each dye's survival ratio, for the edges of the kinetics' band (ratioBandFactors).
    */
   prepare(doseLuxHours: number, ratioScale?: ArrayLike<number>): this {
-    const { dyes, todayDoseLuxHours, transitions } = this.model;
-    const shift = doseLuxHours - todayDoseLuxHours;
-    const groupDose = this.model.pixelDoses.groupDoseLuxHours;
     const kk = this.k * this.k;
-    this.identity = shift === 0 && !ratioScale;
-    this.anyRestoring = false;
+    const flags = groupSurvivalRatios(this.model, doseLuxHours, ratioScale, this.groupRatios, this.restoringGroup, this.madeGroup);
+    this.identity = flags.identity;
+    this.anyRestoring = flags.anyRestoring;
     for (let g = 0; g < this.groups; g++) {
-      const from = groupDose[g];
-      // The pixel's share of the object's dose, kept; with no dose today every pixel takes the object's.
-      const to = todayDoseLuxHours > 0 ? from * (Math.max(0, doseLuxHours) / todayDoseLuxHours) : Math.max(0, from + shift);
-      let restoring = 0;
-      for (let d = 0; d < this.dyeCount; d++) {
-        const now = survivalAt(dyes[d], from);
-        // A dye gone today cannot be scaled back; it stays gone (q = 1) rather than dividing by 0.
-        const q = (now > 1e-9 ? survivalAt(dyes[d], to) / now : 1) * (ratioScale ? ratioScale[d] : 1);
-        this.ratios[d] = q;
-        if (q > 1) restoring = 1;
-      }
-      transitionMatrix(transitions, this.ratios, this.matrices.subarray(g * kk, (g + 1) * kk));
-      this.restoringGroup[g] = restoring;
-      this.madeGroup[g] = restoring && to === 0 ? 1 : 0;
-      if (restoring) this.anyRestoring = true;
+      transitionMatrix(this.model.transitions, this.groupRatios.subarray(g * this.dyeCount, (g + 1) * this.dyeCount), this.matrices.subarray(g * kk, (g + 1) * kk));
     }
     return this;
   }

@@ -9,7 +9,9 @@ import type { HyperCube } from '../hyperCube';
 import { readSpectraCsv } from '../readSpectraCsv';
 import { resampleSpectrum } from '../resampleSpectrum';
 import { unmix } from '../unmix';
+import type { SaundersonConstants } from '../kubelkaMunk/saunderson';
 import type { EndmemberInput } from './endmemberSet';
+import { arealSeriesChangeRmse, holdsFromCoefficients, ksBasis, MOCKUP_DYE_SHARE, swatchUnitKs, withSeriesProduct, type KsComposition, type Mixing } from './ksDetail';
 import type { TodayDoseOptions } from './estimateTodayDose';
 import { buildSpectralModel, DEFAULT_DISPLAY, type AgeingSpectrumStep, type SpectralModel } from './spectralModel';
 
@@ -67,6 +69,9 @@ export interface SpectralModelFromObjectOptions {
   extraEndmembers?: number;
   today?: TodayDoseOptions;
   regionMask?: ArrayLike<number>;
+  /** How dyes mix (buildSpectralModel's mixing); default 'auto'. */
+  mixing?: 'auto' | Mixing;
+  saunderson?: SaundersonConstants;
 }
 
 /** A fibre state has "appeared" in the series once it gains this much abundance over the unaged step. */
@@ -132,14 +137,16 @@ function seriesSteps(spec: SpectraSpec, text: string, ageing: AgeingSpec | undef
  * some do (the kimono's yellow-only and indigo-only fibre as the green loses one dye or the other),
  * those are the dyes, each holding itself, and M holds them all (an over-dyed fibre).
  */
-function inferDyes(cube: HyperCube, endmembers: EndmemberInput[], substrateId: string, steps: AgeingSpectrumStep[]): { dyeIds: string[]; holds: Record<string, string[]> } {
-  const values = endmembers.map((e) => resampleSpectrum(e.wavelengthsNm, e.values, cube.wavelengths));
-  const bands = cube.bands;
-  const data = new Float32Array(steps.length * bands);
-  steps.forEach((s, i) => data.set(resampleSpectrum(s.wavelengthsNm, s.values, cube.wavelengths), i * bands));
+function inferDyes(series: SeriesOnBands): { dyes: { dyeIds: string[]; holds: Record<string, string[]> }; rmse: number } {
+  const { endmembers, spectra, first } = series;
+  const substrateId = endmembers[series.substrateIndex].id;
+  const bands = spectra[0].length;
+  const data = new Float32Array(spectra.length * bands);
+  spectra.forEach((v, i) => data.set(v, i * bands));
   const k = endmembers.length;
-  const { abundances } = unmix({ width: steps.length, height: 1, bands, wavelengths: cube.wavelengths, data }, values, { method: 'fcls' });
-  const first = steps.reduce((best, s, i) => (s.doseLuxHours < steps[best].doseLuxHours ? i : best), 0);
+  const { abundances } = unmix({ width: spectra.length, height: 1, bands, wavelengths: series.wavelengths, data }, endmembers.map((e) => e.values), { method: 'fcls' });
+  const change = arealSeriesChangeRmse(spectra, abundances, endmembers.map((e) => e.values), first);
+  const meanRmse = change.reduce((a, b) => a + b, 0) / change.length;
   let main = -1;
   endmembers.forEach((e, j) => {
     if (e.id === substrateId) return;
@@ -149,15 +156,64 @@ function inferDyes(cube: HyperCube, endmembers: EndmemberInput[], substrateId: s
     .map((e, j) => ({ e, j }))
     .filter(({ e, j }) => {
       if (e.id === substrateId || j === main) return false;
-      for (let i = 0; i < steps.length; i++) if (abundances[i * k + j] - abundances[first * k + j] > APPEARS_ABUNDANCE) return true;
+      for (let i = 0; i < spectra.length; i++) if (abundances[i * k + j] - abundances[first * k + j] > APPEARS_ABUNDANCE) return true;
       return false;
     })
     .map(({ e }) => e.id);
   const mainId = endmembers[main].id;
-  if (appeared.length === 0) return { dyeIds: [mainId], holds: { [mainId]: [mainId] } };
+  if (appeared.length === 0) return { dyes: { dyeIds: [mainId], holds: { [mainId]: [mainId] } }, rmse: meanRmse };
   const holds: Record<string, string[]> = { [mainId]: appeared };
   for (const id of appeared) holds[id] = [id];
-  return { dyeIds: appeared, holds };
+  return { dyes: { dyeIds: appeared, holds }, rmse: meanRmse };
+}
+
+interface SeriesOnBands {
+  wavelengths: Float64Array;
+  endmembers: { id: string; values: Float64Array }[];
+  substrateIndex: number;
+  spectra: Float64Array[];
+  /** Index of the unaged (lowest-dose) step. */
+  first: number;
+}
+
+function seriesOnBands(cube: HyperCube, endmembers: EndmemberInput[], substrateId: string, steps: AgeingSpectrumStep[]): SeriesOnBands {
+  return {
+    wavelengths: cube.wavelengths,
+    endmembers: endmembers.map((e) => ({ id: e.id, values: resampleSpectrum(e.wavelengthsNm, e.values, cube.wavelengths) })),
+    substrateIndex: endmembers.findIndex((e) => e.id === substrateId),
+    spectra: steps.map((s) => resampleSpectrum(s.wavelengthsNm, s.values, cube.wavelengths)),
+    first: steps.reduce((best, s, i) => (s.doseLuxHours < steps[best].doseLuxHours ? i : best), 0),
+  };
+}
+
+/**
+ * The Kubelka-Munk composition from the swatches and the series: the basis dyes are the swatches
+ * whose K/S is not the sum of others' (ksBasis: the kimono's green is its yellow plus its indigo);
+ * the fugitive dyes are the basis dyes the unaged mockup holds; each swatch holds the fugitive dyes
+ * of its recipe. Also the series' reflectance RMSE in K/S, for the choice of mixing. Null when no
+ * swatch carries a dye.
+ */
+function inferKsDyes(series: SeriesOnBands, saunderson: SaundersonConstants | undefined): { dyes: { dyeIds: string[]; holds: Record<string, string[]> }; rmse: number } | null {
+  const { endmembers, substrateIndex, spectra } = series;
+  const { basis, coefficients } = ksBasis(endmembers, substrateIndex, saunderson);
+  if (basis.length === 0) return null;
+  const substrate = endmembers[substrateIndex].values;
+  const all: KsComposition = {
+    basisEndmembers: basis,
+    basisIds: basis.map((j) => endmembers[j].id),
+    unitKs: basis.map((j) => swatchUnitKs(endmembers[j].values, substrate, saunderson)),
+    fugitiveBasis: [],
+  };
+  const { amounts, rmse } = withSeriesProduct(all, spectra, series.first, substrate, saunderson);
+  const unaged = amounts[series.first].subarray(0, basis.length);
+  const max = Math.max(...unaged);
+  if (!(max > 0)) return null;
+  const fugitiveBasis = basis.map((_, i) => i).filter((i) => unaged[i] >= MOCKUP_DYE_SHARE * max);
+  const composition = { ...all, fugitiveBasis };
+  return {
+    dyes: { dyeIds: fugitiveBasis.map((i) => all.basisIds[i]), holds: holdsFromCoefficients(endmembers, composition, coefficients) },
+    rmse: rmse.reduce((a, b) => a + b, 0) / rmse.length,
+  };
 }
 
 export function buildSpectralModelFromObject(
@@ -189,7 +245,18 @@ export function buildSpectralModelFromObject(
     const mean = (e: EndmemberInput): number => Array.from(e.values).reduce((s, v) => s + v, 0) / e.values.length;
     substrateId = endmembers.reduce((best, e) => (mean(e) > mean(best) ? e : best)).id;
   }
-  const dyes = options.dyes ?? inferDyes(loaded.cube, endmembers, substrateId, steps);
+  // The dye composition in the mixing that reproduces the series better (K/S when every fugitive
+  // dye has a swatch and K/S fits the measured steps more closely than areas of fibre states).
+  const requested = options.mixing ?? 'auto';
+  let dyes = options.dyes;
+  let ksInferred: { rmse: number } | null = null;
+  if (!dyes) {
+    const series = seriesOnBands(loaded.cube, endmembers, substrateId, steps);
+    const ks = requested === 'areal' ? null : inferKsDyes(series, options.saunderson);
+    const areal = requested === 'ks' ? null : inferDyes(series);
+    ksInferred = ks;
+    dyes = ks && (!areal || ks.rmse < areal.rmse) ? ks.dyes : areal ? areal.dyes : ks!.dyes;
+  }
   // "Made": the detail's best-kept part when the detail is marked light-protected, else the unaged
   // mockup reached by running the kinetics back from today.
   const hsi = (manifest.hyperspectral ?? []).find((h) => h.id === region.hyperspectral);
@@ -197,7 +264,7 @@ export function buildSpectralModelFromObject(
   const today = { unfaded: isProtected ? ('percentile' as const) : ('mockup' as const), ...options.today };
   for (const e of endmembers) e.dyes = dyes.holds[e.id] ?? [];
 
-  return buildSpectralModel({
+  const model = buildSpectralModel({
     cube: loaded.cube,
     endmembers,
     dyeIds: dyes.dyeIds,
@@ -208,5 +275,13 @@ export function buildSpectralModelFromObject(
     today,
     display: manifest.ageing?.display ?? DEFAULT_DISPLAY,
     protectedEvidence: isProtected && today.unfaded === 'percentile' ? `the hyperspectral detail ${JSON.stringify(hsi!.id)}` : undefined,
+    mixing: requested,
+    saunderson: options.saunderson,
   });
+  // Areas won with the areal dye composition, under which K/S has no swatch per dye: the choice
+  // still reports how well K/S, with its own composition, reproduced the series.
+  if (ksInferred && model.mixingChoice.ksSeriesRmse === null) {
+    return { ...model, mixingChoice: { ...model.mixingChoice, ksSeriesRmse: ksInferred.rmse, ksUnavailable: undefined } };
+  }
+  return model;
 }

@@ -6,7 +6,9 @@ import { deltaE2000, labCompand, type IlluminantOption } from '../../colour';
 import type { DisplayConditions } from '../displayDose';
 import { AbundanceStepper } from './abundanceStepper';
 import { ratioBandFactors } from './dyeFadingCurve';
-import { lightTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
+import { ksPixelXyz } from './ksDetail';
+import { KsStepper } from './ksStepper';
+import { lightBandTristimulus, lightTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
 import { doseAtYears } from './timelineDose';
 
@@ -161,7 +163,83 @@ function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: S
   return sums;
 }
 
-function writeStats(sums: Float64Array, n: number, mean: Float64Array, sd: Float64Array): number {
+interface KsScratch {
+  stepper: KsStepper;
+  c: Float64Array;
+  xyz: Float64Array;
+  sums: Float64Array;
+  /** Every stride-th region pixel is counted (at most KS_STATS_PIXELS of them). */
+  stride: number;
+}
+
+/**
+ * The Kubelka-Munk statistics average over at most this many region pixels (an even stride): a
+ * pixel costs a K/S evaluation per visible band there, not a 3 x k product, and a timeline takes
+ * some 200 passes. The mean of 4096 of a detail's pixels is within a few hundredths of a CIELAB
+ * unit of all of them.
+ */
+export const KS_STATS_PIXELS = 4096;
+const ksScratchByModel = new WeakMap<SpectralModel, KsScratch>();
+
+function ksScratchFor(model: SpectralModel): KsScratch {
+  let s = ksScratchByModel.get(model);
+  if (!s) {
+    const stepper = new KsStepper(model);
+    s = { stepper, c: new Float64Array(stepper.basis), xyz: new Float64Array(3), sums: new Float64Array(8), stride: Math.max(1, Math.ceil(model.regionPixels.length / KS_STATS_PIXELS)) };
+    ksScratchByModel.set(model, s);
+  }
+  return s;
+}
+
+/** The same sums in the Kubelka-Munk model: each region pixel's concentrations at the prepared dose, through K/S to its spectrum. */
+function regionLabSumsKs(model: SpectralModel, bandXyz: Float64Array, whiteXyz: readonly number[], scratch: KsScratch): Float64Array {
+  const { regionPixels } = model;
+  const regionGroup = model.pixelDoses.regionGroup;
+  const ks = model.ks!;
+  const { stepper, c, xyz, sums, stride } = scratch;
+  let count = 0;
+  const wx = 1 / whiteXyz[0];
+  const wy = 1 / whiteXyz[1];
+  const wz = 1 / whiteXyz[2];
+  let sL = 0, sA = 0, sB = 0, qL = 0, qA = 0, qB = 0, sC = 0;
+  for (let n = 0; n < regionPixels.length; n += stride) {
+    const p = regionPixels[n];
+    count++;
+    stepper.at(p, regionGroup[n], c);
+    ksPixelXyz(ks, p, c, bandXyz, xyz);
+    const fx = labF(xyz[0] * wx);
+    const fy = labF(xyz[1] * wy);
+    const fz = labF(xyz[2] * wz);
+    const L = 116 * fy - 16;
+    const A = 500 * (fx - fy);
+    const B = 200 * (fy - fz);
+    sL += L;
+    sA += A;
+    sB += B;
+    qL += L * L;
+    qA += A * A;
+    qB += B * B;
+    sC += Math.sqrt(A * A + B * B);
+  }
+  sums[0] = sL; sums[1] = sA; sums[2] = sB; sums[3] = qL; sums[4] = qA; sums[5] = qB; sums[6] = sC; sums[7] = count;
+  return sums;
+}
+
+/** The region's Lab sums at a dose (and band scale) under the light, in the model's own mixing. */
+function labSumsAt(model: SpectralModel, table: LightTristimulus, light: IlluminantOption, lightOptions: LightOptions, dose: number, scale?: Float64Array): Float64Array {
+  if (model.ks) {
+    const scratch = ksScratchFor(model);
+    scratch.stepper.prepare(dose, scale);
+    return regionLabSumsKs(model, lightBandTristimulus(model, light, lightOptions), table.whiteXyz, scratch);
+  }
+  const scratch = scratchFor(model);
+  scratch.stepper.prepare(dose, scale);
+  return regionLabSums(model, table, scratch);
+}
+
+function writeStats(sums: Float64Array, regionCount: number, mean: Float64Array, sd: Float64Array): number {
+  // The Kubelka-Munk sums count their own (sampled) pixels.
+  const n = sums.length > 7 ? sums[7] : regionCount;
   for (let c = 0; c < 3; c++) {
     mean[c] = sums[c] / n;
     sd[c] = Math.sqrt(Math.max(0, sums[3 + c] / n - mean[c] * mean[c]));
@@ -184,18 +262,15 @@ export function detailColourStats(
   lightOptions: LightOptions = {},
 ): DetailColourStats {
   const table = lightTristimulus(model, light, lightOptions);
-  const scratch = scratchFor(model);
   const n = model.regionPixels.length;
   let today = table.today as TodayStats | undefined;
   if (!today) {
-    scratch.stepper.prepare(model.todayDoseLuxHours);
     today = { meanLab: new Float64Array(3), sdLab: new Float64Array(3) };
-    writeStats(regionLabSums(model, table, scratch), n, today.meanLab, today.sdLab);
+    writeStats(labSumsAt(model, table, light, lightOptions, model.todayDoseLuxHours), n, today.meanLab, today.sdLab);
     table.today = today;
   }
   const dose = doseAtYears(model, tYears, display);
-  scratch.stepper.prepare(dose);
-  out.meanChroma = writeStats(regionLabSums(model, table, scratch), n, out.meanLab, out.sdLab);
+  out.meanChroma = writeStats(labSumsAt(model, table, light, lightOptions, dose), n, out.meanLab, out.sdLab);
   out.tYears = tYears;
   out.doseLuxHours = dose;
   out.extrapolated = dose > model.maxMeasuredDoseLuxHours;
@@ -246,11 +321,9 @@ export function detailColourBand(
   }
   if (!any) return { lower: central, upper: central, level };
   const table = lightTristimulus(model, light, lightOptions);
-  const scratch = scratchFor(model);
   const n = model.regionPixels.length;
   const edge = (scale: Float64Array): number => {
-    scratch.stepper.prepare(dose, scale);
-    writeStats(regionLabSums(model, table, scratch), n, bandMean, bandSd);
+    writeStats(labSumsAt(model, table, light, lightOptions, dose, scale), n, bandMean, bandSd);
     return deltaE2000(bandMean, stats.todayMeanLab);
   };
   const a = edge(lowScale);

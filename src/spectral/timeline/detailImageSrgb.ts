@@ -3,7 +3,9 @@
 import { linearToSrgb, XYZ_TO_SRGB_MATRIX, type IlluminantOption } from '../../colour';
 import type { DisplayConditions } from '../displayDose';
 import { AbundanceStepper } from './abundanceStepper';
-import { lightTristimulus, type LightOptions } from './lightTristimulus';
+import { ksPixelXyz } from './ksDetail';
+import { KsStepper } from './ksStepper';
+import { lightBandTristimulus, lightTristimulus, type LightOptions } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
 import { doseAtYears } from './timelineDose';
 
@@ -27,20 +29,32 @@ export function detailImageSrgb(
   const pixels = model.width * model.height;
   if (out.length !== pixels * 4) throw new Error(`detailImageSrgb: out holds ${out.length} bytes, needs ${pixels * 4}`);
   const { k, abundancesToday } = model;
+  const dose = doseAtYears(model, tYears, display);
   const xyz = lightTristimulus(model, light, lightOptions).xyz;
-  const stepper = new AbundanceStepper(model).prepare(doseAtYears(model, tYears, display));
   const M = XYZ_TO_SRGB_MATRIX;
-  const a = new Float64Array(k);
   const group = model.pixelDoses.group;
+  // Areal: abundances moved and remixed; Kubelka-Munk: concentrations moved, through K/S to the spectrum.
+  const stepper = model.ks ? null : new AbundanceStepper(model).prepare(dose);
+  const ksStepper = model.ks ? new KsStepper(model).prepare(dose) : null;
+  const bandXyz = model.ks ? lightBandTristimulus(model, light, lightOptions) : null;
+  const a = new Float64Array(model.ks ? model.ks.composition.unitKs.length : k);
+  const pixelXyz = new Float64Array(3);
   for (let p = 0; p < pixels; p++) {
-    stepper.apply(abundancesToday, p * k, group[p], a);
     let X = 0;
     let Y = 0;
     let Z = 0;
-    for (let j = 0; j < k; j++) {
-      X += a[j] * xyz[j * 3];
-      Y += a[j] * xyz[j * 3 + 1];
-      Z += a[j] * xyz[j * 3 + 2];
+    if (ksStepper) {
+      ksPixelXyz(model.ks!, p, ksStepper.at(p, group[p], a), bandXyz!, pixelXyz);
+      X = pixelXyz[0];
+      Y = pixelXyz[1];
+      Z = pixelXyz[2];
+    } else {
+      stepper!.apply(abundancesToday, p * k, group[p], a);
+      for (let j = 0; j < k; j++) {
+        X += a[j] * xyz[j * 3];
+        Y += a[j] * xyz[j * 3 + 1];
+        Z += a[j] * xyz[j * 3 + 2];
+      }
     }
     X /= 100;
     Y /= 100;

@@ -1,33 +1,34 @@
 // Places "today" on the mockup's ageing curve: the object's dye amount today, relative to the
 // unfaded amount, is the surviving fraction S(D_today) of each dye's curve; inverting the curve
 // gives a dose per dye, and the dyes' doses are combined into the object's equivalent dose.
-import { doseForSurvival } from './dyeFadingCurve';
+import { doseForSurvival, survivalAt, type DyeFadingCurve } from './dyeFadingCurve';
+
+/**
+ * |dS/dD| of a dye's curve at a dose (central difference over +/-5 %, or the first step's slope at
+ * 0): how fast its amount moves there, so how well an amount pins the dose down.
+ */
+function survivalSlope(curve: DyeFadingCurve, doseLuxHours: number): number {
+  const h = doseLuxHours > 0 ? 0.05 * doseLuxHours : Math.max(1, 0.01 * curve.maxMeasuredDoseLuxHours);
+  const lo = Math.max(0, doseLuxHours - h);
+  return Math.abs(survivalAt(curve, lo) - survivalAt(curve, doseLuxHours + h)) / (doseLuxHours + h - lo);
+}
 import { percentile } from './percentile';
-import { dyeAmounts } from './dyeAmounts';
 import type { DyeTodayEstimate, SpectralModel, TodayDoseEstimate, TodayDoseOptions } from './modelTypes';
 
 export type { DyeTodayEstimate, TodayDoseEstimate, TodayDoseOptions } from './modelTypes';
 
-
-
-
-type ModelCore = Pick<SpectralModel, 'endmembers' | 'k' | 'dyeIds' | 'dyes' | 'ageingSteps' | 'regionAbundances' | 'regionPixels'>;
+type ModelCore = Pick<SpectralModel, 'dyeIds' | 'dyes' | 'regionDyeAmounts' | 'regionPixels'>;
 
 export function estimateTodayDose(model: ModelCore, options: TodayDoseOptions = {}): TodayDoseEstimate {
-  const { endmembers, k, dyeIds, dyes, regionAbundances } = model;
+  const { dyeIds, dyes, regionDyeAmounts } = model;
   const dyeCount = dyeIds.length;
   const n = model.regionPixels.length;
   const unfaded = options.unfaded ?? 'percentile';
   if (unfaded !== 'mockup' && unfaded !== 'percentile') throw new Error(`unfaded must be 'mockup' or 'percentile', got ${JSON.stringify(unfaded)}`);
   const weighting = options.weighting ?? 'amount-rate';
 
-  // Per dye, the amount in every region pixel.
-  const perPixel = Array.from({ length: dyeCount }, () => new Float64Array(n));
-  const scratch = new Float64Array(dyeCount);
-  for (let i = 0; i < n; i++) {
-    dyeAmounts(endmembers, dyeCount, regionAbundances, i * k, scratch);
-    for (let d = 0; d < dyeCount; d++) perPixel[d][i] = scratch[d];
-  }
+  // Per dye, the amount in every region pixel (areal share or K/S concentration).
+  const perPixel = Array.from({ length: dyeCount }, (_, d) => Float64Array.from({ length: n }, (_, i) => regionDyeAmounts[i * dyeCount + d]));
 
   const perDye = dyes.map((curve, d): DyeTodayEstimate => {
     const values = perPixel[d];
@@ -44,7 +45,13 @@ export function estimateTodayDose(model: ModelCore, options: TodayDoseOptions = 
     const survival = Math.min(1, Math.max(1e-12, todayAmount / unfadedAmount));
     const doseLuxHours = doseForSurvival(curve, survival);
     const rate = Math.max(0, curve.fit.k);
-    const weight = Number.isFinite(doseLuxHours) ? (weighting === 'amount' ? unfadedAmount : unfadedAmount * rate) : 0;
+    const weight = !Number.isFinite(doseLuxHours)
+      ? 0
+      : weighting === 'amount'
+        ? unfadedAmount
+        : weighting === 'inverse-variance'
+          ? (unfadedAmount * survivalSlope(curve, doseLuxHours)) ** 2
+          : unfadedAmount * rate;
     return { dyeId: curve.dyeId, todayAmount, unfadedAmount, survival, doseLuxHours, weight, extrapolated: doseLuxHours > curve.maxMeasuredDoseLuxHours };
   });
 

@@ -7,7 +7,9 @@
 import { xyzToRenderRgb, type IlluminantOption } from '../../colour';
 import { AbundanceStepper } from './abundanceStepper';
 import { survivalAt } from './dyeFadingCurve';
-import { lightTristimulus, type LightOptions } from './lightTristimulus';
+import { ksPixelXyz } from './ksDetail';
+import { KsStepper } from './ksStepper';
+import { lightBandTristimulus, lightTristimulus, type LightOptions } from './lightTristimulus';
 import { transitionMatrix } from './stateTransition';
 import type { SpectralModel } from './spectralModel';
 
@@ -51,6 +53,37 @@ function madeMean(model: SpectralModel): MadeMean {
   return hit;
 }
 
+/** The K/S curve averages over at most this many region pixels (an even stride): 16 spectra each per light. */
+const KS_CURVE_PIXELS = 4096;
+
+interface MadeKs {
+  pixels: Int32Array;
+  /** Basis concentrations as made, pixels.length x basis. */
+  c: Float64Array;
+}
+const madeKsByModel = new WeakMap<SpectralModel, MadeKs>();
+
+/** Region pixels (an even sample) restored to their own dose 0, in concentrations. */
+function madeKs(model: SpectralModel): MadeKs {
+  let hit = madeKsByModel.get(model);
+  if (hit) return hit;
+  const stepper = new KsStepper(model).prepare(0);
+  const n = model.regionPixels.length;
+  const stride = Math.max(1, Math.ceil(n / KS_CURVE_PIXELS));
+  const count = Math.ceil(n / stride);
+  const pixels = new Int32Array(count);
+  const c = new Float64Array(count * stepper.basis);
+  const scratch = new Float64Array(stepper.basis);
+  for (let i = 0; i < count; i++) {
+    const r = i * stride;
+    pixels[i] = model.regionPixels[r];
+    c.set(stepper.at(pixels[i], model.pixelDoses.regionGroup[r], scratch), i * stepper.basis);
+  }
+  hit = { pixels, c };
+  madeKsByModel.set(model, hit);
+  return hit;
+}
+
 /**
  * The curve from share 0 to `maxShare` (at least 1), denser near 0 (shares grow as the square of
  * the index): most texels sit between 0 and a little above 1, the future's long tail needs fewer.
@@ -76,7 +109,37 @@ export function regionFadingCurve(
   const xyz: [number, number, number] = [0, 0, 0];
   const out: [number, number, number] = [0, 0, 0];
   // The made region aged as one piece to share `share`, into out.
-  const colourAt = (share: number): [number, number, number] => {
+  const colourAt = (share: number): [number, number, number] => (model.ks ? ksColourAt(share) : arealColourAt(share));
+  const ks = model.ks;
+  const basis = ks ? ks.composition.unitKs.length : 0;
+  const fugitive = ks ? ks.composition.fugitiveBasis : [];
+  const made_ = ks ? madeKs(model) : null;
+  const bandXyz = ks ? lightBandTristimulus(model, light, lightOptions) : null;
+  const c = new Float64Array(basis);
+  const pixelXyz = new Float64Array(3);
+  const ksColourAt = (share: number): [number, number, number] => {
+    for (let d = 0; d < dyes.length; d++) ratios[d] = survivalAt(dyes[d], share * d0);
+    const { pixels, c: madeC } = made_!;
+    xyz[0] = xyz[1] = xyz[2] = 0;
+    const product = ks!.composition.product;
+    for (let i = 0; i < pixels.length; i++) {
+      for (let j = 0; j < basis; j++) c[j] = madeC[i * basis + j];
+      let formed = 0;
+      for (let d = 0; d < fugitive.length; d++) {
+        const was = c[fugitive[d]];
+        c[fugitive[d]] = was * ratios[d];
+        if (product) formed += product.yields[d] * (was - c[fugitive[d]]);
+      }
+      // The series' change product forms with the dye lost (held at its largest measured amount).
+      if (product) c[product.basisIndex] = Math.min(c[product.basisIndex] + formed, Math.max(c[product.basisIndex], product.maxAmount));
+      ksPixelXyz(ks!, pixels[i], c, bandXyz!, pixelXyz);
+      xyz[0] += pixelXyz[0] / pixels.length;
+      xyz[1] += pixelXyz[1] / pixels.length;
+      xyz[2] += pixelXyz[2] / pixels.length;
+    }
+    return xyzToRenderRgb(xyz, out);
+  };
+  const arealColourAt = (share: number): [number, number, number] => {
     for (let d = 0; d < dyes.length; d++) ratios[d] = survivalAt(dyes[d], share * d0);
     transitionMatrix(transitions, ratios, T);
     xyz[0] = xyz[1] = xyz[2] = 0;

@@ -40,6 +40,11 @@ export interface LightTristimulus {
   whiteXyz: readonly [number, number, number];
   /** Statistics of today's detail under this light, filled by detailColourStats on first use. */
   today?: unknown;
+  /** Reflectance's XYZ -> the table's (adapted) XYZ: linear, as the per-band weights need. */
+  convert: (xyz: [number, number, number]) => [number, number, number];
+  /** bandXyz[b * 3 + c]: band b's weight in the adapted XYZ (lightBandTristimulus, on first use). */
+  bandXyz?: Float64Array;
+  colorimetry: { illuminant: IlluminantOption; observer: Observer };
 }
 
 function lightKey(light: IlluminantOption, adaptation: Adaptation, observer: Observer): string | null {
@@ -80,21 +85,43 @@ export function lightTristimulus(model: SpectralModel, light: IlluminantOption =
   const dark = lightRgb ? 1e-3 * Math.max(lightRgb[0], lightRgb[1], lightRgb[2]) : 0;
   if (lightRgb && !(dark > 0)) throw new RangeError('lightTristimulus: the light has no red, green or blue at all (outside the sRGB gamut)');
   const per = (value: number, c: number): number => (lightRgb![c] > dark ? value / lightRgb![c] : 0);
-  const xyz = new Float64Array(model.k * 3);
-  model.endmembers.forEach((e, j) => {
-    let v = spectrumToXyz(model.wavelengthsNm, e.values, colorimetry);
+  const convert = (raw: [number, number, number]): [number, number, number] => {
+    let v = raw;
     if (adapt) v = mat3MulVec3(adapt, v);
     if (lightRgb) {
       const rgb = xyzToRenderRgb(v);
       v = renderRgbToXyz([per(rgb[0], 0), per(rgb[1], 1), per(rgb[2], 2)]);
     }
-    xyz.set(v, j * 3);
-  });
-  const table: LightTristimulus = { xyz, whiteXyz: [WHITE_D65_XYZ[0], WHITE_D65_XYZ[1], WHITE_D65_XYZ[2]] };
+    return v;
+  };
+  const xyz = new Float64Array(model.k * 3);
+  model.endmembers.forEach((e, j) => xyz.set(convert(spectrumToXyz(model.wavelengthsNm, e.values, colorimetry)), j * 3));
+  const table: LightTristimulus = { xyz, whiteXyz: [WHITE_D65_XYZ[0], WHITE_D65_XYZ[1], WHITE_D65_XYZ[2]], convert, colorimetry };
   if (key === null) bySpd!.set(`${adaptation}|${observer}`, table);
   else {
     if (model.lightCache.size >= 64) model.lightCache.clear();
     model.lightCache.set(key, table);
   }
   return table;
+}
+
+/**
+ * Each band's weight in the light's table XYZ: a spectrum r on the model's bands has XYZ
+ * sum_b r[b] bandXyz[b * 3 + c], the same as lightTristimulus' endmember colours (the integration
+ * interpolates linearly between bands and holds the end values, both linear in r). What the
+ * Kubelka-Munk path needs, whose colours are not linear in the concentrations.
+ */
+export function lightBandTristimulus(model: SpectralModel, light: IlluminantOption = 'D65', options: LightOptions = {}): Float64Array {
+  const table = lightTristimulus(model, light, options);
+  if (table.bandXyz) return table.bandXyz;
+  const bands = model.wavelengthsNm.length;
+  const out = new Float64Array(bands * 3);
+  const impulse = new Float64Array(bands);
+  for (let b = 0; b < bands; b++) {
+    impulse.fill(0);
+    impulse[b] = 1;
+    out.set(table.convert(spectrumToXyz(model.wavelengthsNm, impulse, table.colorimetry)), b * 3);
+  }
+  table.bandXyz = out;
+  return out;
 }

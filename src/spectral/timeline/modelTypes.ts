@@ -2,9 +2,11 @@
 // (today's dose, per-pixel doses) and the model itself import them without importing each other.
 import type { DisplayConditions } from '../displayDose';
 import type { HyperCube } from '../hyperCube';
+import type { SaundersonConstants } from '../kubelkaMunk/saunderson';
 import type { UnmixMethod } from '../unmix';
 import type { DyeFadingCurve } from './dyeFadingCurve';
 import type { Endmember, EndmemberInput } from './endmemberSet';
+import type { KsDetail, Mixing } from './ksDetail';
 import type { StateTransitions } from './stateTransition';
 
 /** One measured step of the mockup's ageing series: its reflectance after doseLuxHours. */
@@ -51,6 +53,26 @@ export interface BuildSpectralModelInput {
   protectedEvidence?: string;
   /** How each dye's curve extrapolates past the last step (default 'auto': fitted by AICc). */
   kinetics?: 'auto' | 'first-order' | 'stretched' | 'power';
+  /**
+   * How dyes mix (docs/science.md sections 1 and 5). 'ks': Kubelka-Munk concentrations inside the
+   * fibre (each fugitive dye needs an endmember holding it alone: its unaged single-dye swatch);
+   * 'areal': FCLS areas of fibre states. 'auto' (default): the one that reproduces the measured
+   * ageing spectra better (reflectance RMSE over the series), areal when K/S cannot be set up or
+   * the evidence is per-dye amounts.
+   */
+  mixing?: 'auto' | Mixing;
+  /** Saunderson surface constants for the K/S path (default none: the measured reflectance is the body's). */
+  saunderson?: SaundersonConstants;
+}
+
+/** Which mixing the model uses and how well each reproduced the ageing series (reflectance RMSE, mean over the steps). */
+export interface MixingChoice {
+  mixing: Mixing;
+  requested: 'auto' | Mixing;
+  arealSeriesRmse: number | null;
+  ksSeriesRmse: number | null;
+  /** Why K/S could not be used, when it could not. */
+  ksUnavailable?: string;
 }
 
 /**
@@ -80,6 +102,18 @@ export interface SpectralModel {
   dyes: readonly DyeFadingCurve[];
   /** The mockup's steps as unmixed (empty when the evidence was per-dye amounts). */
   ageingSteps: readonly UnmixedAgeingStep[];
+  /** How dyes mix in this model's colour at a time, and why. */
+  mixing: Mixing;
+  mixingChoice: MixingChoice;
+  /** The Kubelka-Munk detail (concentrations, shade, gains) when mixing is 'ks', else null. */
+  ks: KsDetail | null;
+  /**
+   * Each fugitive dye's amount in every pixel today, pixelDyeAmounts[p * dyes + d]: the FCLS
+   * abundance of the states holding it (areal) or its K/S concentration (ks); regionDyeAmounts
+   * the same for the region's pixels, compact.
+   */
+  pixelDyeAmounts: Float32Array;
+  regionDyeAmounts: Float32Array;
   /** abundancesToday[p * k + j]: FCLS abundances of every pixel, today. */
   abundancesToday: Float32Array;
   rmseToday: Float32Array;
@@ -124,8 +158,12 @@ export interface TodayDoseOptions {
    * How the dyes' doses combine. 'amount-rate' (default): weights unfaded amount x rate constant,
    * i.e. how fast each dye's amount moves with dose, so a slow dye (whose dose is poorly
    * determined, and most biased by uneven dyeing) counts less. 'amount': unfaded amount only.
+   * 'inverse-variance' (the default with Kubelka-Munk mixing): (unfaded amount x the curve's slope
+   * at the dye's own dose)^2, each dye's dose weighted by the inverse of its variance for the same
+   * error in the amount, so a dye whose curve has flattened where it sits (the kimono's yellow
+   * past the series) barely counts.
    */
-  weighting?: 'amount-rate' | 'amount';
+  weighting?: 'amount-rate' | 'amount' | 'inverse-variance';
   /** Skip the estimate and take this dose (lx h). */
   doseLuxHours?: number;
 }

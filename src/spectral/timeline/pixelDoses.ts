@@ -3,7 +3,6 @@
 // smaller dose, so restoring stops at its own "as made" instead of overshooting it. Pixels are
 // grouped on a grid of doses so one call builds one small matrix per group, not per pixel.
 import { doseForSurvival } from './dyeFadingCurve';
-import { dyeAmounts } from './dyeAmounts';
 import type { PixelDoses, SpectralModel } from './modelTypes';
 
 export type { PixelDoses } from './modelTypes';
@@ -12,25 +11,24 @@ export type { PixelDoses } from './modelTypes';
 export const DOSE_GROUPS = 129;
 
 
-type PixelDoseInput = Pick<SpectralModel, 'endmembers' | 'k' | 'dyeIds' | 'dyes' | 'abundancesToday' | 'regionPixels' | 'unfadedAmounts' | 'todayDoseLuxHours' | 'today'>;
+type PixelDoseInput = Pick<SpectralModel, 'dyeIds' | 'dyes' | 'pixelDyeAmounts' | 'regionPixels' | 'unfadedAmounts' | 'todayDoseLuxHours' | 'today'>;
 
 export function computePixelDoses(model: PixelDoseInput): PixelDoses {
-  const { endmembers, k, dyes, abundancesToday, unfadedAmounts, todayDoseLuxHours } = model;
+  const { dyes, pixelDyeAmounts, unfadedAmounts, todayDoseLuxHours } = model;
   const dyeCount = dyes.length;
-  const pixels = abundancesToday.length / k;
+  const pixels = pixelDyeAmounts.length / dyeCount;
   const weights = Float64Array.from(model.today.perDye, (d) => (d.weight > 0 ? d.weight : 0));
-  const amounts = new Float64Array(dyeCount);
   const doseLuxHours = new Float32Array(pixels);
   const group = new Uint16Array(pixels);
   const groupDoseLuxHours = Float64Array.from({ length: DOSE_GROUPS }, (_, g) => (todayDoseLuxHours * g) / (DOSE_GROUPS - 1));
   for (let p = 0; p < pixels; p++) {
-    dyeAmounts(endmembers, dyeCount, abundancesToday, p * k, amounts);
+    const o = p * dyeCount;
     let sw = 0;
     let swd = 0;
     for (let d = 0; d < dyeCount; d++) {
       // A pixel without a dye (a resist motif) says nothing about its dose through that dye.
-      if (!(weights[d] > 0) || !(amounts[d] > 0.02 * unfadedAmounts[d])) continue;
-      const dose = Math.min(todayDoseLuxHours, doseForSurvival(dyes[d], Math.min(1, amounts[d] / unfadedAmounts[d])));
+      if (!(weights[d] > 0) || !(pixelDyeAmounts[o + d] > 0.02 * unfadedAmounts[d])) continue;
+      const dose = Math.min(todayDoseLuxHours, doseForSurvival(dyes[d], Math.min(1, pixelDyeAmounts[o + d] / unfadedAmounts[d])));
       sw += weights[d];
       swd += weights[d] * dose;
     }

@@ -4,14 +4,17 @@
 // stretched-exponential fading, a coloured photoproduct, substrate yellowing, band-dependent
 // noise). The object is written to a folder with its truth.json next to it and read back as the
 // app reads it. Every tolerance says why; `it.fails` marks a check the app does not meet yet (the
-// known gaps of issue 13 (b)): it runs, and turns red the day the app meets it, so that the check
-// can become a plain `it`.
+// known gaps): it runs, and turns red the day the app meets it, so that the check can become a
+// plain `it`. Since the timeline reads dyes as Kubelka-Munk concentrations (issue 13 (b)), the
+// checks on the dyes, the dress's dose and made colour and the folds' 95th percentile on the dress
+// are plain `it`s.
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { deltaE2000, spectrumToXyz, WHITE_D65_XYZ, xyzToLab } from '../../../src/colour';
-import { KsUnmixer, readEnvi, resampleSpectrum, SAUNDERSON_TEXTILE, unitKsFromMockups } from '../../../src/spectral';
+import { ksFromReflectance } from '../../../src/spectral/kubelkaMunk/kubelkaMunk';
+import { ksBandWeights, KsUnmixer, readEnvi, resampleSpectrum, SAUNDERSON_TEXTILE, unitKsFromMockups } from '../../../src/spectral';
 import { buildSpectralModelFromObject, detailColourStats, type SpectralModel } from '../../../src/spectral/timeline';
 import { percentile } from '../../../src/spectral/timeline/percentile';
 import {
@@ -233,13 +236,18 @@ describe('the app against the rich world’s truth (item 8)', () => {
         mockups: single.map((j, i) => ({ reflectance: onBands(obj.endmemberSpectra[j]), concentrations: dyeIds.map((_, q) => (q === i ? 1 : 0)) })),
         saunderson: SAUNDERSON_TEXTILE,
       });
+      // Bands weighted as the app weighs them (K/S's noise gain at the detail's mean reflectance).
+      const B = obj.detail.cube.bands;
+      const meanR = new Float64Array(B);
+      const n = obj.detail.cube.width * obj.detail.cube.height;
+      for (let p = 0; p < n; p++) for (let b = 0; b < B; b++) meanR[b] += obj.detail.cube.data[p * B + b] / n;
+      const bandWeights = ksBandWeights(meanR);
       const spread = (shadeTerm: boolean): { median: number; p95: number } => {
-        const u = new KsUnmixer({ unitKs, substrate, saunderson: SAUNDERSON_TEXTILE, shade: shadeTerm });
+        const u = new KsUnmixer({ unitKs, substrate, saunderson: SAUNDERSON_TEXTILE, shade: shadeTerm, bandWeights });
         const a = new Float64Array(u.k);
         const b = new Float64Array(u.k);
         const errors: number[] = [];
         const { label, width, height } = obj.detail.truth;
-        const B = obj.detail.cube.bands;
         for (let p = 0; p < width * height; p++) {
           if (label[p] !== 1) continue;
           u.solve(obj.detail.cube.data, p * B, a);
@@ -258,6 +266,35 @@ describe('the app against the rich world’s truth (item 8)', () => {
       return result;
     };
 
+    it('reads the folds\' shade near the truth only with the brightness bound (a dyed pixel reflects no more than the substrate)', () => {
+      // Without the bound a dark pixel brightened until its bands clip at reflectance 1 reads as
+      // undyed in a deep shadow: the 5th percentile of the solved shade fell to 0.12 on the kimono
+      // (truth 0.68). Tolerance 0.1: the single-constant model reads the threads' mix a little darker.
+      const { obj } = get(id);
+      const g = obj.world.garment;
+      const bands = obj.detail.cube.wavelengths;
+      const onBands = (sp: Float64Array): Float64Array => resampleSpectrum(obj.world.wavelengthsNm, sp, bands);
+      const substrate = onBands(obj.endmemberSpectra[0]);
+      const dyeIds = g.dyes.filter((d) => d.kPerMlxh > 0).map((d) => d.id);
+      const single = dyeIds.map((d) => g.endmembers.findIndex((e) => e.dyes.length === 1 && e.dyes[0] === d));
+      const unitKs = single.map((j) => Float64Array.from(onBands(obj.endmemberSpectra[j]), (r, b) => ksFromReflectance(r) - ksFromReflectance(substrate[b])));
+      const B = obj.detail.cube.bands;
+      const { label } = obj.detail.truth;
+      const p5 = (bound: number): number => {
+        const u = new KsUnmixer({ unitKs, substrate, substrateBrightness: bound });
+        const c = new Float64Array(u.k);
+        const shades: number[] = [];
+        for (let p = 0; p < label.length; p++) if (label[p] === 1) shades.push(u.solve(obj.detail.cube.data, p * B, c));
+        return percentile(Float64Array.from(shades), 5);
+      };
+      const truth = percentile(Float64Array.from(obj.detail.truth.shade).filter((_, p) => label[p] === 1), 5);
+      const bounded = p5(1.1);
+      const unbounded = p5(Infinity);
+      console.log(`[rich] ${id}: shade, 5th percentile over the ground: truth ${truth.toFixed(3)}, with the bound ${bounded.toFixed(3)}, without ${unbounded.toFixed(3)}`);
+      expect(Math.abs(bounded - truth)).toBeLessThan(0.1);
+      expect(unbounded).toBeLessThan(truth - 0.3);
+    });
+
     it('gives the same Kubelka-Munk concentrations in a fold and out of it, at the median (shade term)', () => {
       // The same pixels with and without the folds' shading, the same noise draws. The shade term
       // makes the concentrations a function of the spectrum's shape, not its level: what remains at
@@ -269,27 +306,37 @@ describe('the app against the rich world’s truth (item 8)', () => {
       expect(without.median).toBeGreaterThan(3 * withShade.median);
     });
 
-    it.fails('gives the same Kubelka-Munk concentrations in a fold and out of it, at the 95th percentile, within 5 %', () => {
-      // Fails: where undyed silk or cotton shows between the dyed threads (resist edges, uneven
-      // uptake: 1-10 % of the area), reflectances mix by area, not in K/S, and shade and dye amount
-      // become nearly interchangeable in the K/S fit; the noise then moves the solution far.
+    // Where undyed silk or cotton shows between the dyed threads (resist edges, uneven uptake: 1-10 %
+    // of the area) reflectances mix by area, not in K/S. With every band weighted alike the dark bands,
+    // where K/S magnifies that without bound, decided the shade (p95 0.602 kimono, 1.000 dress, as
+    // first measured); weighted by K/S's noise gain (ksBandWeights) and with the brightness bound
+    // (a dyed pixel reflects no more than the undyed substrate) the dress meets 5 %, the kimono not yet.
+    (id === 'dress' ? it : it.fails)('gives the same Kubelka-Munk concentrations in a fold and out of it, at the 95th percentile, within 5 %', () => {
       expect(spreads().withShade.p95).toBeLessThan(0.05);
     });
 
-    // The gap above cannot grow unnoticed (see the bounds below): the kimono's 95th percentile
-    // measured 0.602 (2026-12-20, seed 1887), bound 10 % above. The dress's is 1.000, a dye read as
-    // absent (the relative error's ceiling), so no bound on it could fail.
-    if (id === 'kimono') it('the 95th percentile of the fold-to-flat spread stays within its measured size (0.602, bound 0.67)', () => {
-      expect(spreads().withShade.p95).toBeLessThan(0.67);
+    // The kimono's gap cannot grow unnoticed: its 95th percentile measured 0.078 (2026-12-25, seed
+    // 1887, band weights and brightness bound), bound 10 % above.
+    if (id === 'kimono') it('the 95th percentile of the fold-to-flat spread stays within its measured size (0.078, bound 0.086)', () => {
+      expect(spreads().withShade.p95).toBeLessThan(0.086);
     });
   });
 
-  // Known gaps (issue 13 (b)): the timeline still reads the detail by FCLS, as areas of "dyed" and
-  // "undyed" fibre, and remixes them in reflectance. The checks below state the goal; they fail today.
+  it('both objects choose Kubelka-Munk mixing: it reproduces the ageing series far better than areas of fibre states', () => {
+    // The series' steps predicted from the unaged one by each model's change, reflectance RMSE. The
+    // kimono's needs the change product learnt from the series (its yellow's brown photoproduct).
+    for (const id of ['kimono', 'dress'] as const) {
+      const { mixingChoice, ks } = get(id).inferred();
+      console.log(`[rich] ${id}: mixing ${mixingChoice.mixing}, series RMSE K/S ${mixingChoice.ksSeriesRmse?.toFixed(4)} vs areal ${mixingChoice.arealSeriesRmse?.toFixed(4)}, change product ${ks?.composition.product ? 'learnt' : 'none'}`);
+      expect(mixingChoice.mixing).toBe('ks');
+      expect(mixingChoice.ksSeriesRmse!).toBeLessThan(0.25 * mixingChoice.arealSeriesRmse!);
+    }
+    expect(get('kimono').inferred().ks!.composition.product).toBeTruthy();
+  });
 
-  it.fails('kimono: infers its two dyes from the ageing series (fails: it finds the yellow only)', () => {
-    // Today it infers the yellow alone, whose fitted rate is then 0, and the model refuses to build
-    // ("today's dose cannot be placed on the ageing curve"): the kimono's spectral modes do not open.
+  it('kimono: infers its two dyes from the ageing series (the green swatch is their recipe, not a dye)', () => {
+    // With areas of fibre states it found the yellow alone, fitted it a rate of 0 and refused to
+    // place today. In K/S the green swatch is the sum of the yellow and the indigo swatches.
     let model: SpectralModel;
     try {
       model = get('kimono').inferred();
@@ -301,7 +348,14 @@ describe('the app against the rich world’s truth (item 8)', () => {
     expect([...model.dyeIds].sort()).toEqual(['indigo', 'yellow']);
   });
 
-  it.fails.each(['kimono', 'dress'] as const)('%s: today’s dose within 40 % of the detail’s most exposed part', (id) => {
+  it.each(['dress'] as const)('%s: today’s dose within 40 % of the detail’s most exposed part', (id) => {
+    expect(Math.abs(todayDoseError(id))).toBeLessThan(0.4);
+  });
+
+  it.fails.each(['kimono'] as const)('%s: today’s dose within 40 % of the detail’s most exposed part (fails: +47 %)', (id) => {
+    // Fails: the kimono's yellow reads as fading slowly (its brown photoproduct absorbs where it
+    // does, and one series cannot tell them apart), so its own dose is 13 Mlx h; weighted by the
+    // inverse of each dye's variance it still pulls the indigo's 3.5 (truth 3.24) up to 4.8.
     // Over the app's own region (the pixels it judges pure enough to date the detail by), against
     // the true dose of the most exposed part of the same pixels (the 95th percentile: the estimate
     // reads the most faded 5 %). Tolerance: those pixels also fade faster than the mean (rate spread
@@ -310,10 +364,15 @@ describe('the app against the rich world’s truth (item 8)', () => {
     expect(Math.abs(todayDoseError(id))).toBeLessThan(0.4);
   });
 
-  it.fails.each(['kimono', 'dress'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000', (id) => {
-    // Tolerance: "made" comes from the protected part of the detail (exposure a few per cent), so
-    // what the app cannot know is the substrate's yellowing since (it takes the yellowed protected
-    // part as made) and the noise.
+  // Tolerance: "made" comes from the protected part of the detail (exposure a few per cent), so
+  // what the app cannot know is the substrate's yellowing since (it takes the yellowed protected
+  // part as made) and the noise.
+  it.each(['dress'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000', (id) => {
+    const { error, yellowing } = madeError(id);
+    expect(error).toBeLessThan(yellowing + 1);
+  });
+
+  it.fails.each(['kimono'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000 (fails: 1.35 against 1.08)', (id) => {
     const { error, yellowing } = madeError(id);
     expect(error).toBeLessThan(yellowing + 1);
   });
@@ -323,32 +382,30 @@ describe('the app against the rich world’s truth (item 8)', () => {
   });
 
   it.fails('kimono: the future colours the app shows within half the true change + 1 CIEDE2000, to 100 years', () => {
-    // Fails from 25 years on: today's dose comes out 4.7 times the truth's and the FCLS reading of
-    // the K/S fade moves the colour too far towards the yellow (see the dose and made checks).
+    // Fails from 25 years on (the dose there is 12 times the last aged mockup's): the yellow's curve,
+    // read slow (see the dose check), extrapolated by its power law keeps too much yellow, and the
+    // single-constant model lightens the cloth more than the world's finite layer over its backing
+    // does as the dyes go (the shown colour is too light and too yellow).
     checkFuture('kimono');
   });
 });
 
 // The known gaps above cannot get worse unnoticed: an `it.fails` passes whatever the error. These
-// bounds are the errors measured when the rich world landed (2026-12-20, seed 1887: the world is
+// bounds are the errors measured with the Kubelka-Munk timeline (2026-12-25, seed 1887: the world is
 // deterministic) plus a margin of about 10 %; they are not goals. Tighten them as the gaps close.
-describe('the known gaps do not grow (errors measured 2026-12-20, plus a margin)', () => {
-  it.each([
-    ['kimono', 3.72, 4.1],
-    ['dress', -0.42, 0.47],
-  ] as const)('%s: today’s dose error stays within its measured size (%s, bound %s)', (id, _measured, bound) => {
-    expect(Math.abs(todayDoseError(id))).toBeLessThan(bound);
+// (With areas of fibre states, 2026-12-20: today's dose +372 % / -42 %, made 2.54 / 2.16, the
+// kimono's future 1.60 / 4.26 / 5.98 / 6.77 with a dose 4.7 times too high, which held it back.)
+describe('the known gaps do not grow (errors measured 2026-12-25, plus a margin)', () => {
+  it('kimono: today’s dose error stays within its measured size (+0.469, bound 0.52)', () => {
+    expect(Math.abs(todayDoseError('kimono'))).toBeLessThan(0.52);
   });
 
-  it.each([
-    ['kimono', 2.54, 2.8],
-    ['dress', 2.16, 2.4],
-  ] as const)('%s: the made colour’s error stays within its measured size (%s, bound %s CIEDE2000)', (id, _measured, bound) => {
-    expect(madeError(id).error).toBeLessThan(bound);
+  it('kimono: the made colour’s error stays within its measured size (1.35, bound 1.5 CIEDE2000)', () => {
+    expect(madeError('kimono').error).toBeLessThan(1.5);
   });
 
-  it('kimono: the future colours’ errors stay within their measured sizes (1.60 / 4.26 / 5.98 / 6.77 at 10 / 25 / 50 / 100 y)', () => {
-    const measured = new Map([[10, 1.6], [25, 4.26], [50, 5.98], [100, 6.77]]);
+  it('kimono: the future colours’ errors stay within their measured sizes (2.38 / 5.84 / 9.65 / 17.65 at 10 / 25 / 50 / 100 y)', () => {
+    const measured = new Map([[10, 2.38], [25, 5.84], [50, 9.65], [100, 17.65]]);
     const rows = futureRows('kimono');
     expect(rows.map((r) => r.years)).toEqual([...measured.keys()]);
     for (const r of rows) expect(r.error, `+${r.years} y`).toBeLessThan(1.1 * measured.get(r.years)! + 0.1);

@@ -37,6 +37,16 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
     }
   });
 
+  it('keeps areal mixing: the demo generator mixes fibre states by area, and areas reproduce its series better than K/S', () => {
+    // The demo world is the app's first-release model (states side by side, first-order fading);
+    // the choice of mixing must see that (the rich world of tests/unit/demo chooses K/S).
+    const { model } = demo(id);
+    const c = model.mixingChoice;
+    console.log(`[timeline] ${id}: mixing ${c.mixing}, series RMSE areal ${c.arealSeriesRmse?.toExponential(2)} vs K/S ${c.ksSeriesRmse?.toExponential(2)}`);
+    expect(model.mixing).toBe('areal');
+    expect(c.arealSeriesRmse!).toBeLessThan(c.ksSeriesRmse!);
+  });
+
   it('fits each dye’s first-order rate from the unmixed mockup series', () => {
     const { obj, model } = demo(id);
     for (const curve of model.dyes) {
