@@ -1,7 +1,9 @@
 // Cost of moving the spectral timeline: detailColourStats on synthetic kimono-like details (four
 // fibre states, two dyes) of 104 x 136 and 208 x 272 pixels, per call at today, in the future, in
 // the past (restoring) and with a new light every call; also the sRGB image and a whole timeline.
-// Medians of several runs. Run: npx tsx bench/timeline.bench.ts
+// Then the rich world's kimono (tools/demo/richWorld.ts, 104 x 136 x 128 bands) read both ways,
+// Kubelka-Munk concentrations against areas of fibre states (forced), side by side: the cost of
+// issue 13 (b)'s timeline. Medians of several runs. Run: npx tsx bench/timeline.bench.ts
 import { cpus, loadavg } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import type { HyperCube } from '../src/spectral/hyperCube';
@@ -15,6 +17,8 @@ import {
   yearsSinceMade,
   type SpectralModel,
 } from '../src/spectral/timeline';
+import { buildSpectralModelFromObject, type SpectralObjectManifest } from '../src/spectral/timeline';
+import { parseRichCube, richObjectTexts } from './richObject';
 import { type BenchRow, median } from './row';
 
 const BANDS = 128;
@@ -98,6 +102,27 @@ export async function runTimelineBench(): Promise<BenchRow[]> {
     rows.push({ name: `detailImageSrgb ${size}`, median: time(RUNS, 10, (i) => detailImageSrgb(model, 5 + i, undefined, 'D65', image)) / 1000, unit: 'ms/call', runs: RUNS });
     rows.push({ name: `buildTimeline (101 samples) ${size}`, median: time(3, 2, () => buildTimeline(model)) / 1000, unit: 'ms/call', runs: 3 });
   }
+  // The rich kimono, both mixings on the same files and pixels.
+  const { manifest, texts, cubeBytes, header } = richObjectTexts();
+  const cube = parseRichCube(header, cubeBytes);
+  const build = (mixing: 'ks' | 'areal'): SpectralModel => buildSpectralModelFromObject(manifest as SpectralObjectManifest, { spectraCsvTexts: texts, cube }, { mixing, dyes: { dyeIds: ['yellow', 'indigo'], holds: { silk: [], yellow: ['yellow'], indigo: ['indigo'], green: ['yellow', 'indigo'] } } });
+  const figures = (['areal', 'ks'] as const).map((mixing) => {
+    const buildMs = time(3, 1, () => build(mixing)) / 1000;
+    const model = build(mixing);
+    const out = createDetailColourStats();
+    return {
+      mixing,
+      region: model.regionPixels.length,
+      buildMs,
+      futureUs: time(RUNS, 20, (i) => detailColourStats(model, 1 + (i % 50) * 0.3, undefined, 'D65', out)),
+      timelineMs: time(3, 1, () => buildTimeline(model)) / 1000,
+    };
+  });
+  const [areal, ks] = figures;
+  const size = `rich kimono 104x136x128 (${ks.region} / ${areal.region} region px)`;
+  rows.push({ name: `buildSpectralModel K/S vs areal, ${size}`, median: ks.buildMs, unit: 'ms', runs: 3, note: `areal ${areal.buildMs.toFixed(0)} ms, ratio ${(ks.buildMs / areal.buildMs).toFixed(2)}` });
+  rows.push({ name: `detailColourStats future K/S vs areal, ${size}`, median: ks.futureUs, unit: 'us/call', runs: RUNS, note: `areal ${areal.futureUs.toFixed(0)} us, ratio ${(ks.futureUs / areal.futureUs).toFixed(2)}` });
+  rows.push({ name: `buildTimeline K/S vs areal, ${size}`, median: ks.timelineMs, unit: 'ms/call', runs: 3, note: `areal ${areal.timelineMs.toFixed(0)} ms, ratio ${(ks.timelineMs / areal.timelineMs).toFixed(2)}` });
   return rows;
 }
 

@@ -54,7 +54,7 @@ function madeMean(model: SpectralModel): MadeMean {
 }
 
 /** The K/S curve averages over at most this many region pixels (an even stride): 16 spectra each per light. */
-const KS_CURVE_PIXELS = 4096;
+const KS_CURVE_PIXELS = 1024;
 
 interface MadeKs {
   pixels: Int32Array;
