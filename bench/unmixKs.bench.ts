@@ -5,8 +5,10 @@
 import { cpus, loadavg } from 'node:os';
 import { pathToFileURL } from 'node:url';
 import { fibreReflectance } from '../src/spectral/kubelkaMunk/fibreReflectance';
-import { ksSpectrum } from '../src/spectral/kubelkaMunk/kubelkaMunk';
-import { unmixKs } from '../src/spectral/kubelkaMunk/ksUnmixer';
+import { ksBandWeights, KsUnmixer, unmixKs } from '../src/spectral/kubelkaMunk/ksUnmixer';
+import { ksFromReflectance, ksSpectrum } from '../src/spectral/kubelkaMunk/kubelkaMunk';
+import { resampleSpectrum } from '../src/spectral/resampleSpectrum';
+import { buildRichObject, kimonoRichSpec, RICH_PIXEL_MM, RichWorld } from '../tools/demo/richWorld';
 import type { HyperCube } from '../src/spectral/hyperCube';
 import { unmix } from '../src/spectral/unmix';
 import { mulberry32 } from '../tests/support/prng';
@@ -41,6 +43,7 @@ export async function runKsUnmixBench(): Promise<BenchRow[]> {
     ['FCLS, 4 endmembers (baseline)', (end) => unmix(cube, endmembers, { method: 'fcls', pixelEnd: end })],
     ['K/S NNLS, 3 dyes, no shade term', (end) => unmixKs(data, { unitKs, substrate, shade: false, pixelEnd: end })],
     ['K/S NNLS, 3 dyes, with shade term', (end) => unmixKs(data, { unitKs, substrate, pixelEnd: end })],
+    ['K/S NNLS, 3 dyes, with shade term, warm start', (end) => unmixKs(data, { unitKs, substrate, pixelEnd: end, warmStart: true })],
   ];
   const rows: BenchRow[] = [];
   let baseline = NaN;
@@ -68,6 +71,36 @@ export async function runKsUnmixBench(): Promise<BenchRow[]> {
       note: `cpu-time ${Math.round(cpuRate).toLocaleString('en-US')} px/s, ${(cpuRate / baseline).toFixed(2)} x FCLS; ${WIDTH}x${HEIGHT} px, one thread, Node ${process.versions.node}, ${cpus()[0]?.model ?? 'cpu'}, load ${loadavg()[0].toFixed(1)}`,
     });
   }
+  // The rich world's kimono detail (folds: the shade changes smoothly from pixel to pixel), as the
+  // timeline reads it (band weights, brightness bound), starting every pixel fully lit or from the
+  // last pixel's shade: band passes per pixel and time, side by side.
+  const rich = buildRichObject(new RichWorld(kimonoRichSpec()), RICH_PIXEL_MM);
+  const rc = rich.detail.cube;
+  const rn = rc.width * rc.height;
+  const onBands = (sp: Float64Array): Float64Array => resampleSpectrum(rich.world.wavelengthsNm, sp, rc.wavelengths);
+  const sub = onBands(rich.endmemberSpectra[0]);
+  const richUnits = [1, 2].map((j) => Float64Array.from(onBands(rich.endmemberSpectra[j]), (r, b) => ksFromReflectance(r) - ksFromReflectance(sub[b])));
+  const meanR = new Float64Array(rc.bands);
+  for (let p = 0; p < rn; p++) for (let b = 0; b < rc.bands; b++) meanR[b] += rc.data[p * rc.bands + b] / rn;
+  const weights = ksBandWeights(meanR);
+  const richCase = (warmStart: boolean): { ms: number; passes: number } => {
+    const times: number[] = [];
+    let passes = 0;
+    for (let r = 0; r < RUNS; r++) {
+      const u = new KsUnmixer({ unitKs: richUnits, substrate: sub, bandWeights: weights, warmStart });
+      const c = new Float64Array(u.k);
+      const t0 = performance.now();
+      for (let p = 0; p < rn; p++) u.solve(rc.data, p * rc.bands, c);
+      times.push(performance.now() - t0);
+      passes = u.passes / rn;
+    }
+    return { ms: median(times), passes };
+  };
+  richCase(false); // warm-up
+  const cold = richCase(false);
+  const warm = richCase(true);
+  rows.push({ name: `K/S with shade, rich kimono ${rc.width}x${rc.height}x${rc.bands}, fully lit start`, median: cold.ms, unit: 'ms', runs: RUNS, note: `${cold.passes.toFixed(2)} band passes/px` });
+  rows.push({ name: `K/S with shade, rich kimono, from the last pixel's shade`, median: warm.ms, unit: 'ms', runs: RUNS, note: `${warm.passes.toFixed(2)} band passes/px, ${(cold.ms / warm.ms).toFixed(2)} x faster` });
   return rows;
 }
 

@@ -38,6 +38,12 @@ export interface KsUnmixerOptions {
    * fell into (shade 0.05-0.12 where the truth is 0.66-0.7).
    */
   substrateBrightness?: number;
+  /**
+   * Start each pixel's shade search from the last solved pixel's shade instead of fully lit
+   * (default false): neighbouring pixels of a cube share their light, so the search takes one or two
+   * steps instead of four or five. The result is the same optimum unless a pixel has two.
+   */
+  warmStart?: boolean;
 }
 
 const MAX_SHADE_ITERATIONS = 12;
@@ -60,6 +66,9 @@ export class KsUnmixer {
   private readonly tMax: number;
   private readonly substrateR: Float64Array;
   private readonly brightness: number;
+  private readonly warmStart: boolean;
+  /** Band passes made so far (evaluations), for the benchmarks. */
+  passes = 0;
   private readonly b: Float64Array;
   private readonly bd: Float64Array;
   private readonly z: Float64Array;
@@ -94,6 +103,7 @@ export class KsUnmixer {
     this.tMax = 1 / sMin;
     this.substrateR = Float64Array.from(options.substrate);
     this.brightness = options.substrateBrightness ?? 1.1;
+    this.warmStart = options.warmStart ?? false;
     if (!(this.brightness > 0)) throw new RangeError(`substrateBrightness (${this.brightness}) must be above 0`);
     const k = this.k;
     this.b = new Float64Array(k);
@@ -117,6 +127,7 @@ export class KsUnmixer {
     const surface = sa ? (sa.specularExcluded ? 0 : sa.k1) : 0;
     const a = sa ? (1 - sa.k1) * (1 - sa.k2) : 1;
     const k2 = sa ? sa.k2 : 0;
+    this.passes++;
     b.fill(0);
     bd.fill(0);
     let yy = 0;
@@ -221,8 +232,9 @@ export class KsUnmixer {
         if (observed > 0.02) tMax = Math.min(tMax, (this.brightness * this.substrateR[band]) / observed);
       }
       tMax = Math.max(tMax, this.tMin);
-      if (tMax < 1) t = tMax;
     }
+    if (this.warmStart && this.lastShade > 0) t = 1 / this.lastShade;
+    t = Math.min(tMax, Math.max(this.tMin, t));
     this.evaluate(data, offset, t, b, bd);
     this.nnls.solve(b, this.yy, c);
     let f = this.objective(b, c);

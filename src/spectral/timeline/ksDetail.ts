@@ -209,7 +209,7 @@ export function buildKsDetail(cube: HyperCube, composition: KsComposition, subst
   // Bands weighted by K/S's noise gain at the cube's mean reflectance (ksBandWeights).
   const mean = new Float64Array(bands);
   for (let p = 0; p < pixels; p++) for (let b = 0; b < bands; b++) mean[b] += cube.data[p * bands + b] / pixels;
-  const u = new KsUnmixer({ unitKs: composition.unitKs, substrate, saunderson, baselineKs: composition.baselineKs, bandWeights: ksBandWeights(mean) });
+  const u = new KsUnmixer({ unitKs: composition.unitKs, substrate, saunderson, baselineKs: composition.baselineKs, bandWeights: ksBandWeights(mean), warmStart: true });
   const concentrations = new Float32Array(pixels * basis);
   const shade = new Float32Array(pixels);
   const rmse = new Float32Array(pixels);
