@@ -80,6 +80,23 @@ function scratchFor(model: SpectralModel): Scratch {
 // 2-3x faster), bound once for the same reason.
 const labF = labCompand;
 
+/** Adds one colour (XYZ over the white) as CIELAB to sums = [ΣL, Σa, Σb, ΣL², Σa², Σb², ΣC]. */
+function addLab(sums: Float64Array, x: number, y: number, z: number): void {
+  const fx = labF(x);
+  const fy = labF(y);
+  const fz = labF(z);
+  const L = 116 * fy - 16;
+  const A = 500 * (fx - fy);
+  const B = 200 * (fy - fz);
+  sums[0] += L;
+  sums[1] += A;
+  sums[2] += B;
+  sums[3] += L * L;
+  sums[4] += A * A;
+  sums[5] += B * B;
+  sums[6] += Math.sqrt(A * A + B * B);
+}
+
 /** sums = [ΣL, Σa, Σb, ΣL², Σa², Σb², ΣC] over the region at the stepper's prepared dose. */
 function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: Scratch): Float64Array {
   const { k, regionAbundances } = model;
@@ -114,7 +131,7 @@ function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: S
       combined[out + j * 3 + 2] = z;
     }
   }
-  let sL = 0, sA = 0, sB = 0, qL = 0, qA = 0, qB = 0, sC = 0;
+  sums.fill(0, 0, 7);
   for (let p = 0; p < n; p++) {
     const o = p * k;
     const g = regionGroup[p];
@@ -145,21 +162,8 @@ function regionLabSums(model: SpectralModel, table: LightTristimulus, scratch: S
         Z += v * combined[m + j * 3 + 2];
       }
     }
-    const fx = labF(X * wx);
-    const fy = labF(Y * wy);
-    const fz = labF(Z * wz);
-    const L = 116 * fy - 16;
-    const A = 500 * (fx - fy);
-    const B = 200 * (fy - fz);
-    sL += L;
-    sA += A;
-    sB += B;
-    qL += L * L;
-    qA += A * A;
-    qB += B * B;
-    sC += Math.sqrt(A * A + B * B);
+    addLab(sums, X * wx, Y * wy, Z * wz);
   }
-  sums[0] = sL; sums[1] = sA; sums[2] = sB; sums[3] = qL; sums[4] = qA; sums[5] = qB; sums[6] = sC;
   return sums;
 }
 
@@ -201,27 +205,15 @@ function regionLabSumsKs(model: SpectralModel, bandXyz: Float64Array, whiteXyz: 
   const wx = 1 / whiteXyz[0];
   const wy = 1 / whiteXyz[1];
   const wz = 1 / whiteXyz[2];
-  let sL = 0, sA = 0, sB = 0, qL = 0, qA = 0, qB = 0, sC = 0;
+  sums.fill(0, 0, 7);
   for (let n = 0; n < regionPixels.length; n += stride) {
     const p = regionPixels[n];
     count++;
     stepper.at(p, regionGroup[n], c);
     ksPixelXyz(ks, p, c, bandXyz, xyz);
-    const fx = labF(xyz[0] * wx);
-    const fy = labF(xyz[1] * wy);
-    const fz = labF(xyz[2] * wz);
-    const L = 116 * fy - 16;
-    const A = 500 * (fx - fy);
-    const B = 200 * (fy - fz);
-    sL += L;
-    sA += A;
-    sB += B;
-    qL += L * L;
-    qA += A * A;
-    qB += B * B;
-    sC += Math.sqrt(A * A + B * B);
+    addLab(sums, xyz[0] * wx, xyz[1] * wy, xyz[2] * wz);
   }
-  sums[0] = sL; sums[1] = sA; sums[2] = sB; sums[3] = qL; sums[4] = qA; sums[5] = qB; sums[6] = sC; sums[7] = count;
+  sums[7] = count;
   return sums;
 }
 
