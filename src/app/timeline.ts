@@ -55,7 +55,7 @@ export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectral
   notes.push(w ? STRINGS.modelWeighting(lightName(w.lamp), lightName(w.display), w.bPerNm, w.source ?? '') : STRINGS.modelUnweighted);
   if (spectral) {
     const choice = spectral.model.mixingChoice;
-    const rmse = (v: number | null): string | null => (v === null ? null : v.toFixed(4));
+    const rmse = (v: number | null): string | null => (v === null ? null : v < 1e-3 ? v.toExponential(1) : v.toFixed(4));
     if (choice.arealSeriesRmse !== null) {
       notes.push(choice.mixing === 'ks'
         ? STRINGS.modelMixingKs(rmse(choice.ksSeriesRmse)!, rmse(choice.arealSeriesRmse)!, !!spectral.model.ks?.composition.product)

@@ -1,7 +1,9 @@
 // The spectral fading model of one object's HSI detail: endmembers on the cube's bands, today's
-// per-pixel abundances (FCLS), each fugitive dye's fading curve from the mockup's ageing series,
-// the unfaded dye amounts and the object's equivalent dose today. Everything the timeline needs per
-// call is precomputed here, so moving in time or changing the light costs one pass over the pixels.
+// per-pixel abundances (FCLS) and, where dyes mix inside the fibre (Kubelka-Munk, chosen by which
+// reproduces the ageing series better: ksDetail.ts), every pixel's dye concentrations and shade;
+// each fugitive dye's fading curve from the mockup's ageing series, the unfaded dye amounts and the
+// object's equivalent dose today. Everything the timeline needs per call is precomputed here, so
+// moving in time or changing the light costs one pass over the pixels.
 import { DEFAULT_DISPLAY, type DisplayConditions } from '../displayDose';
 import type { HyperCube } from '../hyperCube';
 import { resampleSpectrum } from '../resampleSpectrum';
