@@ -57,9 +57,10 @@ export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectral
     const choice = spectral.model.mixingChoice;
     const rmse = (v: number | null): string | null => (v === null ? null : v < 1e-3 ? v.toExponential(1) : v.toFixed(4));
     if (choice.arealSeriesRmse !== null) {
+      const stated = choice.requested !== 'auto';
       notes.push(choice.mixing === 'ks'
-        ? STRINGS.modelMixingKs(rmse(choice.ksSeriesRmse)!, rmse(choice.arealSeriesRmse)!, !!spectral.model.ks?.composition.product)
-        : STRINGS.modelMixingAreal(rmse(choice.ksSeriesRmse), rmse(choice.arealSeriesRmse)!));
+        ? STRINGS.modelMixingKs(rmse(choice.ksSeriesRmse)!, rmse(choice.arealSeriesRmse)!, !!spectral.model.ks?.composition.product, stated)
+        : STRINGS.modelMixingAreal(rmse(choice.ksSeriesRmse), rmse(choice.arealSeriesRmse)!, stated));
     }
     notes.push(STRINGS.modelKinetics(spectral.model.dyes.map((c) => `${c.dyeId}: ${c.kineticsName}`).join(', ')));
     notes.push(STRINGS.modelBand(spectral.timeline.bandLevel));

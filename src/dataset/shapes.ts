@@ -29,6 +29,8 @@ export const ILLUMINANT_NAMES: readonly IlluminantName[] = CIE_ILLUMINANT_NAMES;
 export const SEGMENTATION_ENCODINGS = ['label-ids'] as const;
 export const NORMAL_ENCODINGS = ['unorm-tangent'] as const;
 export const SPECTRA_QUANTITIES = ['reflectance'] as const;
+/** How the timeline mixes the spectra entry's dyes (docs/science.md section 5): 'auto' picks by the ageing series. */
+export const SPECTRA_MIXINGS = ['auto', 'kubelka-munk', 'areal'] as const;
 
 /** Fixed channel layouts of the four SVBRDF images: the shader reads exactly these. */
 export const MAP_CHANNELS = {
@@ -89,7 +91,7 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
   SpecularMap: { keys: ['path', 'colourSpace', 'channels', 'gpu'], required: ['path', 'colourSpace'], nested: { gpu: 'GpuCopies' } },
   RoughnessMap: { keys: ['path', 'colourSpace', 'channels', 'rotationRange', 'gpu'], required: ['path', 'colourSpace'], nested: { gpu: 'GpuCopies' } },
   SpectraSpec: {
-    keys: ['id', 'path', 'quantity', 'series', 'dyes'],
+    keys: ['id', 'path', 'quantity', 'series', 'dyes', 'mixing'],
     required: ['id', 'path', 'quantity', 'series'],
     nested: { series: 'SpectraSeriesSpec', dyes: 'DyeSpectrumSpec' },
   },
@@ -166,6 +168,7 @@ export const ENUM_FIELDS: readonly { readonly shape: string; readonly key: strin
   { shape: 'SpecularMap', key: 'colourSpace', values: COLOUR_SPACES },
   { shape: 'RoughnessMap', key: 'colourSpace', values: COLOUR_SPACES },
   { shape: 'SpectraSpec', key: 'quantity', values: SPECTRA_QUANTITIES },
+  { shape: 'SpectraSpec', key: 'mixing', values: SPECTRA_MIXINGS },
   { shape: 'PhotoSpec', key: 'side', values: SIDES },
   { shape: 'LightSpec', key: 'type', values: LIGHT_TYPES },
   { shape: 'LightSpec', key: 'locus', values: LOCI },

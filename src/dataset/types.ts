@@ -202,6 +202,12 @@ export interface SpectraSpec {
   series: SpectraSeriesSpec[];
   /** Optional per-dye endmember CSVs. */
   dyes?: DyeSpectrumSpec[];
+  /**
+   * How the timeline mixes the dyes: 'kubelka-munk' (concentrations inside the fibre), 'areal'
+   * (areas of fibre states side by side) or 'auto' (default: the one that reproduces the ageing
+   * series better).
+   */
+  mixing?: 'auto' | 'kubelka-munk' | 'areal';
 }
 export interface SpectraSeriesSpec {
   column: string;

@@ -4,7 +4,7 @@ import {
   Sink, checkUniqueIds, expectArray, expectEnum, expectId, expectNumber, expectRelativePath, expectShape, expectString,
   hasOwn, indexPath, keyPath, quote,
 } from './checks';
-import { LIMITS, SPECTRA_QUANTITIES, shapeFor } from './shapes';
+import { LIMITS, SPECTRA_MIXINGS, SPECTRA_QUANTITIES, shapeFor } from './shapes';
 import { ILLUMINANT_NAMES as CIE_ILLUMINANT_NAMES, isIlluminantName } from '../colour';
 import { NON_NEGATIVE, POSITIVE, field, validateKelvinWithLocus, validateText, type Rec } from './validateCommon';
 
@@ -15,6 +15,7 @@ export function validateSpectra(sink: Sink, path: string, value: unknown): strin
   field(spectra, path, 'id', (p, v) => { id = expectId(sink, p, v); });
   field(spectra, path, 'path', (p, v) => expectRelativePath(sink, p, v));
   field(spectra, path, 'quantity', (p, v) => expectEnum(sink, p, v, SPECTRA_QUANTITIES));
+  field(spectra, path, 'mixing', (p, v) => expectEnum(sink, p, v, SPECTRA_MIXINGS));
   field(spectra, path, 'series', (p, v) => {
     const series = expectArray(sink, p, v, 1);
     const columns = new Map<string, string>();

@@ -61,11 +61,11 @@ export const STRINGS = {
   modelWeighting: (lamp: string, display: string, b: number, source: string) =>
     `Doses are weighted by spectrum (CIE 157:2004, b = ${b} per nm${source ? `, ${source}` : ''}): lux hours under the ageing lamp (${lamp}) are converted into those under the display light (${display}) that do the same damage.`,
   modelUnweighted: 'Doses are plain lux hours: the ageing lamp and the display light are taken to do the same damage per lux hour (no spectral weighting given).',
-  modelMixingKs: (ks: string, areal: string, product: boolean) =>
-    `Dyes are read as concentrations inside the fibre (single-constant Kubelka-Munk): each dye's absorption adds, and fading lowers its concentration. Chosen because it reproduces the mockup's measured ageing series better than areas of dyed and undyed fibre (reflectance RMSE ${ks} against ${areal}).` +
+  modelMixingKs: (ks: string, areal: string, product: boolean, stated: boolean) =>
+    `Dyes are read as concentrations inside the fibre (single-constant Kubelka-Munk): each dye's absorption adds, and fading lowers its concentration. ${stated ? 'The object\'s record asks for it' : 'Chosen because it reproduces the mockup\'s measured ageing series better than areas of dyed and undyed fibre'} (reflectance RMSE ${ks} against ${areal}).` +
     (product ? ' The series also shows a change the dyes alone do not explain (a coloured product of fading): it is counted as forming with the dye lost, and held at its largest measured amount beyond the last aged mockup.' : ''),
-  modelMixingAreal: (ks: string | null, areal: string) =>
-    `Dyed and undyed fibre are read as areas side by side (linear mixing): ${ks ? `it reproduces the mockup's measured ageing series better than Kubelka-Munk concentrations (reflectance RMSE ${areal} against ${ks})` : 'the object gives no single-dye swatch to read concentrations by'}.`,
+  modelMixingAreal: (ks: string | null, areal: string, stated: boolean) =>
+    `Dyed and undyed fibre are read as areas side by side (linear mixing): ${stated ? `the object's record asks for it (reflectance RMSE over the ageing series ${areal}${ks ? `, Kubelka-Munk ${ks}` : ''})` : ks ? `it reproduces the mockup's measured ageing series better than Kubelka-Munk concentrations (reflectance RMSE ${areal} against ${ks})` : 'the object gives no single-dye swatch to read concentrations by'}.`,
   modelKinetics: (parts: string) => `Each dye follows the kinetics fitted to the mockup's ageing series (chosen by AICc): ${parts}. Beyond the last aged mockup the curve is that law extrapolated (hatched on the timeline).`,
   modelBand: (level: number) =>
     `The band and the ± on each predicted ΔE00 are the ${Math.round(level * 100)} % range the measurement noise of the ageing series allows (bootstrap); they leave out the choice of law, reciprocity failure, humidity, temperature and pollutants.`,

@@ -30,6 +30,7 @@ export interface SpectraSpec {
   path: string;
   series: readonly { column: string; ageingHours: number }[];
   dyes?: readonly { id: string; path: string }[];
+  mixing?: 'auto' | 'kubelka-munk' | 'areal';
 }
 export interface RegionSpec {
   id: string;
@@ -247,7 +248,9 @@ export function buildSpectralModelFromObject(
   }
   // The dye composition in the mixing that reproduces the series better (K/S when every fugitive
   // dye has a swatch and K/S fits the measured steps more closely than areas of fibre states).
-  const requested = options.mixing ?? 'auto';
+  // object.json's spectra entry may state it; a caller's option wins.
+  const stated = spec.mixing === 'kubelka-munk' ? 'ks' : spec.mixing;
+  const requested = options.mixing ?? stated ?? 'auto';
   let dyes = options.dyes;
   let ksInferred: { rmse: number } | null = null;
   if (!dyes) {

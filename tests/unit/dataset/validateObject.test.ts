@@ -78,6 +78,7 @@ const cases: Case[] = [
   { name: 'series column twice', mutate: (m) => { m.spectra[0].series[1].column = 'h0'; }, path: 'spectra[0].series[1].column', reason: 'duplicate column "h0"' },
   { name: 'series names the wavelength column', mutate: (m) => { m.spectra[0].series[0].column = 'wavelength_nm'; }, path: 'spectra[0].series[0].column', reason: 'wavelength column' },
   { name: 'unknown spectra quantity', mutate: (m) => { m.spectra[0].quantity = 'absorbance'; }, path: 'spectra[0].quantity', reason: 'must be one of "reflectance"' },
+  { name: 'unknown spectra mixing', mutate: (m) => { m.spectra[0].mixing = 'subtractive'; }, path: 'spectra[0].mixing', reason: 'must be one of "auto", "kubelka-munk", "areal"' },
   { name: 'duplicate spectra id', mutate: (m) => { m.spectra.push(structuredClone(m.spectra[0])); }, path: 'spectra[1].id', reason: 'duplicate spectra id' },
   { name: 'duplicate dye id', mutate: (m) => { m.spectra[0].dyes[1].id = 'indigo'; }, path: 'spectra[0].dyes[1].id', reason: 'duplicate dye id' },
   { name: 'negative ageing lux', mutate: (m) => { m.ageing.illuminanceLux = -50000; }, path: 'ageing.illuminanceLux', reason: 'must be at least 0, got -50000' },

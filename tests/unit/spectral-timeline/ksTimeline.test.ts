@@ -203,3 +203,17 @@ describe('Kubelka-Munk timeline (issue 13 (b))', () => {
     expect(model.mixingChoice.arealSeriesRmse!).toBeLessThan(model.mixingChoice.ksSeriesRmse!);
   });
 });
+
+describe('object.json states the mixing (spectra[].mixing)', () => {
+  it('"areal" keeps areas on the K/S world, "kubelka-munk" reads K/S, and the choice says it was asked for', () => {
+    const { texts, manifest } = objectFiles(true);
+    const { cube } = detail(false, true);
+    const withMixing = (mixing: 'areal' | 'kubelka-munk'): SpectralObjectManifest => ({ ...manifest, spectra: manifest.spectra!.map((s) => ({ ...s, mixing })) });
+    const areal = buildSpectralModelFromObject(withMixing('areal'), { spectraCsvTexts: texts, cube });
+    expect(areal.mixing).toBe('areal');
+    expect(areal.mixingChoice.requested).toBe('areal');
+    const ks = buildSpectralModelFromObject(withMixing('kubelka-munk'), { spectraCsvTexts: texts, cube });
+    expect(ks.mixing).toBe('ks');
+    expect(ks.mixingChoice.requested).toBe('ks');
+  });
+});
