@@ -8,7 +8,7 @@ import { xyzToRenderRgb, type IlluminantOption } from '../../colour';
 import { AbundanceStepper } from './abundanceStepper';
 import { survivalAt } from './dyeFadingCurve';
 import { ksPixelXyz } from './ksDetail';
-import { KsStepper } from './ksStepper';
+import { KsStepper, moveConcentrations } from './ksStepper';
 import { lightBandTristimulus, lightTristimulus, type LightOptions } from './lightTristimulus';
 import { transitionMatrix } from './stateTransition';
 import type { SpectralModel } from './spectralModel';
@@ -112,7 +112,6 @@ export function regionFadingCurve(
   const colourAt = (share: number): [number, number, number] => (model.ks ? ksColourAt(share) : arealColourAt(share));
   const ks = model.ks;
   const basis = ks ? ks.composition.unitKs.length : 0;
-  const fugitive = ks ? ks.composition.fugitiveBasis : [];
   const made_ = ks ? madeKs(model) : null;
   const bandXyz = ks ? lightBandTristimulus(model, light, lightOptions) : null;
   const c = new Float64Array(basis);
@@ -121,17 +120,9 @@ export function regionFadingCurve(
     for (let d = 0; d < dyes.length; d++) ratios[d] = survivalAt(dyes[d], share * d0);
     const { pixels, c: madeC } = made_!;
     xyz[0] = xyz[1] = xyz[2] = 0;
-    const product = ks!.composition.product;
     for (let i = 0; i < pixels.length; i++) {
       for (let j = 0; j < basis; j++) c[j] = madeC[i * basis + j];
-      let formed = 0;
-      for (let d = 0; d < fugitive.length; d++) {
-        const was = c[fugitive[d]];
-        c[fugitive[d]] = was * ratios[d];
-        if (product) formed += product.yields[d] * (was - c[fugitive[d]]);
-      }
-      // The series' change product forms with the dye lost (held at its largest measured amount).
-      if (product) c[product.basisIndex] = Math.min(c[product.basisIndex] + formed, Math.max(c[product.basisIndex], product.maxAmount));
+      moveConcentrations(ks!.composition, c, ratios, 0, null);
       ksPixelXyz(ks!, pixels[i], c, bandXyz!, pixelXyz);
       xyz[0] += pixelXyz[0] / pixels.length;
       xyz[1] += pixelXyz[1] / pixels.length;

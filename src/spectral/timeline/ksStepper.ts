@@ -1,10 +1,40 @@
 // Moves pixels' Kubelka-Munk concentrations from today to another time, allocation-free: each
 // fugitive dye's concentration is scaled by its survival ratio for the pixel's dose group (the same
 // ratios as the areal AbundanceStepper: a pixel keeps its share of the object's dose), the dyes that
-// do not fade stay; a change product learnt from the series follows the dye lost. Restoring (a ratio above 1) stops at the unfaded concentration, or at today's
-// where a pixel already holds more (noise), so restoring never takes dye away.
+// do not fade stay; a change product learnt from the series follows the dye lost. Restoring (a
+// ratio above 1) stops at the unfaded concentration, or at today's where a pixel already holds more
+// (noise), so restoring never takes dye away.
 import { groupSurvivalRatios } from './abundanceStepper';
-import type { KsDetail } from './ksDetail';
+import type { KsComposition, KsDetail } from './ksDetail';
+
+/**
+ * Moves basis concentrations c (in place) by each fugitive dye's survival ratio q[qOffset + d]; with
+ * caps, a dye restored past its cap (or past its amount before, if that is more) stops there. The
+ * change product grows with the dye lost and goes as the dye is restored, held at the most the series
+ * measured (or at the amount before, where a pixel already has more). Shared by the stepper and the
+ * fading curve.
+ */
+export function moveConcentrations(composition: KsComposition, c: Float64Array, q: ArrayLike<number>, qOffset: number, caps: ArrayLike<number> | null): Float64Array {
+  const fugitive = composition.fugitiveBasis;
+  const product = composition.product;
+  let formed = 0;
+  for (let d = 0; d < fugitive.length; d++) {
+    const i = fugitive[d];
+    const before = c[i];
+    let v = before * q[qOffset + d];
+    if (caps) {
+      const cap = Math.max(caps[d], before);
+      if (v > cap) v = cap;
+    }
+    c[i] = v;
+    if (product) formed += product.yields[d] * (before - v);
+  }
+  if (product) {
+    const before = c[product.basisIndex];
+    c[product.basisIndex] = Math.max(0, Math.min(before + formed, Math.max(before, product.maxAmount)));
+  }
+  return c;
+}
 import type { SpectralModel } from './modelTypes';
 
 export class KsStepper {
@@ -17,11 +47,7 @@ export class KsStepper {
   identity = true;
   anyRestoring = false;
   readonly ks: KsDetail;
-  private readonly fugitive: Int32Array;
   private readonly unfaded: Float64Array;
-  private readonly yields: Float64Array | null;
-  private readonly productIndex: number;
-  private readonly productMax: number;
 
   constructor(private readonly model: SpectralModel) {
     if (!model.ks) throw new Error('KsStepper: the model has no Kubelka-Munk detail (mixing is areal)');
@@ -32,12 +58,7 @@ export class KsStepper {
     this.ratios = new Float64Array(this.groups * this.dyeCount);
     this.restoringGroup = new Uint8Array(this.groups);
     this.madeGroup = new Uint8Array(this.groups);
-    this.fugitive = Int32Array.from(model.ks.composition.fugitiveBasis);
     this.unfaded = model.unfadedAmounts;
-    const product = model.ks.composition.product;
-    this.yields = product ? product.yields : null;
-    this.productIndex = product ? product.basisIndex : -1;
-    this.productMax = product ? product.maxAmount : 0;
   }
 
   prepare(doseLuxHours: number, ratioScale?: ArrayLike<number>): this {
@@ -52,25 +73,6 @@ export class KsStepper {
     const basis = this.basis;
     const c = this.ks.concentrations;
     for (let i = 0; i < basis; i++) out[i] = c[p * basis + i];
-    const restoring = this.restoringGroup[g] === 1;
-    let product = 0;
-    for (let d = 0; d < this.dyeCount; d++) {
-      const i = this.fugitive[d];
-      const today = out[i];
-      let v = today * this.ratios[g * this.dyeCount + d];
-      if (restoring) {
-        const cap = Math.max(this.unfaded[d], today);
-        if (v > cap) v = cap;
-      }
-      out[i] = v;
-      if (this.yields) product += this.yields[d] * (today - v);
-    }
-    // The series' change product grows with the dye lost and goes as the dye is restored.
-    if (this.productIndex >= 0) {
-      const today = out[this.productIndex];
-      // Held at the most the series measured (or today's, where a pixel already has more).
-      out[this.productIndex] = Math.max(0, Math.min(today + product, Math.max(today, this.productMax)));
-    }
-    return out;
+    return moveConcentrations(this.ks.composition, out, this.ratios, g * this.dyeCount, this.restoringGroup[g] === 1 ? this.unfaded : null);
   }
 }

@@ -133,7 +133,7 @@ describe('the rich world\'s pixels restored along the fading curve', () => {
   }, 120_000);
 
   // Fails since the Kubelka-Munk timeline (2026-12-25): the region moved by its mean change came to
-  // 2.05 as made (it was 2.80 with areas of fibre states) and per pixel to 2.22 (1.93). Both are
+  // 2.05 as made (it was 2.80 with areas of fibre states) and per pixel to 2.29 (1.93). Both are
   // nearer the truth than no change (4.01).
   it.fails('kimono: as made, per pixel beats the mean change', () => {
     const made = measure('kimono').results[0];
