@@ -1,5 +1,6 @@
-// The fadeatlas command line: `validate` an object folder and `bake` its derived assets (the
-// segmentation atlas now; abundance maps where the object has a hyperspectral detail). It runs the
+// The fadeatlas command line: `validate` an object folder, `bake` its derived assets (the
+// segmentation atlas; abundance maps where the object has a hyperspectral detail) and report its
+// spectral `timeline`. It runs the
 // same pure modules as the browser, so a rule baked here equals what the curator saw on screen.
 import { existsSync, statSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
@@ -23,6 +24,7 @@ import { readAtlasRgba, AtlasReadError } from './atlasImage';
 import { FolderAccessError, ObjectFolder } from './objectFolder';
 import { initCommand, INIT_USAGE, InitError } from './init';
 import { detailWarnings, modelWarnings } from './plausibility';
+import { timelineReport, timelineReportLines, TimelineReportError } from './timelineReport';
 import { decodeSegmentationPng } from '../src/segmentation';
 
 export class CliError extends Error {
@@ -38,6 +40,9 @@ commands:
 ${INIT_USAGE}
   validate <object-folder | object.json>   check object.json and the files it names, list every problem
                                            and the plausibility warnings (--json: one JSON object on stdout)
+  timeline <object-folder | object.json>   the spectral timeline the app builds: how the dyes are read
+                                           (Kubelka-Munk or areas, and why), kinetics, today's dose, "made",
+                                           the predicted change at 10/25/50/100 years with its band (--json)
   bake <object-folder | object.json>       write the segmentation atlas (and, with a hyperspectral
                                            detail, the abundance maps), then update object.json
       --open R         opening radius in texels (default ${SEGMENTATION_DEFAULTS.openRadius})
@@ -50,7 +55,7 @@ ${INIT_USAGE}
       --ktx2-level N   UASTC quality level 0 (fastest) .. 4 (default 1)
       --workers N      unmixing worker threads (default: one per core; 0 = the default)
       --block-mb N     MiB of Float32 per streamed block of cube lines (default 8)
-  validate and bake take --budget <file.json>: limits over the defaults (README, "Hostile input")
+  validate, timeline and bake take --budget <file.json>: limits over the defaults (README, "Hostile input")
   help                                     this text`;
 
 export interface BakeOptions {
@@ -297,6 +302,15 @@ export async function main(argv: string[]): Promise<number> {
         if (json) process.stdout.write(JSON.stringify({ id: manifest.id, valid: true, problems: [], warnings }) + '\n');
         return 0;
       }
+      case 'timeline': {
+        json = rest.includes('--json');
+        const budget = await budgetOption(rest);
+        const file = objectJsonPathOf(rest.filter((a, i) => a !== '--budget' && a !== '--json' && rest[i - 1] !== '--budget')[0]);
+        const report = await timelineReport(file, await openObjectFolder(file, budget), budget);
+        for (const line of timelineReportLines(report)) log(line);
+        if (json) process.stdout.write(JSON.stringify(report) + '\n');
+        return 0;
+      }
       case 'init':
         return await initCommand(rest, log);
       case 'bake': {
@@ -320,7 +334,7 @@ export async function main(argv: string[]): Promise<number> {
       process.stdout.write(JSON.stringify({ valid: false, problems, warnings: [] }) + '\n');
     }
     if (e instanceof ManifestError) log(`error: object.json has problems:\n${formatProblems(e.problems)}`);
-    else if (e instanceof CliError || e instanceof FolderAccessError || e instanceof InitError || e instanceof AtlasReadError) log(`error: ${e.message}`);
+    else if (e instanceof CliError || e instanceof FolderAccessError || e instanceof InitError || e instanceof AtlasReadError || e instanceof TimelineReportError) log(`error: ${e.message}`);
     else if (e instanceof BudgetError || e instanceof FileHeaderError) log(`error: refused: ${e.message}`);
     else log(`error: ${(e as Error)?.message ?? e}`);
     return 1;
