@@ -361,8 +361,10 @@ export function withSeriesProduct(
   // there). Left orthogonal, the product would claim the absorption it shares with a dye, and that
   // dye would read as fading more slowly than it does.
   makeNonNegative(p, composition.unitKs);
-  // The product's amount in each step, by projection (p is orthogonal to the dyes' spectra), and a
-  // baseline that puts the least of them one whole series span above zero.
+  // The product's amount in each step: the projection of the step's part orthogonal to the dyes onto
+  // p (the dyes' spectra added above are orthogonal to that part, so this is the amount along the
+  // unit singular vector, which p keeps); and a baseline that puts the least of them one whole series
+  // span above zero.
   const absolute = y.map((v) => {
     const r = perp(v);
     let s = 0;
