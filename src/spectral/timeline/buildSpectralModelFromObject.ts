@@ -258,6 +258,7 @@ export function buildSpectralModelFromObject(
     const ks = requested === 'areal' ? null : inferKsDyes(series, options.saunderson);
     const areal = requested === 'ks' ? null : inferDyes(series);
     ksInferred = ks;
+    if (!ks && !areal) throw new Error(`spectra ${JSON.stringify(spec.id)}: mixing "kubelka-munk" needs a swatch that carries a dye, and none of ${endmembers.map((e) => e.id).join(', ')} differs from the substrate in K/S`);
     dyes = ks && (!areal || ks.rmse < areal.rmse) ? ks.dyes : areal ? areal.dyes : ks!.dyes;
   }
   // "Made": the detail's best-kept part when the detail is marked light-protected, else the unaged

@@ -217,3 +217,13 @@ describe('object.json states the mixing (spectra[].mixing)', () => {
     expect(ks.mixingChoice.requested).toBe('ks');
   });
 });
+
+describe('Kubelka-Munk asked for where it cannot be read', () => {
+  it('says which swatches fail, instead of throwing a TypeError', () => {
+    const { texts, manifest } = objectFiles(false);
+    // Every "dye" swatch is the substrate itself: nothing carries a dye in K/S.
+    for (const p of ['spectra/a.csv', 'spectra/b.csv', 'spectra/ab.csv']) texts[p] = texts['spectra/sub.csv'];
+    const stated: SpectralObjectManifest = { ...manifest, spectra: manifest.spectra!.map((s) => ({ ...s, mixing: 'kubelka-munk' as const })) };
+    expect(() => buildSpectralModelFromObject(stated, { spectraCsvTexts: texts, cube: detail(false, false).cube })).toThrow(/mixing "kubelka-munk" needs a swatch that carries a dye, and none of ab, sub, a, b differs from the substrate/);
+  });
+});
