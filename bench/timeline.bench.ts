@@ -18,7 +18,7 @@ import {
   type SpectralModel,
 } from '../src/spectral/timeline';
 import { buildSpectralModelFromObject, type SpectralObjectManifest } from '../src/spectral/timeline';
-import { parseRichCube, richObjectTexts } from './richObject';
+import { richKimonoFiles } from './richObject';
 import { type BenchRow, median } from './row';
 
 const BANDS = 128;
@@ -103,8 +103,7 @@ export async function runTimelineBench(): Promise<BenchRow[]> {
     rows.push({ name: `buildTimeline (101 samples) ${size}`, median: time(3, 2, () => buildTimeline(model)) / 1000, unit: 'ms/call', runs: 3 });
   }
   // The rich kimono, both mixings on the same files and pixels.
-  const { manifest, texts, cubeBytes, header } = richObjectTexts();
-  const cube = parseRichCube(header, cubeBytes);
+  const { manifest, texts, cube } = richKimonoFiles();
   const build = (mixing: 'ks' | 'areal'): SpectralModel => buildSpectralModelFromObject(manifest as SpectralObjectManifest, { spectraCsvTexts: texts, cube }, { mixing, dyes: { dyeIds: ['yellow', 'indigo'], holds: { silk: [], yellow: ['yellow'], indigo: ['indigo'], green: ['yellow', 'indigo'] } } });
   const figures = (['areal', 'ks'] as const).map((mixing) => {
     const buildMs = time(3, 1, () => build(mixing)) / 1000;

@@ -5,11 +5,11 @@
 // spectral mode at today must still be the scan (within 0.5 CIEDE2000 under a warm and a cool light),
 // and the restored past must differ from today.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { cpSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { buildRichObject, kimonoRichSpec, RICH_PIXEL_MM, RichWorld, writeRichObject } from '../../tools/demo/richWorld';
+import { buildRichObject, installRichSpectra, kimonoRichSpec, RICH_PIXEL_MM, RichWorld, writeRichObject } from '../../tools/demo/richWorld';
 import { useChromium } from './chromium';
 import { canvasRgba, compareRegion, erodeMask, fugitiveRegionMask, type RgbaShot } from './pixels';
 
@@ -24,15 +24,7 @@ beforeAll(() => {
   cpSync(new URL('kimono', datasets), folder, { recursive: true });
   const rich = join(temp, 'rich');
   writeRichObject(buildRichObject(new RichWorld(kimonoRichSpec()), RICH_PIXEL_MM), rich);
-  for (const file of ['spectra/endmember-silk.csv', 'spectra/endmember-yellow.csv', 'spectra/endmember-indigo.csv', 'spectra/endmember-green.csv', 'spectra/silk-green-ageing.csv', 'hsi/detail.hdr', 'hsi/detail.raw']) {
-    cpSync(join(rich, file), join(folder, file));
-  }
-  const manifest = JSON.parse(readFileSync(join(folder, 'object.json'), 'utf8'));
-  manifest.id = 'kimono-rich';
-  manifest.title = `${manifest.title ?? 'Kimono'} (rich-world spectra)`;
-  // The baked unmixing maps belong to the demo's own detail.
-  for (const h of manifest.hyperspectral ?? []) delete h.maps;
-  writeFileSync(join(folder, 'object.json'), JSON.stringify(manifest, null, 2));
+  installRichSpectra(folder, rich, 'kimono-rich');
 });
 afterAll(() => {
   if (temp) rmSync(temp, { recursive: true, force: true });

@@ -22,9 +22,11 @@
 // every pixel's exposure, shade and concentrations, and the noise-free spectrum of any pixel at any
 // dose and age, from which the tests compute the made, today's and future colours of a region.
 // Nothing here is read by the app; the demo generator can switch to it (see README).
+import { cpSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { spectrumToXyz, WHITE_D65_XYZ, xyzToLab } from '../../src/colour';
 import type { HyperCube } from '../../src/spectral/hyperCube';
+import { readEnvi } from '../../src/spectral/readEnvi';
 import { writeEnvi } from '../../src/spectral/writeEnvi';
 import { DEMO_SCALES } from './demoScale';
 import { dressGarment } from './dressGarment';
@@ -532,6 +534,41 @@ export function dressRichSpec(seed = 1887): RichWorldSpec {
     ageYears: garment.info.todayYear - garment.info.madeYear,
     seed,
   };
+}
+
+/** A written rich object read back as the app reads it: spectral.json, every CSV it names, the ENVI detail, truth.json. */
+export interface RichObjectFiles {
+  // The object.json fields the spectral model reads (buildSpectralModelFromObject takes it as it is).
+  manifest: RichObject['manifest'] & { hyperspectral: { id: string; protected: boolean; header: string; data: string }[] };
+  texts: Record<string, string>;
+  cube: HyperCube;
+  truth: RichTruth;
+}
+
+export function readRichObject(dir: string): RichObjectFiles {
+  const manifest = JSON.parse(readFileSync(join(dir, 'spectral.json'), 'utf8')) as RichObjectFiles['manifest'];
+  const texts: Record<string, string> = {};
+  for (const s of manifest.spectra) for (const path of [s.path, ...s.dyes.map((d) => d.path)]) texts[path] = readFileSync(join(dir, path), 'utf8');
+  const h = manifest.hyperspectral[0];
+  const cube = readEnvi(readFileSync(join(dir, h.header), 'utf8'), readFileSync(join(dir, h.data)));
+  return { manifest, texts, cube, truth: JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8')) as RichTruth };
+}
+
+/**
+ * Puts a written rich object's spectral evidence (every CSV and the detail its spectral.json names)
+ * into a copy of the demo object of the same garment, whose object.json already names the same
+ * files; the copy gets its own id and loses the baked unmixing maps of the demo's own detail. The
+ * scan, mesh and mockups stay the demo's (from the linear world).
+ */
+export function installRichSpectra(objectFolder: string, richDir: string, id: string): void {
+  const { manifest } = readRichObject(richDir);
+  const h = manifest.hyperspectral[0];
+  for (const path of [...manifest.spectra.flatMap((s) => [s.path, ...s.dyes.map((d) => d.path)]), h.header, h.data]) cpSync(join(richDir, path), join(objectFolder, path));
+  const object = JSON.parse(readFileSync(join(objectFolder, 'object.json'), 'utf8'));
+  object.id = id;
+  object.title = `${object.title ?? id} (rich-world spectra)`;
+  for (const entry of object.hyperspectral ?? []) delete entry.maps;
+  writeFileSync(join(objectFolder, 'object.json'), JSON.stringify(object, null, 2));
 }
 
 /** The default pixel size of the rich detail: the demo scale's. */

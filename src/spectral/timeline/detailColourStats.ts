@@ -8,7 +8,7 @@ import { AbundanceStepper } from './abundanceStepper';
 import { ratioBandFactors } from './dyeFadingCurve';
 import { ksPixelXyz } from './ksDetail';
 import { KsStepper } from './ksStepper';
-import { lightBandTristimulus, lightTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
+import { lightBandTristimulus, lightTristimulus, type BandTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
 import { doseAtYears } from './timelineDose';
 
@@ -196,7 +196,7 @@ function ksScratchFor(model: SpectralModel): KsScratch {
 }
 
 /** The same sums in the Kubelka-Munk model: each region pixel's concentrations at the prepared dose, through K/S to its spectrum. */
-function regionLabSumsKs(model: SpectralModel, bandXyz: Float64Array, whiteXyz: readonly number[], scratch: KsScratch): Float64Array {
+function regionLabSumsKs(model: SpectralModel, bandWeights: BandTristimulus, whiteXyz: readonly number[], scratch: KsScratch): Float64Array {
   const { regionPixels } = model;
   const regionGroup = model.pixelDoses.regionGroup;
   const ks = model.ks!;
@@ -210,7 +210,7 @@ function regionLabSumsKs(model: SpectralModel, bandXyz: Float64Array, whiteXyz: 
     const p = regionPixels[n];
     count++;
     stepper.at(p, regionGroup[n], c);
-    ksPixelXyz(ks, p, c, bandXyz, xyz);
+    ksPixelXyz(ks, p, c, bandWeights, xyz);
     addLab(sums, xyz[0] * wx, xyz[1] * wy, xyz[2] * wz);
   }
   sums[7] = count;

@@ -36,7 +36,7 @@ export function detailImageSrgb(
   // Areal: abundances moved and remixed; Kubelka-Munk: concentrations moved, through K/S to the spectrum.
   const stepper = model.ks ? null : new AbundanceStepper(model).prepare(dose);
   const ksStepper = model.ks ? new KsStepper(model).prepare(dose) : null;
-  const bandXyz = model.ks ? lightBandTristimulus(model, light, lightOptions) : null;
+  const bandWeights = model.ks ? lightBandTristimulus(model, light, lightOptions) : null;
   const a = new Float64Array(model.ks ? model.ks.composition.unitKs.length : k);
   const pixelXyz = new Float64Array(3);
   for (let p = 0; p < pixels; p++) {
@@ -44,7 +44,7 @@ export function detailImageSrgb(
     let Y = 0;
     let Z = 0;
     if (ksStepper) {
-      ksPixelXyz(model.ks!, p, ksStepper.at(p, group[p], a), bandXyz!, pixelXyz);
+      ksPixelXyz(model.ks!, p, ksStepper.at(p, group[p], a), bandWeights!, pixelXyz);
       X = pixelXyz[0];
       Y = pixelXyz[1];
       Z = pixelXyz[2];

@@ -25,32 +25,34 @@ export interface FadingCurve {
   meanShare: number;
 }
 
-interface MadeMean {
-  abundances: Float64Array;
-  meanShare: number;
-}
-const madeMeans = new WeakMap<SpectralModel, MadeMean>();
+const madeMeans = new WeakMap<SpectralModel, Float64Array>();
 
-/** The mean abundances of the detail's region as made (every pixel restored to its own dose 0) and its mean share today. */
-function madeMean(model: SpectralModel): MadeMean {
+/** The mean abundances of the detail's region as made (every pixel restored to its own dose 0). */
+function madeMean(model: SpectralModel): Float64Array {
   let hit = madeMeans.get(model);
   if (hit) return hit;
-  const { k, regionAbundances, regionPixels, todayDoseLuxHours } = model;
-  const { regionGroup, doseLuxHours } = model.pixelDoses;
+  const { k, regionAbundances, regionPixels } = model;
   const stepper = new AbundanceStepper(model).prepare(0);
   const a = new Float64Array(k);
-  const sum = new Float64Array(k);
-  let share = 0;
+  hit = new Float64Array(k);
   const n = regionPixels.length;
   for (let p = 0; p < n; p++) {
-    stepper.apply(regionAbundances, p * k, regionGroup[p], a);
-    for (let j = 0; j < k; j++) sum[j] += a[j];
-    share += todayDoseLuxHours > 0 ? doseLuxHours[regionPixels[p]] / todayDoseLuxHours : 1;
+    stepper.apply(regionAbundances, p * k, model.pixelDoses.regionGroup[p], a);
+    for (let j = 0; j < k; j++) hit[j] += a[j];
   }
-  for (let j = 0; j < k; j++) sum[j] /= Math.max(1, n);
-  hit = { abundances: sum, meanShare: n > 0 ? share / n : 1 };
+  for (let j = 0; j < k; j++) hit[j] /= Math.max(1, n);
   madeMeans.set(model, hit);
   return hit;
+}
+
+/** The region pixels' mean share today: their own doses over the object's. */
+function meanShareToday(model: SpectralModel): number {
+  const { regionPixels, todayDoseLuxHours } = model;
+  const n = regionPixels.length;
+  if (!(n > 0 && todayDoseLuxHours > 0)) return 1;
+  let share = 0;
+  for (let p = 0; p < n; p++) share += model.pixelDoses.doseLuxHours[regionPixels[p]] / todayDoseLuxHours;
+  return share / n;
 }
 
 /** The K/S curve averages over at most this many region pixels (an even stride): 16 spectra each per light. */
@@ -101,7 +103,7 @@ export function regionFadingCurve(
   if (!(maxShare >= 1) || !Number.isFinite(maxShare)) throw new RangeError(`regionFadingCurve: maxShare must be a finite number >= 1, got ${maxShare}`);
   const { k, dyes, transitions } = model;
   const table = lightTristimulus(model, light, lightOptions);
-  const made = madeMean(model);
+  const made = model.ks ? null : madeMean(model);
   const ratios = new Float64Array(dyes.length);
   const T = new Float64Array(k * k);
   const shares = new Float64Array(samples);
@@ -113,7 +115,7 @@ export function regionFadingCurve(
   const ks = model.ks;
   const basis = ks ? ks.composition.unitKs.length : 0;
   const made_ = ks ? madeKs(model) : null;
-  const bandXyz = ks ? lightBandTristimulus(model, light, lightOptions) : null;
+  const bandWeights = ks ? lightBandTristimulus(model, light, lightOptions) : null;
   const c = new Float64Array(basis);
   const pixelXyz = new Float64Array(3);
   const ksColourAt = (share: number): [number, number, number] => {
@@ -123,7 +125,7 @@ export function regionFadingCurve(
     for (let i = 0; i < pixels.length; i++) {
       for (let j = 0; j < basis; j++) c[j] = madeC[i * basis + j];
       moveConcentrations(ks!.composition, c, ratios, 0, null);
-      ksPixelXyz(ks!, pixels[i], c, bandXyz!, pixelXyz);
+      ksPixelXyz(ks!, pixels[i], c, bandWeights!, pixelXyz);
       xyz[0] += pixelXyz[0] / pixels.length;
       xyz[1] += pixelXyz[1] / pixels.length;
       xyz[2] += pixelXyz[2] / pixels.length;
@@ -136,7 +138,7 @@ export function regionFadingCurve(
     xyz[0] = xyz[1] = xyz[2] = 0;
     for (let t = 0; t < k; t++) {
       let v = 0;
-      for (let s = 0; s < k; s++) v += T[t * k + s] * made.abundances[s];
+      for (let s = 0; s < k; s++) v += T[t * k + s] * made![s];
       xyz[0] += v * table.xyz[t * 3];
       xyz[1] += v * table.xyz[t * 3 + 1];
       xyz[2] += v * table.xyz[t * 3 + 2];
@@ -150,5 +152,5 @@ export function regionFadingCurve(
     shares[i] = share;
     rgb.set(colourAt(share), i * 3);
   }
-  return { shares, rgb, meanShare: made.meanShare };
+  return { shares, rgb, meanShare: meanShareToday(model) };
 }

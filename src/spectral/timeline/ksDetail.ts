@@ -11,6 +11,7 @@ import type { HyperCube } from '../hyperCube';
 import { ksBandWeights, KsUnmixer } from '../kubelkaMunk/ksUnmixer';
 import { ksFromReflectance, reflectanceFromKs } from '../kubelkaMunk/kubelkaMunk';
 import { internalReflectance, measuredReflectance, type SaundersonConstants } from '../kubelkaMunk/saunderson';
+import type { BandTristimulus } from './lightTristimulus';
 
 /**
  * How the timeline mixes dyes: 'areal' (FCLS areas of fibre states remixed in reflectance, the
@@ -248,29 +249,12 @@ export function ksPixelSpectrum(ks: KsDetail, p: number, c: ArrayLike<number>, o
 
 let deltaScratch = new Float64Array(8);
 
-const bandRanges = new WeakMap<Float64Array, [number, number]>();
-/** [first, end) of the bands with a nonzero weight in bandXyz. */
-function weightedBands(bandXyz: Float64Array): [number, number] {
-  let hit = bandRanges.get(bandXyz);
-  if (!hit) {
-    const n = bandXyz.length / 3;
-    const seen = (b: number): boolean => bandXyz[b * 3] !== 0 || bandXyz[b * 3 + 1] !== 0 || bandXyz[b * 3 + 2] !== 0;
-    let first = 0;
-    while (first < n && !seen(first)) first++;
-    let end = n;
-    while (end > first && !seen(end - 1)) end--;
-    hit = [first, end];
-    bandRanges.set(bandXyz, hit);
-  }
-  return hit;
-}
-
 /**
  * Pixel p's XYZ with basis concentrations c under a light given as per-band tristimulus weights
- * (bandXyz[b * 3 + channel]), into out; the same as ksPixelSpectrum then the weights, without the
- * spectrum.
+ * (lightBandTristimulus), into out; the same as ksPixelSpectrum then the weights, without the
+ * spectrum. Only the bands the weights see are evaluated.
  */
-export function ksPixelXyz(ks: KsDetail, p: number, c: ArrayLike<number>, bandXyz: Float64Array, out: Float64Array): Float64Array {
+export function ksPixelXyz(ks: KsDetail, p: number, c: ArrayLike<number>, weights: BandTristimulus, out: Float64Array): Float64Array {
   const { bands, unitKsFlat, ownKs, saunderson, concentrations } = ks;
   const basis = ks.composition.unitKs.length;
   const o = p * bands;
@@ -284,8 +268,7 @@ export function ksPixelXyz(ks: KsDetail, p: number, c: ArrayLike<number>, bandXy
   let X = 0;
   let Y = 0;
   let Z = 0;
-  // Bands the light's weights do not see (the near infrared of a 400-1000 nm camera) are skipped.
-  const [first, end] = weightedBands(bandXyz);
+  const { xyz: bandXyz, first, end } = weights;
   for (let b = first; b < end; b++) {
     let v = ownKs[o + b];
     for (let i = 0; i < basis; i++) v += delta[i] * unitKsFlat[i * bands + b];

@@ -42,8 +42,8 @@ export interface LightTristimulus {
   today?: unknown;
   /** Reflectance's XYZ -> the table's (adapted) XYZ: linear, as the per-band weights need. */
   convert: (xyz: [number, number, number]) => [number, number, number];
-  /** bandXyz[b * 3 + c]: band b's weight in the adapted XYZ (lightBandTristimulus, on first use). */
-  bandXyz?: Float64Array;
+  /** Per-band weights (lightBandTristimulus, on first use). */
+  bands?: BandTristimulus;
   colorimetry: { illuminant: IlluminantOption; observer: Observer };
 }
 
@@ -105,15 +105,22 @@ export function lightTristimulus(model: SpectralModel, light: IlluminantOption =
   return table;
 }
 
+/** xyz[b * 3 + c]: band b's weight in the adapted XYZ; [first, end): the bands with any weight. */
+export interface BandTristimulus {
+  xyz: Float64Array;
+  first: number;
+  end: number;
+}
+
 /**
  * Each band's weight in the light's table XYZ: a spectrum r on the model's bands has XYZ
  * sum_b r[b] bandXyz[b * 3 + c], the same as lightTristimulus' endmember colours (the integration
  * interpolates linearly between bands and holds the end values, both linear in r). What the
  * Kubelka-Munk path needs, whose colours are not linear in the concentrations.
  */
-export function lightBandTristimulus(model: SpectralModel, light: IlluminantOption = 'D65', options: LightOptions = {}): Float64Array {
+export function lightBandTristimulus(model: SpectralModel, light: IlluminantOption = 'D65', options: LightOptions = {}): BandTristimulus {
   const table = lightTristimulus(model, light, options);
-  if (table.bandXyz) return table.bandXyz;
+  if (table.bands) return table.bands;
   const bands = model.wavelengthsNm.length;
   const out = new Float64Array(bands * 3);
   const impulse = new Float64Array(bands);
@@ -122,6 +129,12 @@ export function lightBandTristimulus(model: SpectralModel, light: IlluminantOpti
     impulse[b] = 1;
     out.set(table.convert(spectrumToXyz(model.wavelengthsNm, impulse, table.colorimetry)), b * 3);
   }
-  table.bandXyz = out;
-  return out;
+  // Bands the light's weights do not see (the near infrared of a 400-1000 nm camera) are skipped.
+  const seen = (b: number): boolean => out[b * 3] !== 0 || out[b * 3 + 1] !== 0 || out[b * 3 + 2] !== 0;
+  let first = 0;
+  while (first < bands && !seen(first)) first++;
+  let end = bands;
+  while (end > first && !seen(end - 1)) end--;
+  table.bands = { xyz: out, first, end };
+  return table.bands;
 }

@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 import { DEFAULT_BUDGET } from '../../../src/dataset';
 import { ObjectFolder } from '../../../tools/objectFolder';
 import { REPORT_YEARS, timelineReport, TimelineReportError } from '../../../tools/timelineReport';
-import { buildRichObject, kimonoRichSpec, RICH_PIXEL_MM, RichWorld, writeRichObject } from '../../../tools/demo/richWorld';
+import { buildRichObject, installRichSpectra, kimonoRichSpec, RICH_PIXEL_MM, RichWorld, writeRichObject } from '../../../tools/demo/richWorld';
 import { demoObjectDir } from '../spectral-timeline/demoObjects';
 
 const repo = fileURLToPath(new URL('../../../', import.meta.url));
@@ -51,11 +51,9 @@ describe('fadeatlas timeline', () => {
     cpSync(demoObjectDir('kimono'), folder, { recursive: true });
     const rich = join(temp, 'rich');
     writeRichObject(buildRichObject(new RichWorld(kimonoRichSpec()), RICH_PIXEL_MM), rich);
-    for (const f of ['spectra/endmember-silk.csv', 'spectra/endmember-yellow.csv', 'spectra/endmember-indigo.csv', 'spectra/endmember-green.csv', 'spectra/silk-green-ageing.csv', 'hsi/detail.hdr', 'hsi/detail.raw']) cpSync(join(rich, f), join(folder, f));
-    const manifest = JSON.parse(readFileSync(join(folder, 'object.json'), 'utf8'));
-    for (const h of manifest.hyperspectral ?? []) delete h.maps;
-    writeFileSync(join(folder, 'object.json'), JSON.stringify(manifest));
+    installRichSpectra(folder, rich, 'kimono-rich');
     const r = await report(folder);
+    expect(r.id).toBe('kimono-rich');
     expect(r.mixing.mixing).toBe('ks');
     expect(r.mixing.ksSeriesRmse!).toBeLessThan(0.25 * r.mixing.arealSeriesRmse!);
     expect(r.changeProduct).toBe(true);

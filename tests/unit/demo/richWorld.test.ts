@@ -21,6 +21,7 @@ import {
   buildRichObject,
   dressRichSpec,
   kimonoRichSpec,
+  readRichObject,
   RichWorld,
   richTruth,
   writeRichObject,
@@ -55,14 +56,7 @@ function load(id: 'kimono' | 'dress'): Loaded {
   const obj = buildRichObject(world, PIXEL_MM);
   const dir = join(mkdtempSync(join(tmpdir(), `fadeatlas-rich-${id}-`)), id);
   writeRichObject(obj, dir);
-  const truth = JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8')) as RichTruth;
-  const manifest = JSON.parse(readFileSync(join(dir, 'spectral.json'), 'utf8'));
-  const cube = readEnvi(readFileSync(join(dir, 'hsi/detail.hdr'), 'utf8'), readFileSync(join(dir, 'hsi/detail.raw')));
-  const texts: Record<string, string> = {};
-  for (const s of manifest.spectra) {
-    texts[s.path] = readFileSync(join(dir, s.path), 'utf8');
-    for (const d of s.dyes) texts[d.path] = readFileSync(join(dir, d.path), 'utf8');
-  }
+  const { truth, manifest, cube, texts } = readRichObject(dir);
   // Both sides over the same pixels: the truth's ground (not the app's own region inference).
   const regionMask = readFileSync(join(dir, 'truth/labels.u8')).map((v) => (v === 1 ? 1 : 0));
   const g = world.garment;

@@ -9,18 +9,18 @@
 // does not lie on the model's curve (scanAgreesWithCurve) the renderer falls back to the region's mean
 // change; the test checks that decision both ways: where it restores texel by texel that beats the
 // mean change, and where it refuses, texel by texel would have been worse.
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { deltaE2000, linearSrgbToXyz, spectrumToXyz, xyzToLab, xyzToRenderRgb } from '../../../src/colour';
-import { doseFromDisplay, readEnvi } from '../../../src/spectral';
+import { doseFromDisplay } from '../../../src/spectral';
 import { buildSpectralModelFromObject, detailColourStats, doseAtYears, regionFadingCurve } from '../../../src/spectral/timeline';
 import { curveCalibration, restoreTexel, scanAgreesWithCurve, shareOfTexel, type CurveRestore } from '../../../src/render/fadeRestore';
 import { relativeTarget, transferLab } from '../../../src/render/colourTransfer';
 import { relitLabStats } from '../../../src/render/regionSamples';
 import { MIN_SPREAD_KEPT } from '../../../src/render/appearance';
-import { buildRichObject, dressRichSpec, kimonoRichSpec, pixelSpectrumAt, RichWorld, writeRichObject, type RichTruth } from '../../../tools/demo/richWorld';
+import { buildRichObject, dressRichSpec, kimonoRichSpec, pixelSpectrumAt, readRichObject, RichWorld, writeRichObject } from '../../../tools/demo/richWorld';
 
 const PIXEL_MM = 2.5; // as richWorld.test.ts: 52 x 68 pixels
 type Lab = [number, number, number];
@@ -31,14 +31,7 @@ function setup(id: 'kimono' | 'dress') {
   const obj = buildRichObject(world, PIXEL_MM);
   const dir = join(mkdtempSync(join(tmpdir(), `fadeatlas-rich-restore-${id}-`)), id);
   writeRichObject(obj, dir);
-  const truth = JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8')) as RichTruth;
-  const manifest = JSON.parse(readFileSync(join(dir, 'spectral.json'), 'utf8'));
-  const cube = readEnvi(readFileSync(join(dir, 'hsi/detail.hdr'), 'utf8'), readFileSync(join(dir, 'hsi/detail.raw')));
-  const texts: Record<string, string> = {};
-  for (const s of manifest.spectra) {
-    texts[s.path] = readFileSync(join(dir, s.path), 'utf8');
-    for (const d of s.dyes) texts[d.path] = readFileSync(join(dir, d.path), 'utf8');
-  }
+  const { truth, manifest, cube, texts } = readRichObject(dir);
   const label = obj.detail.truth.label;
   const regionMask = Uint8Array.from(label, (v) => (v === 1 ? 1 : 0));
   // The dye composition given (object.json cannot state it; richWorld.test.ts's "given" model): the colour model alone is tested.
