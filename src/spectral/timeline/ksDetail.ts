@@ -11,13 +11,19 @@ import type { HyperCube } from '../hyperCube';
 import { ksBandWeights, KsUnmixer } from '../kubelkaMunk/ksUnmixer';
 import { ksFromReflectance, reflectanceFromKs } from '../kubelkaMunk/kubelkaMunk';
 import { internalReflectance, measuredReflectance, type SaundersonConstants } from '../kubelkaMunk/saunderson';
-import type { BandTristimulus } from './lightTristimulus';
 
 /**
  * How the timeline mixes dyes: 'areal' (FCLS areas of fibre states remixed in reflectance, the
  * first release's model) or 'ks' (Kubelka-Munk concentrations, this module).
  */
 export type Mixing = 'areal' | 'ks';
+
+/** A light's per-band weights (lightBandTristimulus): xyz[b * 3 + c], band b's weight in the adapted XYZ; [first, end): the bands with any weight. */
+export interface BandTristimulus {
+  xyz: Float64Array;
+  first: number;
+  end: number;
+}
 
 /** A recipe swatch is the sum of others when its K/S excess is explained to this relative RMS. */
 const RECIPE_RESIDUAL = 0.1;

@@ -13,7 +13,10 @@ import {
   type IlluminantOption,
   type Observer,
 } from '../../colour';
+import type { BandTristimulus } from './ksDetail';
 import type { SpectralModel } from './spectralModel';
+
+export type { BandTristimulus } from './ksDetail';
 
 /**
  * 'bradford' (default): colours as seen adapted to the light (Bradford to D65), what a visitor's
@@ -103,13 +106,6 @@ export function lightTristimulus(model: SpectralModel, light: IlluminantOption =
     model.lightCache.set(key, table);
   }
   return table;
-}
-
-/** xyz[b * 3 + c]: band b's weight in the adapted XYZ; [first, end): the bands with any weight. */
-export interface BandTristimulus {
-  xyz: Float64Array;
-  first: number;
-  end: number;
 }
 
 /**
