@@ -39,10 +39,15 @@ vec3 labToLinearSrgbInGamut(vec3 lab) {
 }
 
 // The atlas colour (linear, through regionTransferMatrix) moved to region slot s's target statistics; linear out.
+// A scan colour already outside sRGB (a saturated dye relit to a light whose primaries cannot hold
+// it: the demo dress's turquoise at 6600 K has red < 0) keeps its own excursion: the gamut-mapped
+// change is added to it, so with no change (the spectral modes at today) the region is the original
+// mode's colour exactly, not its gamut-mapped one (0.65 CIEDE2000 apart on the dress at 6600 K).
 vec3 transferRegionColour(vec3 atlasLinear, int s) {
   vec3 lab = linearSrgbToLab(atlasLinear);
-  lab = transferLab(lab, regionSourceMeanLab[s], regionSourceSdLab[s], regionTargetMeanLab[s], regionTargetSdLab[s]);
-  return labToLinearSrgbInGamut(lab);
+  vec3 moved = labToLinearSrgbInGamut(transferLab(lab, regionSourceMeanLab[s], regionSourceSdLab[s], regionTargetMeanLab[s], regionTargetSdLab[s]));
+  if (!inUnitCube(atlasLinear)) moved += atlasLinear - labToLinearSrgbInGamut(lab);
+  return moved;
 }
 
 // Issue 14: per-texel restoration along the region's fading curve (the spectral modes' slot
