@@ -267,7 +267,9 @@ export function applyAppearance(
             // (Not where the scan disagrees with the model on how faded the region is: then the mean change.)
             const curve = fade ? null : targets.fadingCurve?.(ri, state.timeYears, state.light) ?? null;
             const scanMean = curve && sample ? relitScanMean(sample, m) : null;
-            if (curve && scanMean && scanAgreesWithCurve(curve, scanMean)) fade = { slot, ...curve, calibration: curveCalibration(curve, scanMean) };
+            const underDetail = scene.detailSamples?.[label];
+            const detailMean = curve && underDetail ? relitScanMean(underDetail, m) : null;
+            if (curve && scanMean && scanAgreesWithCurve(curve, scanMean, detailMean)) fade = { slot, ...curve, calibration: curveCalibration(curve, scanMean) };
           } else if (spectral) target = withSpreadFloor(spectral, source);
           else albedoMatrix = relight();
         } else if (kind === 'reference' && photoId) {

@@ -44,14 +44,31 @@ export function curveCalibration(curve: { shares: ArrayLike<number>; rgb: ArrayL
 export const CURVE_AGREEMENT_FACTOR = 4;
 
 /**
+ * How far the scan's texels under the hyperspectral detail may read, on average, from the detail's
+ * own mean share, as a factor: they are the same cloth, so a reading off by more says the curve's
+ * path does not describe the scan's colours.
+ */
+export const DETAIL_AGREEMENT_FACTOR = 1.3;
+
+/**
  * Whether the scan lies on the model's curve well enough to read each texel's dose off it: its mean,
- * projected onto the curve, within CURVE_AGREEMENT_FACTOR of the detail's mean share. Where it is not
+ * projected onto the curve, within CURVE_AGREEMENT_FACTOR of the detail's mean share, and, where the
+ * scan's texels under the detail are known (`detailScanMean`: their mean in the same space), their
+ * mean read off the calibrated curve within DETAIL_AGREEMENT_FACTOR of the detail's mean share. The
+ * second check sees what the first cannot: on the demo objects (a world richer than the app's model,
+ * tools/demo/richWorld.ts) the scan's mean sits on the curve, but the texels under the detail read
+ * 0.65 / 0.85 where the detail says 0.42 / 0.44, and restoring texel by texel was worse than the
+ * mean change (kimono 4.40 against 1.81 CIEDE2000 as made; tests/unit/render/fadeRestore.test.ts). Where it is not
  * (the scan's mean beyond the curve's unfaded end while the model says the region has faded: the
  * model fades the colour along another path than the object did), the renderer moves the region by
  * the model's mean change instead. On the rich world's dress (tests/unit/render/fadeRestoreRich.test.ts)
  * reading texels off such a curve was worse than the mean change (3.42 against 2.80 CIEDE2000).
  */
-export function scanAgreesWithCurve(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number>; meanShare: number }, scanMeanLinear: ArrayLike<number>): boolean {
+export function scanAgreesWithCurve(
+  curve: { shares: ArrayLike<number>; rgb: ArrayLike<number>; meanShare: number },
+  scanMeanLinear: ArrayLike<number>,
+  detailScanMean: ArrayLike<number> | null = null,
+): boolean {
   const sum = scanMeanLinear[0] + scanMeanLinear[1] + scanMeanLinear[2];
   if (!(sum > DARK_SUM) || !(curve.meanShare > 0)) return false;
   const share = projectedShare(curve, scanMeanLinear[0] / sum, scanMeanLinear[1] / sum);
@@ -60,7 +77,18 @@ export function scanAgreesWithCurve(curve: { shares: ArrayLike<number>; rgb: Arr
   // Kubelka-Munk turquoise, whose red the curve takes through 0 near the scan's share).
   const at = curveAtShare(curve, share, [0, 0, 0]);
   if (!(Math.min(at[0], at[1], at[2]) > MIN_CURVE)) return false;
-  return share >= curve.meanShare / CURVE_AGREEMENT_FACTOR && share <= curve.meanShare * CURVE_AGREEMENT_FACTOR;
+  if (!(share >= curve.meanShare / CURVE_AGREEMENT_FACTOR && share <= curve.meanShare * CURVE_AGREEMENT_FACTOR)) return false;
+  if (!detailScanMean) return true;
+  const underDetail = detailShare(curve, scanMeanLinear, detailScanMean);
+  return underDetail >= curve.meanShare / DETAIL_AGREEMENT_FACTOR && underDetail <= curve.meanShare * DETAIL_AGREEMENT_FACTOR;
+}
+
+/** The share the calibrated curve reads for the scan's texels under the detail (their mean colour). */
+export function detailShare(curve: { shares: ArrayLike<number>; rgb: ArrayLike<number> }, scanMeanLinear: ArrayLike<number>, detailScanMean: ArrayLike<number>): number {
+  const w = curveCalibration(curve, scanMeanLinear);
+  const y0 = detailScanMean[0] * w[0], y1 = detailScanMean[1] * w[1], y2 = detailScanMean[2] * w[2];
+  const sum = y0 + y1 + y2;
+  return sum > DARK_SUM ? projectedShare(curve, y0 / sum, y1 / sum) : NaN;
 }
 
 /** Linear interpolation of the curve's colour at a share (clamped to its ends), written into out. */

@@ -32,7 +32,7 @@ import {
 } from './material';
 import { regionLabStatsPair, type RegionLabStats } from './colourTransfer';
 import { digestOf, recallStats, rememberStats, statsKey } from './statsMemo';
-import { regionSamples } from './regionSamples';
+import { detailRectsOf, detailSamples, regionSamples } from './regionSamples';
 import { AssetError, guarded } from './assetError';
 import { buildMockups, inside, loadMockupGpuRole, loadMockupLayers, loadMockups, type MockupEntry } from './objectMockups';
 
@@ -68,6 +68,8 @@ export interface ObjectScene {
   balancedStats: RegionLabStats[];
   /** Issue 14: per label, an even sample of the region's white-balanced texels (linear RGB; regionSamples.ts), for its relit statistics. */
   scanSamples: (Float32Array | null)[];
+  /** Per label, a sample of the region's balanced texels under its hyperspectral detail (null without one). */
+  detailSamples: (Float32Array | null)[];
   mockups: MockupEntry[];
   /** Which mockup arrays come from GPU copies. */
   mockupSources: Partial<Record<MockupRole, TextureSource>>;
@@ -280,7 +282,8 @@ export async function openObjectScene(
     // No stated capture light: the atlas is taken as already balanced to D65 (identity).
     const wb = whiteBalanceMatrix((manifest.model.captureIlluminant ?? { name: 'D65' }) as CaptureIlluminant);
     const baked = segBytes !== null;
-    const key = statsKey(atlasDigest, baked ? await digestOf(segBytes) : null, wb.elements, regionCount);
+    const rects = detailRectsOf(manifest);
+    const key = statsKey(atlasDigest, baked ? await digestOf(segBytes) : null, wb.elements, regionCount, JSON.stringify(rects));
     const recalled = recallStats(key);
     const editable = options.editable ?? false;
     // The atlas pixels are read once, for the segmentation (if needed), the colour statistics (unless
@@ -297,10 +300,15 @@ export async function openObjectScene(
       const job = segmentInWorker(rgba!.slice(), width, height, regionRulesOf(manifest, { requireSome: false }), mesh, options.onProgress);
       labels = (await job.promise).labels;
     }
-    const measured = recalled ?? { ...regionLabStatsPair(rgba!, labels, regionCount, wb.elements, 1), samples: regionSamples(rgba!, labels, regionCount, wb.elements) };
+    const measured = recalled ?? {
+      ...regionLabStatsPair(rgba!, labels, regionCount, wb.elements, 1),
+      samples: regionSamples(rgba!, labels, regionCount, wb.elements),
+      detailSamples: detailSamples(rgba!, labels, width, height, regionCount, rects, wb.elements),
+    };
     if (!recalled) rememberStats(key, measured);
     const { captured: capturedStats, balanced: balancedStats } = measured;
     const scanSamples = measured.samples ?? regionSamples(rgba ?? bitmapRgba(atlasBitmap), labels, regionCount, wb.elements);
+    const detailSamplesByLabel = measured.detailSamples ?? detailSamples(rgba ?? bitmapRgba(atlasBitmap), labels, width, height, regionCount, rects, wb.elements);
 
     let atlas: Texture;
     if (gpuAtlas) {
@@ -424,6 +432,7 @@ export async function openObjectScene(
       capturedStats,
       balancedStats,
       scanSamples,
+      detailSamples: detailSamplesByLabel,
       mockups,
       mockupSources,
       mesh: editable ? mesh : null,
@@ -447,6 +456,7 @@ export async function openObjectScene(
         scene.labels.texture.needsUpdate = true;
         ({ captured: scene.capturedStats, balanced: scene.balancedStats } = regionLabStatsPair(scene.atlasRgba, next, regionCount, wb.elements, 1));
         scene.scanSamples = regionSamples(scene.atlasRgba, next, regionCount, wb.elements);
+        scene.detailSamples = detailSamples(scene.atlasRgba, next, width, height, regionCount, rects, wb.elements);
         scene.reclassify();
       },
       uploadRest: () => {

@@ -79,3 +79,64 @@ export function relitLabStats(sample: Float32Array, rowMajor: ArrayLike<number>)
   }
   return { meanLab, sdLab };
 }
+
+/** A region's texels under a hyperspectral detail: its label and the detail's atlasRect [u0, v0, du, dv] (0..1, v down the image). */
+export interface DetailRect {
+  label: number;
+  rect: readonly [number, number, number, number];
+}
+
+/**
+ * Per label 1..regionCount, an even sample (up to `perRegion`) of the region's texels inside the
+ * atlas rectangle of its hyperspectral detail (the first detail named for that region), balanced
+ * and clamped as regionSamples does. They are the same cloth as the detail: the renderer checks
+ * that the fading curve reads them at the detail's own dose before it restores texel by texel.
+ */
+export function detailSamples(
+  rgbaSrgb8: Uint8Array | Uint8ClampedArray,
+  labels: Uint8Array,
+  width: number,
+  height: number,
+  regionCount: number,
+  rects: readonly DetailRect[],
+  balance: ArrayLike<number>,
+  perRegion = REGION_SAMPLE_TEXELS,
+): (Float32Array | null)[] {
+  const out: (Float32Array | null)[] = new Array(regionCount + 1).fill(null);
+  const m = balance;
+  for (const { label, rect } of rects) {
+    if (!(label >= 1 && label <= regionCount) || out[label]) continue;
+    const x0 = Math.max(0, Math.ceil(rect[0] * width - 0.5)), x1 = Math.min(width, Math.ceil((rect[0] + rect[2]) * width - 0.5));
+    const y0 = Math.max(0, Math.ceil(rect[1] * height - 0.5)), y1 = Math.min(height, Math.ceil((rect[1] + rect[3]) * height - 0.5));
+    let count = 0;
+    for (let y = y0; y < y1; y++) for (let x = x0; x < x1; x++) if (labels[y * width + x] === label && rgbaSrgb8[(y * width + x) * 4 + 3] !== 0) count++;
+    if (count === 0) continue;
+    const step = Math.max(1, Math.ceil(count / perRegion));
+    const s = new Float32Array(3 * Math.ceil(count / step));
+    let seen = 0, k = 0;
+    for (let y = y0; y < y1; y++) {
+      for (let x = x0; x < x1; x++) {
+        const i = y * width + x;
+        if (labels[i] !== label || rgbaSrgb8[i * 4 + 3] === 0 || seen++ % step !== 0) continue;
+        const o = i * 4;
+        const r = SRGB8_TO_LINEAR[rgbaSrgb8[o]], g = SRGB8_TO_LINEAR[rgbaSrgb8[o + 1]], b = SRGB8_TO_LINEAR[rgbaSrgb8[o + 2]];
+        s[k++] = clamp01(m[0] * r + m[3] * g + m[6] * b);
+        s[k++] = clamp01(m[1] * r + m[4] * g + m[7] * b);
+        s[k++] = clamp01(m[2] * r + m[5] * g + m[8] * b);
+      }
+    }
+    out[label] = s;
+  }
+  return out;
+}
+
+/** The detail rectangles of an object.json's hyperspectral entries that name a region and an atlasRect. */
+export function detailRectsOf(manifest: { regions?: readonly { id: string }[]; hyperspectral?: readonly { region?: string; atlasRect?: readonly [number, number, number, number] }[] }): DetailRect[] {
+  const regions = manifest.regions ?? [];
+  const rects: DetailRect[] = [];
+  for (const h of manifest.hyperspectral ?? []) {
+    const i = h.region ? regions.findIndex((r) => r.id === h.region) : -1;
+    if (i >= 0 && h.atlasRect) rects.push({ label: i + 1, rect: h.atlasRect });
+  }
+  return rects;
+}

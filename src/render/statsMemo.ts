@@ -9,6 +9,8 @@ export interface AtlasStats {
   balanced: RegionLabStats[];
   /** Issue 14: each region's balanced texel sample (regionSamples.ts), shared (read only), not copied. */
   samples?: (Float32Array | null)[];
+  /** Each region's balanced texels under its hyperspectral detail (regionSamples.detailSamples), shared likewise. */
+  detailSamples?: (Float32Array | null)[];
 }
 
 const KEEP = 8;
@@ -25,9 +27,9 @@ export async function digestOf(bytes: Uint8Array): Promise<string | null> {
 }
 
 /** The key of one measurement, or null when a part is unknown (then it is measured, not remembered). */
-export function statsKey(atlasDigest: string | null, labelsDigest: string | null, balance: ArrayLike<number>, regionCount: number): string | null {
+export function statsKey(atlasDigest: string | null, labelsDigest: string | null, balance: ArrayLike<number>, regionCount: number, detailRects = ''): string | null {
   if (!atlasDigest || !labelsDigest) return null;
-  return `${atlasDigest}|${labelsDigest}|${Array.from(balance).join(',')}|${regionCount}`;
+  return `${atlasDigest}|${labelsDigest}|${Array.from(balance).join(',')}|${regionCount}|${detailRects}`;
 }
 
 export function recallStats(key: string | null): AtlasStats | null {
@@ -37,13 +39,17 @@ export function recallStats(key: string | null): AtlasStats | null {
   memo.delete(key); // most recently used last
   memo.set(key, hit);
   // Copies: the caller may keep or replace its own (the curator re-measures after an edit).
-  return { captured: hit.captured.map(copyStats), balanced: hit.balanced.map(copyStats), ...(hit.samples ? { samples: hit.samples } : {}) };
+  return { captured: hit.captured.map(copyStats), balanced: hit.balanced.map(copyStats), ...shared(hit) };
 }
 
 export function rememberStats(key: string | null, stats: AtlasStats): void {
   if (!key) return;
-  memo.set(key, { captured: stats.captured.map(copyStats), balanced: stats.balanced.map(copyStats), ...(stats.samples ? { samples: stats.samples } : {}) });
+  memo.set(key, { captured: stats.captured.map(copyStats), balanced: stats.balanced.map(copyStats), ...shared(stats) });
   while (memo.size > KEEP) memo.delete(memo.keys().next().value!);
+}
+
+function shared(s: AtlasStats): Pick<AtlasStats, 'samples' | 'detailSamples'> {
+  return { ...(s.samples ? { samples: s.samples } : {}), ...(s.detailSamples ? { detailSamples: s.detailSamples } : {}) };
 }
 
 function copyStats(s: RegionLabStats): RegionLabStats {
