@@ -11,6 +11,7 @@ import { openPage, waitForReady, useChromium } from './chromium';
 import { segmentRegions, type RegionRule } from '../../src/segmentation';
 import { validateObject } from '../../src/dataset';
 import { encode } from 'fast-png';
+import { truthGroundColourfulness } from '../../tools/demo/truthColourfulness';
 
 function encodeSmallPng(): Uint8Array {
   return encode({ width: 4, height: 4, data: new Uint8Array(16), channels: 1, depth: 8 });
@@ -246,9 +247,14 @@ describe('curator workbench', () => {
     expect(rows).toHaveLength(4);
     const values = rows.slice(1).flatMap((r) => r.split(',').slice(1).map(Number));
     expect(values.every((v) => Number.isFinite(v) && v > 0 && v < 200), csv).toBe(true);
-    // The restored past is more colourful than the faded future (paper Figure 12's trend).
+    // From the restored past to the future the chart moves the way the generator's world does (the
+    // paper's Figure 12 trend, the past more colourful, is not a law: the dress's turquoise as made
+    // lies outside sRGB and clips; tools/demo/truthColourfulness.ts).
     const spectral = rows.slice(1).map((r) => Number(r.split(',')[2]));
-    expect(spectral[0]).toBeGreaterThan(spectral[2]);
+    const years = rows.slice(1).map((r) => Number(r.split(',')[0]));
+    const [made, far] = truthGroundColourfulness(new URL('../../generated/truth/dress/', import.meta.url).pathname, ['made', years[2]]);
+    console.log(`[curator] chart: spectral ${spectral.map((v) => v.toFixed(1)).join(' / ')} at ${years.join(' / ')} y; the world's ground made ${made.toFixed(1)}, at ${years[2]} y ${far.toFixed(1)}`);
+    expect(Math.sign(spectral[2] - spectral[0])).toBe(Math.sign(far - made));
     await page.locator('.curator').screenshot({ path: new URL('curator-chart.png', results).pathname });
 
     // Screenshot named after the state; the link reopens it.
@@ -304,8 +310,9 @@ describe('curator workbench', () => {
     const spot = await page.evaluate(() => {
       const h = document.querySelector('#canvas')!.clientHeight;
       for (let y = 4; y < h - 4; y += 5) for (let x = 100; x < 470; x += 6) {
-        const t = window.fadeatlasCurator!.texelAt(x, y);
-        if (t && t.label === 1) return { x, y };
+        // Well inside the ground: its neighbours 4 px away are ground too (no emblem or edge blends in).
+        const ground = (px: number, py: number) => window.fadeatlasCurator!.texelAt(px, py)?.label === 1;
+        if (ground(x, y) && ground(x - 4, y) && ground(x + 4, y) && ground(x, y - 4) && ground(x, y + 4)) return { x, y };
       }
       return null;
     });

@@ -54,8 +54,9 @@ describe('timeline band (kimono)', () => {
     expect(read.farFuture).toMatch(/\(extrapolated\)$/);
     expect(read.madeFrom).toMatch(/light-protected evidence: the hyperspectral detail "detail"/);
     expect(read.about.join(' ')).toMatch(/reciprocity/);
-    // The demo world mixes fibre states by area, and about says the timeline reads it so, and why.
-    expect(read.about.join(' ')).toMatch(/read as areas side by side .*better than Kubelka-Munk concentrations \(reflectance RMSE [0-9.e-]+ against [0-9.e-]+\)/);
+    // The demo world (richer than the app's model) mixes dyes inside the fibre, and about says the
+    // timeline reads it so, and why.
+    expect(read.about.join(' ')).toMatch(/read as concentrations inside the fibre .*better than areas of dyed and undyed fibre \(reflectance RMSE [0-9.e-]+ against [0-9.e-]+\)/);
     expect(read.about.join(' ')).toMatch(/yellow: (first-order|stretched|power), indigo: (first-order|stretched|power)|indigo: (first-order|stretched|power), yellow/);
     await page.context().close();
   });

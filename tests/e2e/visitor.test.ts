@@ -9,6 +9,7 @@ import type { Page } from 'playwright-core';
 import { waitForReady, useChromium } from './chromium';
 import { canvasRgba, changed, fugitiveRegionMask, pngOf } from './pixels';
 import { GALLERY_ENVIRONMENT_MAX_LOD } from '../../src/render/galleryEnvironment';
+import { truthGroundColourfulness } from '../../tools/demo/truthColourfulness';
 
 const baseUrl = inject('baseUrl');
 const VIEW = { width: 640, height: 480 };
@@ -135,7 +136,11 @@ describe.each(['kimono', 'dress'])('visitor modes on %s', (id) => {
 });
 
 describe('timeline', () => {
-  it('on the dress, colourfulness falls monotonically from the restored past to the future', async () => {
+  // The paper's Figure 12 trend (the restored past more colourful than the future) is not a law: the
+  // demo dress's turquoise as made lies outside sRGB and clips, and its pixels drift apart as they
+  // fade. The rendered colourfulness must follow the generator's world (its ground's atlas texels
+  // under D65, tools/demo/truthColourfulness.ts) from made to today and from today to the far future.
+  it('on the dress, colourfulness from the restored past to the future follows the world’s', async () => {
     const page = await sharedPage('dress');
     const span = await page.evaluate(() => {
       const input = document.getElementById('timeline') as HTMLInputElement;
@@ -143,21 +148,19 @@ describe('timeline', () => {
     });
     expect(span.min).toBeLessThan(0);
     expect(span.max).toBeGreaterThan(0);
-    const values: number[] = [];
-    const steps = 6;
-    for (let i = 0; i <= steps; i++) {
-      const t = span.min + ((span.max - span.min) * i) / steps;
-      values.push(
-        await page.evaluate(async (tt) => {
-          window.fadeatlas.setMode('spectral');
-          window.fadeatlas.setTime(tt);
-          return (await window.fadeatlas.colourfulness()).object;
-        }, t),
-      );
-    }
-    for (let i = 1; i < values.length; i++) expect(values[i], `step ${i} of ${JSON.stringify(values)}`).toBeLessThanOrEqual(values[i - 1] + 1e-6);
-    expect(values[0] - values[values.length - 1], 'the past is clearly more colourful than the future').toBeGreaterThan(1);
-  });
+    const at = (t: number) => page.evaluate(async (tt) => {
+      window.fadeatlas.setMode('spectral');
+      window.fadeatlas.setTime(tt);
+      return (await window.fadeatlas.colourfulness()).object;
+    }, t);
+    const app = { made: await at(span.min), today: await at(0), far: await at(span.max) };
+    const [made, today, far] = truthGroundColourfulness(new URL('../../generated/truth/dress/', import.meta.url).pathname, ['made', 0, span.max]);
+    const ratios = { app: [app.made / app.today, app.far / app.today], truth: [made / today, far / today] };
+    console.log(`[timeline] dress colourfulness, rendered made / today / +${span.max.toFixed(1)} y: ${[app.made, app.today, app.far].map((v) => v.toFixed(1)).join(' / ')}; the world's ground: ${[made, today, far].map((v) => v.toFixed(1)).join(' / ')}`);
+    expect(Math.sign(app.made - app.today)).toBe(Math.sign(made - today));
+    // Measured 2026-12-25: rendered 0.911 and 1.044, the world 0.917 and 1.057.
+    for (let i = 0; i < 2; i++) expect(Math.abs(ratios.app[i] - ratios.truth[i]), JSON.stringify(ratios)).toBeLessThan(0.05);
+  }, 120_000);
 });
 
 describe('display conditions', () => {

@@ -5,7 +5,6 @@ import type { DyeKinetics, Endmember, FabricSample, Garment, Panel, RegionTruth,
 import { cellRandom, coverageFromDistance, discDistanceMm, ringDistanceMm } from './motifs';
 import { valueNoise } from './prng';
 import { rceFadingRates } from '../../src/demo-data/rceFits';
-import { cottonReflectance, dyedReflectance, roundSpectrum } from './fibreSpectra';
 
 interface DressPanel extends Panel {
   /** Physical width of the fabric across at height t (the chart is a rectangle; the cloth is not). */
@@ -285,10 +284,6 @@ export const DRESS_REGIONS: readonly RegionTruth[] = [
   { id: 'emblem-brown', label: 'Brown emblems', fugitive: false, priority: 2, boxes: [{ h: [20, 60], s: [0.1, 1], v: [0.1, 0.85] }] },
 ];
 
-const TURQUOISE_CONCENTRATION = 5;
-const RED_CONCENTRATION = 5;
-const BROWN_CONCENTRATION = 5;
-
 export function dressGarment(seed: number): Garment {
   const panels = makePanels(seed);
   return {
@@ -310,12 +305,6 @@ export function dressGarment(seed: number): Garment {
     },
     panels,
     endmembers: DRESS_ENDMEMBERS,
-    endmemberSpectra: [
-      roundSpectrum(cottonReflectance),
-      roundSpectrum(dyedReflectance(cottonReflectance, [{ id: 'turquoise', concentration: TURQUOISE_CONCENTRATION }])),
-      roundSpectrum(dyedReflectance(cottonReflectance, [{ id: 'red', concentration: RED_CONCENTRATION }])),
-      roundSpectrum(dyedReflectance(cottonReflectance, [{ id: 'brown', concentration: BROWN_CONCENTRATION }])),
-    ],
     mockupAbundance: Float64Array.of(0, 1, 0, 0),
     // Xenon, 45 klx x 203 h = 9.1 Mlx h (the paper's 203 h); at 50 lx, 8 h/day, 300 days/year, 76 years.
     ageing: {

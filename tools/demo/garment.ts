@@ -1,6 +1,7 @@
 // The shape every generated garment shares: panels of fabric (each a parametric surface with its
-// own UV chart), a dye system (endmembers and first-order kinetics) and a surface model that says,
-// for any fabric point, what was dyed there, how much light reaches it and how the scan shades it.
+// own UV chart), a dye system (fibre states and each dye's base rate; the optics and the kinetics
+// are the rich world's, richWorld.ts) and a surface model that says, for any fabric point, what was
+// dyed there, how much light reaches it and how the scan shades it.
 
 /** One piece of fabric: a rectangle (s across, t down, both 0..1) mapped into 3D, seen from outside. */
 export interface Panel {
@@ -37,7 +38,7 @@ export interface Endmember {
 export interface DyeKinetics {
   readonly id: string;
   readonly label: string;
-  /** First-order loss rate of the dye per photometric dose, 1/(Mlx h); 0 = non-fugitive. */
+  /** Base loss rate of the dye per photometric dose, 1/(Mlx h), fitted first order to RCE data; the rich world scales it (its kPerLuxHour, stretched); 0 = non-fugitive. */
   readonly kPerMlxh: number;
   readonly source: string;
 }
@@ -95,8 +96,6 @@ export interface Garment {
   readonly info: GarmentInfo;
   readonly panels: readonly Panel[];
   readonly endmembers: readonly Endmember[];
-  /** Reflectance of each endmember on FIBRE_WAVELENGTHS_NM (rounded as the CSVs store it). */
-  readonly endmemberSpectra: readonly Float64Array[];
   /** Abundances of the mockup swatch before ageing. */
   readonly mockupAbundance: Float64Array;
   readonly ageing: AgeingPlan;

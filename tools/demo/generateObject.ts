@@ -1,5 +1,8 @@
 // Generates one demo object: the served dataset folder (model, atlas, mockups, spectra, HSI cube,
-// reference photos, object.json) and, apart from it, the ground truth the generator knows.
+// reference photos, object.json) and, apart from it, the ground truth the generator knows. Every
+// colour and spectrum comes from the garment's rich world (richWorld.ts: two-constant
+// Kubelka-Munk threads, stretched heterogeneous fading, a photoproduct, substrate yellowing), so
+// the app's model is an approximation of what it reads, not a copy.
 import { join } from 'node:path';
 import { writeEnvi } from '../../src/spectral/writeEnvi';
 import type { ObjectManifest } from '../../src/dataset/types';
@@ -7,14 +10,15 @@ import { layoutAtlas } from './atlasLayout';
 import { renderAtlas } from './atlasRender';
 import { CaptureColour } from './captureColour';
 import type { DemoScale } from './demoScale';
-import { DyeFading } from './dyeFading';
 import { FIBRE_WAVELENGTHS_NM } from './fibreSpectra';
 import type { Garment } from './garment';
 import { buildGarmentMesh } from './garmentMesh';
 import { writeGlb } from './glb';
-import { renderHsiPatch } from './hsiPatch';
+import { hsiAtlasRect } from './hsiPatch';
 import { writeFileMkdir, writePng } from './pngFile';
 import { renderPhoto } from './referencePhoto';
+import { RichCapture, spectrumLinear } from './richCapture';
+import { buildRichObject, pixelConcentrationsToday, richSpecFor, richTruth, RichWorld } from './richWorld';
 import { fresnelF0, weaveMaps, type WeaveSpec } from './weaveMaps';
 
 export const CAPTURE_ILLUMINANT = { kelvin: 5000, locus: 'daylight' as const };
@@ -26,14 +30,6 @@ const WEAVES: Record<'satin' | 'plain', WeaveSpec> = {
   // Cotton plain weave: short floats, matte; n ~ 1.53.
   plain: { kind: 'plain', threads: 100, crimp: 0.6, alongAlpha: 0.38, acrossAlpha: 0.62, specular: 0.35, f0: fresnelF0(1.53) },
 };
-
-const fmt6 = (v: number): string => (Math.round(v * 1e6) / 1e6).toFixed(6);
-
-function spectrumCsv(columns: string[], rows: ReadonlyArray<ArrayLike<number>>): string {
-  const lines = [`wavelength_nm,${columns.join(',')}`];
-  FIBRE_WAVELENGTHS_NM.forEach((w, i) => lines.push(`${w},${rows.map((r) => fmt6(r[i])).join(',')}`));
-  return lines.join('\n') + '\n';
-}
 
 export interface GenerateObjectResult {
   files: string[];
@@ -60,8 +56,10 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
     if (profile) console.log(`demo:     ${garment.id} ${name}: ${(performance.now() - tStage).toFixed(0)} ms`);
     tStage = performance.now();
   };
-  const fading = new DyeFading(garment.endmembers, garment.dyes);
-  const nE = garment.endmembers.length;
+  const world = new RichWorld(richSpecFor(garment, seed));
+  const doseToday = world.spec.doseTodayLuxHours;
+  // The largest effective dose a render asks for: exposure <= 1, photos at or before today, rate multipliers below 3.
+  const maxEffectiveDose = 3 * doseToday;
 
   // Mesh and atlas.
   const layout = layoutAtlas(garment.panels, scale.atlasPx, scale.gutterPx);
@@ -70,29 +68,25 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
   stage('mesh + glb');
   // The atlas keeps the capture light's cast: the app white-balances it out (Bradford, from
   // model.captureIlluminant), as it must for a real photogrammetry capture.
-  const camera = new CaptureColour(FIBRE_WAVELENGTHS_NM, garment.endmemberSpectra, CAPTURE_ILLUMINANT, [1, 1, 1], false);
-  const atlas = renderAtlas(garment, layout, camera, fading, seed, scale.probes);
+  const camera = new RichCapture(world, { illuminant: CAPTURE_ILLUMINANT, balanceToD65: false, ageYears: world.spec.ageYears, maxEffectiveDoseLuxHours: maxEffectiveDose });
+  const atlas = renderAtlas(garment, layout, world, camera, seed, scale.probes);
   stage('atlas render');
   png('atlas.png', layout.sizePx, layout.sizePx, 3, atlas.rgb);
   stage('atlas png');
 
-  // Spectra: per-endmember CSVs and the mockup's ageing series.
+  // Spectra (unaged swatches of every fibre state, the mockup's ageing series) and the detail, from the rich world.
   const stem = garment.info.mockupStem;
-  garment.endmembers.forEach((e, j) => put(`spectra/endmember-${e.id}.csv`, spectrumCsv(['reflectance'], [garment.endmemberSpectra[j]])));
+  const rich = buildRichObject(world, scale.hsiPixelMm);
+  for (const [path, text] of Object.entries(rich.texts)) put(path, text);
   const ageDose = (hours: number): number => (garment.ageing.illuminanceLux * hours) / LUX_HOURS_PER_MLXH;
-  const mixAt = (hours: number): Float64Array => fading.apply(garment.mockupAbundance, ageDose(hours), new Float64Array(nE));
-  const spectrumOf = (a: Float64Array): Float64Array =>
-    Float64Array.from(FIBRE_WAVELENGTHS_NM, (_, i) => garment.endmemberSpectra.reduce((sum, e, j) => sum + a[j] * e[i], 0));
-  const series = garment.ageing.seriesHours.map((h) => spectrumOf(mixAt(h)));
-  put(`spectra/${stem}-ageing.csv`, spectrumCsv(garment.ageing.seriesHours.map((h) => `h${h}`), series));
 
   // Mockups: 13-channel SVBRDF per ageing step, diffuse from that step's spectrum.
   const mockups: NonNullable<ObjectManifest['mockups']> = [];
-  const lin = new Float64Array(3);
   for (const h of garment.ageing.mockupHours) {
     const id = h === 0 ? `${stem}-unaged` : `${stem}-aged-${h}h`;
-    camera.mixLinear(mixAt(h), 1, lin);
-    const maps = weaveMaps(WEAVES[garment.info.weave], scale.mockupPx, [lin[0], lin[1], lin[2]], seed);
+    // The swatch is new cloth aged in weeks: its dose, no calendar age.
+    const lin = spectrumLinear(world, world.swatchReflectance(garment.mockupAbundance, garment.ageing.illuminanceLux * h, 0), CAPTURE_ILLUMINANT, [1, 1, 1], false);
+    const maps = weaveMaps(WEAVES[garment.info.weave], scale.mockupPx, lin, seed);
     const dir = `mockups/${id}`;
     png(`${dir}/diffuse.png`, maps.sizePx, maps.sizePx, 3, maps.diffuse);
     png(`${dir}/normal.png`, maps.sizePx, maps.sizePx, 3, maps.normal);
@@ -118,7 +112,7 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
 
   stage('spectra + mockups');
   // HSI detail cube: int16 (noise can dip below 0), reflectance x 10000, BIP.
-  const hsi = renderHsiPatch(garment, layout, fading, scale.hsiPixelMm, seed);
+  const hsi = { cube: rich.detail.cube, pixelMm: scale.hsiPixelMm, atlasRect: hsiAtlasRect(garment, layout) };
   const envi = writeEnvi(hsi.cube, {
     interleave: 'bip',
     dataType: 2,
@@ -135,14 +129,19 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
   const flat = (r: number): Float64Array => new Float64Array(FIBRE_WAVELENGTHS_NM.length).fill(r);
   const truthPhotos: object[] = [];
   for (const plan of garment.photos) {
-    const photoCamera = new CaptureColour(FIBRE_WAVELENGTHS_NM, garment.endmemberSpectra, plan.illuminant, plan.whiteBalanceGain);
+    const photoCamera = new RichCapture(world, {
+      illuminant: plan.illuminant,
+      gain: plan.whiteBalanceGain,
+      ageYears: plan.year - garment.info.madeYear,
+      maxEffectiveDoseLuxHours: maxEffectiveDose,
+    });
     const neutral = new CaptureColour(FIBRE_WAVELENGTHS_NM, [flat(0.18), flat(0.3)], plan.illuminant, plan.whiteBalanceGain);
     const e = neutral.endmemberLinear;
     const regionPanel = garment.panels.findIndex((p) => p.id === (plan.side === 'front' ? (garment.id === 'kimono' ? 'front-left' : 'bodice-front') : (garment.id === 'kimono' ? 'back' : 'bodice-back')));
-    const photo = renderPhoto(garment, mesh, fading, {
+    const photo = renderPhoto(garment, mesh, world, {
       side: plan.side,
       widthPx: scale.photoWidthPx,
-      doseMlxh: plan.doseFraction * garment.doseTodayMlxh,
+      doseLuxHours: plan.doseFraction * doseToday,
       camera: photoCamera,
       greyLinear: [e[0] * 0.92, e[1] * 0.92, e[2] * 0.92],
       backdropLinear: [e[3] * 0.8, e[4] * 0.8, e[5] * 0.8],
@@ -168,8 +167,9 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
     date: garment.info.date,
     description: garment.info.description,
     credits:
-      'Generated by tools/demo (fadeatlas) from dye reflectance spectra and first-order fading kinetics; indigo and berberine absorption shapes and ' +
-      'the fading rates fitted to RCE microfading data (g-patin/microfading, GPL-3.0). Not a scan of a real object.',
+      'Generated by tools/demo (fadeatlas) from a cloth model richer than the app\'s: two-constant Kubelka-Munk threads with a surface, ' +
+      'stretched-exponential fading at rates that vary over the cloth, a coloured photoproduct and substrate yellowing; indigo and berberine ' +
+      'absorption shapes and the fading rates fitted to RCE microfading data (g-patin/microfading, GPL-3.0). Not a scan of a real object.',
     licence: 'GPL-3.0-only',
     accession: garment.info.accession,
     model: {
@@ -246,14 +246,28 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
   writePng(join(truth, 'exposure.png'), n, n, 1, exposure8);
   truthFiles.push('fugitive-mask.png', 'labels.png', 'exposure.png');
   tput('exposure.bin', new Uint8Array(atlas.exposure.buffer));
-  tput('hsi-abundances.bin', new Uint8Array(hsi.abundances.buffer));
-  tput('hsi-abundances.json', JSON.stringify({
-    width: hsi.cube.width,
-    height: hsi.cube.height,
-    layout: 'float32 little-endian, pixel-major: [(y * width + x) * endmembers.length + j]',
-    endmembers: garment.endmembers.map((e) => e.id),
+  tput('rate.bin', new Uint8Array(atlas.rate.buffer));
+  // The detail's per-pixel truth (float32 / uint8 little-endian, pixel-major).
+  const dt = rich.detail.truth;
+  const pixels = dt.width * dt.height;
+  const dyeCount = world.spec.dyes.length;
+  const concentrations = new Float32Array(pixels * dyeCount);
+  for (let p = 0; p < pixels; p++) concentrations.set(pixelConcentrationsToday(rich, p), p * dyeCount);
+  const bytes = (a: Float32Array | Uint8Array): Uint8Array => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
+  tput('hsi-areas.f32', bytes(dt.areas));
+  tput('hsi-concentrations.f32', bytes(concentrations));
+  tput('hsi-exposure.f32', bytes(dt.exposure));
+  tput('hsi-shade.f32', bytes(dt.shade));
+  tput('hsi-rate.f32', bytes(dt.rateMultiplier));
+  tput('hsi-labels.u8', bytes(dt.label));
+  tput('hsi-truth.json', JSON.stringify({
+    width: dt.width,
+    height: dt.height,
     pixelMm: hsi.pixelMm,
-    noiseSigmaPerBand: Array.from(hsi.noiseSigma, (v) => Math.round(v * 1e6) / 1e6),
+    layout: 'little-endian, pixel-major: areas [p * endmembers.length + j] (as made), concentrations [p * dyes.length + d] (today, share of the recipe), exposure, shade, rate (multiplier), labels (1 = ground)',
+    endmembers: garment.endmembers.map((e) => e.id),
+    dyes: world.spec.dyes.map((d) => d.id),
+    noise: 'additive N(0, hsiNoiseSigma(band)) plus multiplicative 0.3 %; then int16 x 10000',
   }, null, 2) + '\n');
   tput('atlas-probes.json', JSON.stringify(atlas.probes) + '\n');
   const truthJson = {
@@ -269,17 +283,27 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
     atlasBackgroundSrgb8: 28,
     captureIlluminant: CAPTURE_ILLUMINANT,
     whiteBalance: 'atlas: none (XYZ under the capture light straight to IEC 61966-2-1 sRGB; the app balances it); photos: Bradford to D65 times a gain error',
-    doseTodayMlxh: garment.doseTodayMlxh,
-    doseTodayLuxHours: garment.doseTodayMlxh * LUX_HOURS_PER_MLXH,
-    doseRule: 'texel dose = exposure(texel) x doseToday; a photo of year Y uses doseFraction(Y) x doseToday',
+    doseTodayMlxh: doseToday / LUX_HOURS_PER_MLXH,
+    doseTodayLuxHours: doseToday,
+    doseRule: 'texel dose = exposure(texel) x doseToday; a photo of year Y uses doseFraction(Y) x doseToday; each dye fades by its rate times the cloth\'s rate multiplier there',
     dates: { made: garment.info.madeYear, today: garment.info.todayYear },
-    dyes: garment.dyes.map((k) => ({ ...k, kPerLuxHour: k.kPerMlxh / LUX_HOURS_PER_MLXH })),
+    physics: 'rich (tools/demo/richWorld.ts): the parameters are in rich.physics',
+    dyes: world.spec.dyes.map((d) => ({
+      id: d.id,
+      label: garment.dyes.find((k) => k.id === d.id)?.label ?? d.id,
+      kPerLuxHour: d.kPerLuxHour,
+      beta: d.beta,
+      concentration: d.concentration,
+      product: d.product ? { yieldShare: d.product.yieldShare, kPerLuxHour: d.product.kPerLuxHour } : null,
+    })),
     endmembers: garment.endmembers,
     mockupAbundance: Array.from(garment.mockupAbundance),
     ageing: { ...garment.ageing, doseMlxh: ageingDoseMlxh },
     photos: truthPhotos,
     regions: garment.regions,
     hsi: { panel: garment.panels[garment.hsiPatch.panelIndex].id, ...garment.hsiPatch, widthPx: hsi.cube.width, heightPx: hsi.cube.height },
+    // The ground in the detail as made, today and in the future (mean CIELAB, D65, 2 deg), from the world itself.
+    rich: richTruth(rich),
     files: { served: files, truth: truthFiles },
   };
   tput('truth.json', JSON.stringify(truthJson, null, 2) + '\n');

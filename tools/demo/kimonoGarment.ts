@@ -6,7 +6,6 @@ import { foldDisplacementM, foldHollow, type FoldSpec } from './foldField';
 import { cellRandom, coverageFromDistance, leafDistanceMm, ringDistanceMm } from './motifs';
 import { valueNoise } from './prng';
 import { rceFadingRates } from '../../src/demo-data/rceFits';
-import { dyedReflectance, roundSpectrum, silkReflectance } from './fibreSpectra';
 
 const TOP_Y = 1.64;
 const BODY_H = 1.5;
@@ -210,18 +209,13 @@ export const KIMONO_REGIONS: readonly RegionTruth[] = [
     label: 'Green ground (yellow over-dyed with indigo)',
     fugitive: true,
     priority: 1,
-    boxes: [{ h: [28, 80], s: [0.25, 1], v: [0.12, 1] }],
+    // s from 0.27: the resist's white silk, yellowed with age, reaches 0.25-0.27 under the capture light.
+    boxes: [{ h: [28, 80], s: [0.27, 1], v: [0.12, 1] }],
   },
 ];
 
-/** Dye strengths (K/S at the absorption peak) of the kimono's fibre states. */
-const YELLOW_CONCENTRATION = 6;
-const INDIGO_CONCENTRATION = 3;
-
 export function kimonoGarment(seed: number): Garment {
   const panels = makePanels(seed);
-  const y = { id: 'yellow' as const, concentration: YELLOW_CONCENTRATION };
-  const i = { id: 'indigo' as const, concentration: INDIGO_CONCENTRATION };
   return {
     id: 'kimono',
     info: {
@@ -241,12 +235,6 @@ export function kimonoGarment(seed: number): Garment {
     },
     panels,
     endmembers: KIMONO_ENDMEMBERS,
-    endmemberSpectra: [
-      roundSpectrum(silkReflectance),
-      roundSpectrum(dyedReflectance(silkReflectance, [y])),
-      roundSpectrum(dyedReflectance(silkReflectance, [i])),
-      roundSpectrum(dyedReflectance(silkReflectance, [y, i])),
-    ],
     mockupAbundance: Float64Array.of(0, 0, 0, 1),
     // 7000 lx x 259 h = 1.81 Mlx h, stated as 2.5 years of display at 200 lx, 10 h/day, 363 days/year.
     ageing: {

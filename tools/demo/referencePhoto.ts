@@ -1,12 +1,12 @@
 // Dated reference photographs: orthographic renders of the garment's front or reverse, the cloth
-// recomputed at the dose of that year and seen through that day's light and camera white-balance
+// recomputed (rich world) at the dose and age of that year and seen through that day's light and camera white-balance
 // error, with an 18 % grey card in a corner photographed under the same cast.
-import type { CaptureColour } from './captureColour';
 import { linearToSrgb8 } from './captureColour';
-import type { DyeFading } from './dyeFading';
 import type { FabricSample, Garment } from './garment';
 import type { MeshArrays } from './garmentMesh';
 import { Prng } from './prng';
+import type { RichCapture } from './richCapture';
+import type { RichWorld } from './richWorld';
 
 export interface PhotoResult {
   width: number;
@@ -20,9 +20,10 @@ export interface PhotoResult {
 export interface PhotoOptions {
   side: 'front' | 'reverse';
   widthPx: number;
-  doseMlxh: number;
-  /** Camera for the cloth, plus the linear RGB of the backdrop and of the grey card under the same light. */
-  camera: CaptureColour;
+  /** Object dose at exposure 1 on that day, lx h. */
+  doseLuxHours: number;
+  /** Camera for the cloth (at that day's age of the cloth), plus the linear RGB of the backdrop and of the grey card under the same light. */
+  camera: RichCapture;
   backdropLinear: readonly [number, number, number];
   greyLinear: readonly [number, number, number];
   /** Which panel, and the (s, t) rectangle of it, the region polygon outlines. */
@@ -31,7 +32,7 @@ export interface PhotoOptions {
   seed: number;
 }
 
-export function renderPhoto(garment: Garment, mesh: MeshArrays, fading: DyeFading, o: PhotoOptions): PhotoResult {
+export function renderPhoto(garment: Garment, mesh: MeshArrays, world: RichWorld, o: PhotoOptions): PhotoResult {
   const flip = o.side === 'reverse' ? -1 : 1;
   // Image x follows world x seen from the front, -x seen from behind; image y down.
   let minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity;
@@ -93,7 +94,6 @@ export function renderPhoto(garment: Garment, mesh: MeshArrays, fading: DyeFadin
   const rgb = new Uint8Array(width * height * 3);
   const nE = garment.endmembers.length;
   const sample: FabricSample = { abundance0: new Float64Array(nE), exposure: 0, shading: 1, label: 0 };
-  const mix = new Float64Array(nE);
   const lin = new Float64Array(3);
   const rng = new Prng(o.seed ^ 0x9047);
   const footprintMm = metresPerPx * 1000;
@@ -114,8 +114,9 @@ export function renderPhoto(garment: Garment, mesh: MeshArrays, fading: DyeFadin
         lin[2] = o.backdropLinear[2];
       } else {
         garment.surface.sample(pi, pixS[k], pixT[k], footprintMm, sample);
-        fading.apply(sample.abundance0, sample.exposure * o.doseMlxh, mix);
-        o.camera.mixLinear(mix, sample.shading * pixLight[k], lin);
+        const panel = garment.panels[pi];
+        const m = world.rateMultiplierAt(pi, pixS[k] * panel.widthM * 1000, pixT[k] * panel.heightM * 1000);
+        o.camera.mixLinear(sample.abundance0, sample.exposure * o.doseLuxHours, m, sample.shading * pixLight[k], lin);
       }
       for (let c = 0; c < 3; c++) rgb[k * 3 + c] = linearToSrgb8(lin[c] * (1 + 0.01 * rng.gaussian()));
     }

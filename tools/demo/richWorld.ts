@@ -21,8 +21,9 @@
 // series CSV, the hyperspectral cube, an object.json's spectral part) and the truth: today's dose,
 // every pixel's exposure, shade and concentrations, and the noise-free spectrum of any pixel at any
 // dose and age, from which the tests compute the made, today's and future colours of a region.
-// Nothing here is read by the app; the demo generator can switch to it (see README).
-import { cpSync, readFileSync, writeFileSync } from 'node:fs';
+// The demo generator (generateObject.ts) renders the demo objects' atlas, photographs, mockups,
+// spectra and detail from it; the app never reads this module.
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { spectrumToXyz, WHITE_D65_XYZ, xyzToLab } from '../../src/colour';
 import type { HyperCube } from '../../src/spectral/hyperCube';
@@ -35,7 +36,7 @@ import type { FabricSample, Garment } from './garment';
 import { HSI_BANDS, hsiNoiseSigma, hsiWavelengthsNm, resampleToBands } from './hsiPatch';
 import { kimonoGarment } from './kimonoGarment';
 import { writeFileMkdir } from './pngFile';
-import { Prng, valueNoise } from './prng';
+import { hashUnit, Prng, valueNoise } from './prng';
 
 const W = FIBRE_WAVELENGTHS_NM;
 const NW = W.length;
@@ -87,6 +88,16 @@ export interface RichWorldSpec {
   readonly doseTodayLuxHours: number;
   readonly ageYears: number;
   readonly seed: number;
+}
+
+/** Cell of the fine, uncorrelated part of the rate field, in the cloth's own millimetres. */
+export const RATE_CELL_MM = 1.25;
+
+/** A standard normal deviate recomputable anywhere from four integers (Box-Muller on two hashes). */
+function hashGaussian(a: number, b: number, c: number, d: number): number {
+  const u = 1 - hashUnit(a, b, c, 2 * d);
+  const v = hashUnit(a, b, c, 2 * d + 1);
+  return Math.sqrt(-2 * Math.log(u)) * Math.cos(2 * Math.PI * v);
 }
 
 const YELLOWING_SHAPE = Float64Array.from(W, (w) => Math.exp(-(w - 400) / 45));
@@ -192,6 +203,26 @@ export class RichWorld {
     return out;
   }
 
+  /**
+   * The fading-rate multiplier of the cloth at a point of a panel (log-normal, mean about 1): a
+   * smooth field over a few centimetres plus an uncorrelated part per 1.25 mm cell, both in the
+   * panel's own millimetres, so the atlas, the photographs and the detail sample one fabric.
+   */
+  rateMultiplierAt(panelIndex: number, xMm: number, yMm: number): number {
+    const { rateSpread, seed } = this.spec;
+    const z = 0.8 * valueNoise(xMm / 18, yMm / 18, seed, 71 + panelIndex) +
+      0.6 * hashGaussian(Math.floor(xMm / RATE_CELL_MM), Math.floor(yMm / RATE_CELL_MM), seed ^ 0x5249, panelIndex);
+    return Math.exp(rateSpread * z - 0.5 * rateSpread * rateSpread);
+  }
+
+  /** The mean amount of a dye left over the world's rate spread at a dose (what a swatch's average holds). */
+  meanDyeLeft(dye: RichDye, doseLuxHours: number): number {
+    const q = rateQuadrature(this.spec.rateSpread);
+    let sum = 0;
+    for (let n = 0; n < q.m.length; n++) sum += q.w[n] * dyeLeft(dye, doseLuxHours, q.m[n]).dye;
+    return sum;
+  }
+
   /** A swatch (uniform areas) aged to a dose: the mean over the rate spread (Gauss-Hermite). */
   swatchReflectance(areas: ArrayLike<number>, doseLuxHours: number, ageYears: number): Float64Array {
     const q = rateQuadrature(this.spec.rateSpread);
@@ -250,16 +281,14 @@ export function renderRichDetail(world: RichWorld, pixelMm: number): RichDetail 
   const sample: FabricSample = { abundance0: new Float64Array(nE), exposure: 0, shading: 1, label: 0 };
   const rng = new Prng(world.spec.seed ^ 0x5249);
   const spectrum = new Float64Array(NW);
-  const { rateSpread, doseTodayLuxHours, ageYears } = world.spec;
+  const { doseTodayLuxHours, ageYears } = world.spec;
   for (let y = 0; y < height; y++) {
     const t = (patch.y0Mm + (y + 0.5) * pixelMm) / (panel.heightM * 1000);
     for (let x = 0; x < width; x++) {
       const s = (patch.x0Mm + (x + 0.5) * pixelMm) / (panel.widthM * 1000);
       g.surface.sample(patch.panelIndex, s, t, pixelMm, sample);
       const p = y * width + x;
-      // Rate heterogeneity: a smooth field over a few centimetres plus a pixel-scale part.
-      const z = 0.8 * valueNoise((x * pixelMm) / 18, (y * pixelMm) / 18, world.spec.seed, 71) + 0.6 * rng.gaussian();
-      const m = Math.exp(rateSpread * z - 0.5 * rateSpread * rateSpread);
+      const m = world.rateMultiplierAt(patch.panelIndex, patch.x0Mm + (x + 0.5) * pixelMm, patch.y0Mm + (y + 0.5) * pixelMm);
       world.clothReflectance(sample.abundance0, sample.exposure * doseTodayLuxHours, m, ageYears, spectrum);
       const onBands = resampleToBands(spectrum, bands);
       for (let b = 0; b < HSI_BANDS; b++) {
@@ -485,8 +514,7 @@ export function writeRichObject(obj: RichObject, dir: string, truth: RichTruth =
 const silkWeftR = Float64Array.from(silkReflectance, (r, i) => Math.max(0.05, r - 0.06 * Math.exp(-(W[i] - 400) / 60) - 0.02));
 const linenWeftR = Float64Array.from(cottonReflectance, (r, i) => Math.max(0.05, r - 0.1 * Math.exp(-(W[i] - 400) / 90) - 0.05));
 
-export function kimonoRichSpec(seed = 1887): RichWorldSpec {
-  const garment = kimonoGarment(seed);
+export function kimonoRichSpec(seed = 1887, garment: Garment = kimonoGarment(seed)): RichWorldSpec {
   const kYellow = garment.dyes.find((d) => d.id === 'yellow')!.kPerMlxh / 1e6;
   return {
     garment,
@@ -512,8 +540,7 @@ export function kimonoRichSpec(seed = 1887): RichWorldSpec {
   };
 }
 
-export function dressRichSpec(seed = 1887): RichWorldSpec {
-  const garment = dressGarment(seed);
+export function dressRichSpec(seed = 1887, garment: Garment = dressGarment(seed)): RichWorldSpec {
   const kTurquoise = garment.dyes.find((d) => d.id === 'turquoise')!.kPerMlxh / 1e6;
   return {
     garment,
@@ -536,6 +563,11 @@ export function dressRichSpec(seed = 1887): RichWorldSpec {
   };
 }
 
+/** The rich world of a demo garment (the demo generator's physics). */
+export function richSpecFor(garment: Garment, seed: number): RichWorldSpec {
+  return garment.id === 'kimono' ? kimonoRichSpec(seed, garment) : dressRichSpec(seed, garment);
+}
+
 /** A written rich object read back as the app reads it: spectral.json, every CSV it names, the ENVI detail, truth.json. */
 export interface RichObjectFiles {
   // The object.json fields the spectral model reads (buildSpectralModelFromObject takes it as it is).
@@ -552,23 +584,6 @@ export function readRichObject(dir: string): RichObjectFiles {
   const h = manifest.hyperspectral[0];
   const cube = readEnvi(readFileSync(join(dir, h.header), 'utf8'), readFileSync(join(dir, h.data)));
   return { manifest, texts, cube, truth: JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8')) as RichTruth };
-}
-
-/**
- * Puts a written rich object's spectral evidence (every CSV and the detail its spectral.json names)
- * into a copy of the demo object of the same garment, whose object.json already names the same
- * files; the copy gets its own id and loses the baked unmixing maps of the demo's own detail. The
- * scan, mesh and mockups stay the demo's (from the linear world).
- */
-export function installRichSpectra(objectFolder: string, richDir: string, id: string): void {
-  const { manifest } = readRichObject(richDir);
-  const h = manifest.hyperspectral[0];
-  for (const path of [...manifest.spectra.flatMap((s) => [s.path, ...s.dyes.map((d) => d.path)]), h.header, h.data]) cpSync(join(richDir, path), join(objectFolder, path));
-  const object = JSON.parse(readFileSync(join(objectFolder, 'object.json'), 'utf8'));
-  object.id = id;
-  object.title = `${object.title ?? id} (rich-world spectra)`;
-  for (const entry of object.hyperspectral ?? []) delete entry.maps;
-  writeFileSync(join(objectFolder, 'object.json'), JSON.stringify(object, null, 2));
 }
 
 /** The default pixel size of the rich detail: the demo scale's. */

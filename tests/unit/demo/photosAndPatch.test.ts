@@ -1,5 +1,6 @@
 // Reference photos differ in white balance (the grey card shows each cast) and in fading (after
 // correcting by the grey card, 2006 is greener than 2019); the HSI patch holds kept and faded ground.
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { rgbToHsvInto, srgbToLinear } from '../../../src/colour';
@@ -60,20 +61,28 @@ describe('reference photos', () => {
 
 describe.each([['kimono', 'indigo'], ['dress', 'turquoise']])('%s HSI patch', (id, dye) => {
   it(`holds well-kept and faded ground (${dye} remaining)`, () => {
-    const meta = readJson<{ width: number; height: number; endmembers: string[] }>(join(fx.truthDir, id, 'hsi-abundances.json'));
-    const truth = readJson<{ endmembers: Array<{ id: string; dyes: string[] }>; mockupAbundance: number[] }>(join(fx.truthDir, id, 'truth.json'));
-    const ab = readFloat32(join(fx.truthDir, id, 'hsi-abundances.bin'));
-    const nE = meta.endmembers.length;
-    const holding = truth.endmembers.map((e, j) => (e.dyes.includes(dye) ? j : -1)).filter((j) => j >= 0);
+    const meta = readJson<{ width: number; height: number; dyes: string[] }>(join(fx.truthDir, id, 'hsi-truth.json'));
+    const conc = readFloat32(join(fx.truthDir, id, 'hsi-concentrations.f32'));
+    const labels = readFileSync(join(fx.truthDir, id, 'hsi-labels.u8'));
+    const d = meta.dyes.indexOf(dye);
+    const nD = meta.dyes.length;
+    const n = meta.width * meta.height;
+    // Concentrations are shares of the recipe times the threads' uptake: relative to the best-kept ground.
+    let full = 0;
+    for (let p = 0; p < n; p++) if (labels[p] === 1) full = Math.max(full, conc[p * nD + d]);
+    expect(full).toBeGreaterThan(0.5);
     let kept = 0;
     let faded = 0;
-    for (let p = 0; p < meta.width * meta.height; p++) {
-      const amount = holding.reduce((s, j) => s + ab[p * nE + j], 0);
+    let ground = 0;
+    for (let p = 0; p < n; p++) {
+      if (labels[p] !== 1) continue;
+      ground++;
+      const amount = conc[p * nD + d] / full;
       if (amount > 0.85) kept++;
       else if (amount > 0.05 && amount < 0.6) faded++;
     }
-    const n = meta.width * meta.height;
-    expect(kept / n).toBeGreaterThan(0.15);
-    expect(faded / n).toBeGreaterThan(0.15);
+    expect(ground / n).toBeGreaterThan(0.3);
+    expect(kept / ground).toBeGreaterThan(0.15);
+    expect(faded / ground).toBeGreaterThan(0.15);
   });
 });

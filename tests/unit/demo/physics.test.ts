@@ -1,12 +1,18 @@
 // Physics of the generated objects, recomputed independently of the generator's shortcuts: atlas
-// texels equal the colour of their spectral mix, the dyes follow first-order kinetics, indigo goes
-// first on the kimono, the HSI pixels are the same mix plus the stated noise, the dress's flaps
+// texels equal the colour of the rich world's cloth at their own dose, rate and age (the generator
+// tabulates it), they are faded (not the cloth as made), indigo goes first on the kimono, the HSI
+// pixels are the world's cloth times the folds' shade plus the stated noise, the dress's flaps
 // protected the ground, and the HSV rule of object.json finds the true fugitive ground.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { adaptBradford, illuminantWhiteXyz, linearSrgbToXyz, linearToSrgb, rgbToHsvInto, spectrumToXyz, srgbToLinear, xyzToLinearSrgb } from '../../../src/colour';
 import { readEnvi } from '../../../src/spectral/readEnvi';
+import { deltaE2000, WHITE_D65_XYZ, xyzToLab } from '../../../src/colour';
+import { dressGarment } from '../../../tools/demo/dressGarment';
+import { hsiNoiseSigma, resampleToBands } from '../../../tools/demo/hsiPatch';
+import { kimonoGarment } from '../../../tools/demo/kimonoGarment';
+import { richSpecFor, RichWorld } from '../../../tools/demo/richWorld';
 import { readCsv, readFloat32, readJson, readPng, testScaleFixture } from './generatedFixture';
 
 interface Probe {
@@ -16,13 +22,16 @@ interface Probe {
   exposure: number;
   shading: number;
   abundance0: number[];
-  abundanceToday: number[];
+  rateMultiplier: number;
+  doseLuxHours: number;
 }
 interface Truth {
+  seed: number;
   atlasSizePx: number;
-  doseTodayMlxh: number;
+  doseTodayLuxHours: number;
+  dates: { made: number; today: number };
   captureIlluminant: { kelvin: number; locus: 'daylight' | 'planckian' };
-  dyes: Array<{ id: string; kPerMlxh: number }>;
+  dyes: Array<{ id: string; kPerLuxHour: number }>;
   endmembers: Array<{ id: string; dyes: string[] }>;
   regions: Array<{ id: string; boxes: Array<{ h: [number, number]; s: [number, number]; v: [number, number] }> }>;
 }
@@ -45,13 +54,14 @@ const load = (id: string) => {
     probes: readJson<Probe[]>(join(fx.truthDir, id, 'atlas-probes.json')),
     exposure: readFloat32(join(fx.truthDir, id, 'exposure.bin')),
     mask: readPng(join(fx.truthDir, id, 'fugitive-mask.png')),
+    // The world rebuilt from the truth's seed, to evaluate its cloth directly (not through the generator's tables).
+    world: new RichWorld(richSpecFor(id === 'kimono' ? kimonoGarment(truth.seed) : dressGarment(truth.seed + 1), truth.seed)),
   };
 };
 
-function srgb8OfMix(wavelengthsNm: number[], endmembers: number[][], a: number[], shading: number, illuminant: { kelvin: number; locus: 'daylight' | 'planckian' }): number[] {
-  const r = wavelengthsNm.map((_, i) => endmembers.reduce((s, e, j) => s + a[j] * e[i], 0));
+function srgb8OfSpectrum(wavelengthsNm: readonly number[], r: ArrayLike<number>, shading: number, illuminant: { kelvin: number; locus: 'daylight' | 'planckian' }): number[] {
   // The atlas is not white-balanced: the capture light's cast stays (the app removes it).
-  const xyz = spectrumToXyz(wavelengthsNm, r, { illuminant });
+  const xyz = spectrumToXyz(wavelengthsNm, Array.from(r), { illuminant });
   return xyzToLinearSrgb(xyz).map((v) => Math.round(255 * Math.min(1, Math.max(0, linearToSrgb(v * shading)))));
 }
 
@@ -70,27 +80,33 @@ function balancedHsvAt(rgb: Uint8Array, k: number, illuminant: { kelvin: number;
 describe.each(['kimono', 'dress'])('%s physics', (id) => {
   const d = load(id);
 
-  it('atlas texels equal spectrum -> XYZ (capture light, unbalanced) -> sRGB of their mix, within 1/255', () => {
+  const age = d.truth.dates.today - d.truth.dates.made;
+  it('atlas texels equal the world\'s cloth at their dose, rate and age -> XYZ (capture light, unbalanced) -> sRGB, within 1/255', () => {
     expect(d.probes.length).toBeGreaterThan(30);
+    const w = d.world.wavelengthsNm;
     for (const p of d.probes) {
-      const expected = srgb8OfMix(d.wavelengthsNm, d.endmembers, p.abundanceToday, p.shading, d.truth.captureIlluminant);
+      expect(p.doseLuxHours).toBeCloseTo(p.exposure * d.truth.doseTodayLuxHours, 3);
+      const r = d.world.clothReflectance(p.abundance0, p.doseLuxHours, p.rateMultiplier, age);
+      const expected = srgb8OfSpectrum(w, r, p.shading, d.truth.captureIlluminant);
       const k = (p.y * d.truth.atlasSizePx + p.x) * 3;
       for (let c = 0; c < 3; c++) expect(Math.abs(d.atlas.data[k + c] - expected[c]), `probe ${p.x},${p.y}`).toBeLessThanOrEqual(1);
     }
   });
 
-  it('an unexposed mix gives the unfaded colour: abundances today follow exp(-k exposure D) per dye', () => {
-    const k = Object.fromEntries(d.truth.dyes.map((x) => [x.id, x.kPerMlxh]));
-    for (const p of d.probes) {
-      const dose = p.exposure * d.truth.doseTodayMlxh;
-      expect(p.abundanceToday.reduce((a, b) => a + b, 0)).toBeCloseTo(1, 9);
-      for (const dye of d.truth.dyes) {
-        const holding = d.truth.endmembers.map((e, j) => (e.dyes.includes(dye.id) ? j : -1)).filter((j) => j >= 0);
-        const before = holding.reduce((s, j) => s + p.abundance0[j], 0);
-        const after = holding.reduce((s, j) => s + p.abundanceToday[j], 0);
-        expect(after).toBeCloseTo(before * Math.exp(-k[dye.id] * dose), 9);
-      }
+  it('exposed ground is faded: its texels are far from the same cloth as made, and the rate varies over the cloth', () => {
+    const w = d.world.wavelengthsNm;
+    const lab = (r: ArrayLike<number>): [number, number, number] => xyzToLab(spectrumToXyz(w, Array.from(r)), WHITE_D65_XYZ);
+    const exposed = d.probes.filter((p) => p.label === 1 && p.exposure > 0.5);
+    expect(exposed.length).toBeGreaterThan(3);
+    for (const p of exposed) {
+      const change = deltaE2000(lab(d.world.clothReflectance(p.abundance0, 0, 1, 0)), lab(d.world.clothReflectance(p.abundance0, p.doseLuxHours, p.rateMultiplier, age)));
+      expect(change, `probe ${p.x},${p.y}`).toBeGreaterThan(3);
     }
+    const logs = d.probes.map((p) => Math.log(p.rateMultiplier));
+    const mean = logs.reduce((s, v) => s + v, 0) / logs.length;
+    const sd = Math.sqrt(logs.reduce((s, v) => s + (v - mean) ** 2, 0) / logs.length);
+    expect(sd).toBeGreaterThan(0.1);
+    expect(Math.abs(mean)).toBeLessThan(0.15);
   });
 
   it("the object.json HSV rule segments the true fugitive ground with IoU >= 0.97", () => {
@@ -113,52 +129,49 @@ describe.each(['kimono', 'dress'])('%s physics', (id) => {
     expect(inter / union).toBeGreaterThanOrEqual(0.97);
   });
 
-  it('HSI pixels are the true abundances times the endmembers, plus noise of the stated sigma', () => {
+  it("HSI pixels are the world's cloth at their dose, rate and age times the folds' shade, plus noise of the stated sigma", () => {
     const header = readFileSync(join(fx.outDir, id, 'hsi/detail.hdr'), 'utf8');
     const raw = readFileSync(join(fx.outDir, id, 'hsi/detail.raw'));
     const cube = readEnvi(header, raw);
-    const meta = readJson<{ width: number; height: number; endmembers: string[]; noiseSigmaPerBand: number[] }>(join(fx.truthDir, id, 'hsi-abundances.json'));
-    const ab = readFloat32(join(fx.truthDir, id, 'hsi-abundances.bin'));
+    const meta = readJson<{ width: number; height: number; endmembers: string[] }>(join(fx.truthDir, id, 'hsi-truth.json'));
+    const t = (name: string): Float32Array => readFloat32(join(fx.truthDir, id, `hsi-${name}.f32`));
+    const [areas, exposure, shade, rate] = ['areas', 'exposure', 'shade', 'rate'].map(t);
     expect(cube.bands).toBe(128);
     expect(cube.wavelengths[0]).toBeCloseTo(400, 6);
     expect(cube.wavelengths[127]).toBeCloseTo(1000, 6);
     expect([cube.width, cube.height]).toEqual([meta.width, meta.height]);
     expect(meta.endmembers).toEqual(d.truth.endmembers.map((e) => e.id));
-    // Endmembers at the band centres by linear interpolation of the 5 nm CSVs (computed here).
-    const w = d.wavelengthsNm;
-    const atBand = d.endmembers.map((e) => Array.from(cube.wavelengths, (x) => {
-      let i = 0;
-      while (i < w.length - 2 && w[i + 1] < x) i++;
-      return e[i] + ((x - w[i]) / (w[i + 1] - w[i])) * (e[i + 1] - e[i]);
-    }));
     const nE = meta.endmembers.length;
+    const bandsToCheck = [10, 40, 64, 90, 120];
     const sumSq = new Float64Array(cube.bands);
     const sum = new Float64Array(cube.bands);
+    const expectedVar = new Float64Array(cube.bands);
     const pixels = cube.width * cube.height;
+    const sigma = Array.from(cube.wavelengths, hsiNoiseSigma);
     for (let p = 0; p < pixels; p++) {
-      for (let b = 0; b < cube.bands; b++) {
-        let model = 0;
-        for (let j = 0; j < nE; j++) model += ab[p * nE + j] * atBand[j][b];
-        const r = cube.data[p * cube.bands + b] - model;
-        sum[b] += r;
-        sumSq[b] += r * r;
+      const r = resampleToBands(d.world.clothReflectance(areas.subarray(p * nE, (p + 1) * nE), exposure[p] * d.truth.doseTodayLuxHours, rate[p], age), cube.wavelengths);
+      for (const b of bandsToCheck) {
+        const e = cube.data[p * cube.bands + b] - shade[p] * r[b];
+        sum[b] += e;
+        sumSq[b] += e * e;
+        expectedVar[b] += sigma[b] ** 2 + (0.003 * r[b]) ** 2;
       }
     }
-    for (const b of [10, 40, 64, 90, 120]) {
-      const rms = Math.sqrt(sumSq[b] / pixels);
-      expect(rms / meta.noiseSigmaPerBand[b], `band ${b}`).toBeGreaterThan(0.8);
-      expect(rms / meta.noiseSigmaPerBand[b], `band ${b}`).toBeLessThan(1.2);
-      expect(Math.abs(sum[b] / pixels)).toBeLessThan((4 * meta.noiseSigmaPerBand[b]) / Math.sqrt(pixels) + 2e-4);
+    for (const b of bandsToCheck) {
+      const ratio = Math.sqrt(sumSq[b] / expectedVar[b]);
+      expect(ratio, `band ${b}`).toBeGreaterThan(0.8);
+      expect(ratio, `band ${b}`).toBeLessThan(1.2);
+      expect(Math.abs(sum[b] / pixels)).toBeLessThan((4 * Math.sqrt(expectedVar[b] / pixels)) / Math.sqrt(pixels) + 2e-4);
     }
     // Noise is higher at the ends of the range than in the middle.
-    expect(meta.noiseSigmaPerBand[0]).toBeGreaterThan(1.5 * meta.noiseSigmaPerBand[64]);
+    expect(sigma[0]).toBeGreaterThan(1.5 * sigma[64]);
   });
 });
 
 describe('fading behaviour', () => {
   it('kimono: indigo fades faster than the yellow, so exposed ground turns from green towards yellow', () => {
     const d = load('kimono');
-    const k = Object.fromEntries(d.truth.dyes.map((x) => [x.id, x.kPerMlxh]));
+    const k = Object.fromEntries(d.truth.dyes.map((x) => [x.id, x.kPerLuxHour]));
     expect(k.indigo).toBeGreaterThan(k.yellow);
     const hsv = [0, 0, 0];
     const hue = { high: [] as number[], low: [] as number[] };

@@ -1,7 +1,11 @@
-// Issue 14: per-texel restoration along the region's fading curve. Against the generator's truth,
-// which knows every scan texel's light exposure and its dyes as made: the share each texel is read
-// at follows its true exposure, and the restored texels are nearer the true "as made" colours than
-// the region-mean statistics transfer the app used before (the kimono's faded front stayed light).
+// Issue 14: per-texel restoration along the region's fading curve. Against the generator's truth
+// (its rich world, tools/demo/richWorld.ts), which knows every scan texel's light exposure, its
+// fading rate and its fibre states as made: on the kimono the share each texel is read at follows
+// its true exposure x rate, but not at the right scale: the texels under the detail read far more
+// faded than the detail itself says, the renderer sees that and refuses the curve (it moves the
+// region by the mean change), and that refusal is right: restored texel by texel the probes would
+// be farther from the truth than the mean change puts them, as made and in the future. (On the
+// first-release demo world, linear and first order, the curve was right and beat the mean change.)
 // Then the twin's own properties: today is the scan exactly, shading does not move a texel's share,
 // a point of the curve is read back at its own share. Data: public/datasets (npm run demo) and
 // generated/truth, else generated now.
@@ -11,19 +15,17 @@ import { decode } from 'fast-png';
 import { describe, expect, it } from 'vitest';
 import { deltaE2000, linearSrgbToXyz, relightMatrix, spectrumToXyz, srgbToLinear, xyzToLab, type Vec3Like } from '../../../src/colour';
 import { buildSpectralModelFromObject, buildTimeline, detailColourStats, regionFadingCurve, type FadingCurve, type SpectralModel } from '../../../src/spectral/timeline';
-import { regionSamples, relitLabStats } from '../../../src/render/regionSamples';
+import { detailRectsOf, detailSamples, regionSamples, relitLabStats } from '../../../src/render/regionSamples';
 import { captureWhiteXyz, whiteBalanceLinearSrgb } from '../../../src/render/material/whiteBalance';
-import { curveAtShare, curveCalibration, restoreTexel, scanAgreesWithCurve, shareOfTexel, type CurveRestore } from '../../../src/render/fadeRestore';
+import { curveAtShare, curveCalibration, DETAIL_AGREEMENT_FACTOR, detailShare, restoreTexel, scanAgreesWithCurve, shareOfTexel, type CurveRestore } from '../../../src/render/fadeRestore';
 import { relativeTarget, transferLab } from '../../../src/render/colourTransfer';
 import { MIN_SPREAD_KEPT } from '../../../src/render/appearance';
 import { demoObjectDir, demoTruthDir, loadDemoObject, type DemoId } from '../spectral-timeline/demoObjects';
 import { doseFromDisplay } from '../../../src/spectral';
 import { doseAtYears } from '../../../src/spectral/timeline';
-import { DyeFading } from '../../../tools/demo/dyeFading';
-import { kimonoGarment } from '../../../tools/demo/kimonoGarment';
-import { dressGarment } from '../../../tools/demo/dressGarment';
+import type { RichWorld } from '../../../tools/demo/richWorld';
 
-interface Probe { x: number; y: number; label: number; exposure: number; shading: number; abundance0: number[] }
+interface Probe { x: number; y: number; label: number; exposure: number; shading: number; abundance0: number[]; rateMultiplier: number; doseLuxHours: number }
 
 const columnMajor = (m: readonly number[]): number[] => [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 const mulRow = (m: ArrayLike<number>, v: ArrayLike<number>): [number, number, number] => [0, 1, 2].map((r) => m[r * 3] * v[0] + m[r * 3 + 1] * v[1] + m[r * 3 + 2] * v[2]) as [number, number, number];
@@ -39,13 +41,18 @@ interface Setup {
   labels: Uint8Array;
   width: number;
   relitSample: Float32Array;
+  /** The relit mean of the region's scan texels under the hyperspectral detail (the app's detailSamples). */
+  detailMean: [number, number, number];
   balancedSample: Float32Array;
   relight: ArrayLike<number>;
   probes: Probe[];
   exposure: Float32Array;
+  /** The cloth's fading-rate multiplier per atlas texel: a texel's effective exposure is exposure x rate. */
+  rate: Float32Array;
   /** The generator's dose today at exposure 1 over the model's estimate of the object's dose today. */
   doseScale: number;
-  endmemberCsv: number[][][];
+  /** The generator's world (its cloth at any dose, rate and age). */
+  world: RichWorld;
 }
 
 const setups = new Map<DemoId, Setup>();
@@ -81,6 +88,12 @@ function setup(id: DemoId): Setup {
     for (let c = 0; c < 3; c++) mean[c] += v[c] / (balancedSample.length / 3);
   }
   const restore: CurveRestore = { shares: curve.shares, rgb: curve.rgb, calibration: curveCalibration(curve, mean), doseRatio: 0 };
+  const under = detailSamples(rgba, labels, img.width, img.height, m.regions.length, detailRectsOf(obj.manifest as Parameters<typeof detailRectsOf>[0]), columnMajor(wb))[regionIndex + 1]!;
+  const detailMean: [number, number, number] = [0, 0, 0];
+  for (let i = 0; i < under.length / 3; i++) {
+    const v = mulRow(relight, under.subarray(i * 3, i * 3 + 3));
+    for (let c = 0; c < 3; c++) detailMean[c] += v[c] / (under.length / 3);
+  }
   const texel = (x: number, y: number): [number, number, number] => {
     const k = (y * img.width + x) * 4;
     const lin = [0, 1, 2].map((c) => srgbToLinear(rgba[k + c] / 255));
@@ -88,19 +101,21 @@ function setup(id: DemoId): Setup {
   };
   const truth = demoTruthDir(id);
   const exposureBytes = readFileSync(join(truth, 'exposure.bin'));
+  const rateBytes = readFileSync(join(truth, 'rate.bin'));
   const s: Setup = {
-    model, curve, restore, texel, regionLabel: regionIndex + 1, labels, width: img.width, relitSample, balancedSample, relight,
+    model, curve, restore, texel, regionLabel: regionIndex + 1, labels, width: img.width, relitSample, detailMean, balancedSample, relight,
     probes: JSON.parse(readFileSync(join(truth, 'atlas-probes.json'), 'utf8')) as Probe[],
     doseScale: obj.truth.doseTodayLuxHours / model.todayDoseLuxHours,
     exposure: new Float32Array(exposureBytes.buffer.slice(exposureBytes.byteOffset, exposureBytes.byteOffset + exposureBytes.byteLength)),
-    endmemberCsv: m.spectra.find((x) => x.id === region.spectra)!.dyes.map((d) => obj.texts[d.path].trim().split('\n').slice(1).map((l) => l.split(',').map(Number))),
+    rate: new Float32Array(rateBytes.buffer.slice(rateBytes.byteOffset, rateBytes.byteOffset + rateBytes.byteLength)),
+    world: obj.world,
   };
   setups.set(id, s);
   return s;
 }
 
 describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored along the fading curve', (id: DemoId) => {
-  it("reads each texel's share of the dose from its colour: it follows the generator's true exposure", () => {
+  it("reads each texel's share of the dose from its colour: on the kimono in the order of its true exposure x rate", () => {
     const s = setup(id);
     // Every region texel, in raster order, beside its true exposure (1 = the most exposed place).
     const est: number[] = [];
@@ -109,7 +124,7 @@ describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored a
       if (s.labels[i] !== s.regionLabel) continue;
       const x = i % s.width, y = Math.floor(i / s.width);
       est.push(shareOfTexel(s.restore, s.texel(x, y), s.curve.meanShare));
-      truth.push(s.exposure[i]);
+      truth.push(s.exposure[i] * s.rate[i]);
     }
     const n = est.length;
     const mean = (v: number[]) => v.reduce((a, b) => a + b, 0) / v.length;
@@ -123,19 +138,30 @@ describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored a
     const corr = sxy / Math.sqrt(sxx * syy);
     // A share is of the model's dose today; the truth's exposure is of the generator's: scale it over.
     const trueShare = mt * s.doseScale;
-    console.log(`[fade restore] ${id}: ${n} texels, share read off the curve: mean ${me.toFixed(3)} (the HSI detail's ${s.curve.meanShare.toFixed(3)}), true share mean ${trueShare.toFixed(3)} (exposure ${mt.toFixed(3)} x ${s.doseScale.toFixed(3)}), correlation ${corr.toFixed(3)}`);
+    console.log(`[fade restore] ${id}: ${n} texels, share read off the curve: mean ${me.toFixed(3)} (the HSI detail's ${s.curve.meanShare.toFixed(3)}), true share mean ${trueShare.toFixed(3)} (exposure x rate ${mt.toFixed(3)} x ${s.doseScale.toFixed(3)}), correlation ${corr.toFixed(3)}`);
     expect(n).toBeGreaterThan(1000);
-    // The renderer restores texel by texel only where the scan lies on the model's curve: the demo's does.
-    const scanMean = [0, 1, 2].map((c) => s.relitSample.reduce((acc, v, i) => (i % 3 === c ? acc + v : acc), 0) / (s.relitSample.length / 3));
-    expect(scanAgreesWithCurve(s.curve, scanMean)).toBe(true);
-    // The kimono's exposure varies a lot over the garment (front, sleeves, folds): its shares must follow it.
-    // The dress's turquoise lies outside sRGB: its least faded texels are clipped in the 8-bit scan, and
-    // their chromaticity says less about their dose.
-    expect(corr).toBeGreaterThan(id === 'kimono' ? 0.7 : 0.25);
-    if (id === 'kimono') expect(Math.abs(me - trueShare)).toBeLessThan(0.1);
+    // The kimono's exposure varies a lot over the garment (front, sleeves, folds): its shares follow it in
+    // order, but read about twice the true share (the next test). The dress's turquoise lies outside sRGB:
+    // its least faded texels are clipped in the 8-bit scan, and their chromaticity says little about their
+    // dose (measured correlation -0.19); only the kimono's is asserted.
+    if (id === 'kimono') {
+      expect(corr).toBeGreaterThan(0.9);
+      expect(me).toBeGreaterThan(1.5 * trueShare);
+    }
   });
 
-  it("restores the probe texels nearer the generator's true 'as made' colours than the region-mean transfer", () => {
+  it('refuses the curve: the scan texels under the detail read another dose than the detail itself', () => {
+    const s = setup(id);
+    const scanMean = [0, 1, 2].map((c) => s.relitSample.reduce((acc, v, i) => (i % 3 === c ? acc + v : acc), 0) / (s.relitSample.length / 3));
+    const under = detailShare(s.curve, scanMean, s.detailMean);
+    console.log(`[fade restore] ${id}: the scan under the detail reads share ${under.toFixed(3)}, the detail's own mean share ${s.curve.meanShare.toFixed(3)} (agreement factor ${DETAIL_AGREEMENT_FACTOR}); the scan's mean alone agrees: ${scanAgreesWithCurve(s.curve, scanMean)}`);
+    // The scan's mean alone sits on the curve (the check the renderer had), but the same cloth the detail measured reads far from it.
+    expect(scanAgreesWithCurve(s.curve, scanMean)).toBe(true);
+    expect(under).toBeGreaterThan(DETAIL_AGREEMENT_FACTOR * s.curve.meanShare);
+    expect(scanAgreesWithCurve(s.curve, scanMean, s.detailMean)).toBe(false);
+  });
+
+  it("and rightly: restored texel by texel the probes would be farther from the world's 'as made' colours than the mean change puts them", () => {
     const s = setup(id);
     const timeline = buildTimeline(s.model);
     const made = detailColourStats(s.model, -timeline.pastYears, s.model.display, 'D65', undefined, { adaptation: 'albedo' });
@@ -143,13 +169,12 @@ describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored a
     const scanStats = relitLabStats(s.balancedSample, s.relight);
     const before = relativeTarget(scanStats, today, made);
     for (let c = 0; c < 3; c++) before.sdLab[c] = Math.max(before.sdLab[c], MIN_SPREAD_KEPT * scanStats.sdLab[c]);
-    const wl = s.endmemberCsv[0].map((row) => row[0]);
     let perTexel = 0, regionMean = 0, count = 0;
     for (const p of s.probes) {
       if (p.label !== s.regionLabel) continue;
-      // The truth: the texel's mix as made, its spectrum under D65, shaded as the scan bakes it.
-      const reflectance = wl.map((_, i) => s.endmemberCsv.reduce((acc, e, j) => acc + p.abundance0[j] * e[i][1], 0));
-      const truthLab = xyzToLab(spectrumToXyz(wl, reflectance, { illuminant: 'D65' }).map((v) => v * p.shading) as [number, number, number]);
+      // The truth: the world's cloth as made (no dose, no age), its spectrum under D65, shaded as the scan bakes it.
+      const reflectance = s.world.clothReflectance(p.abundance0, 0, 1, 0);
+      const truthLab = xyzToLab(spectrumToXyz(s.world.wavelengthsNm, reflectance, { illuminant: 'D65' }).map((v) => v * p.shading) as [number, number, number]);
       const x = s.texel(p.x, p.y);
       perTexel += deltaE2000(labOf(restoreTexel(s.restore, x, s.curve.meanShare)), truthLab);
       regionMean += deltaE2000(transferLab(labOf(x), scanStats, before), truthLab);
@@ -159,23 +184,23 @@ describe.each(['kimono', 'dress'] as const)('demo %s: each scan texel restored a
     regionMean /= count;
     console.log(`[fade restore] ${id}: ${count} probe texels as made, mean CIEDE2000 against the truth: per texel ${perTexel.toFixed(2)}, region-mean transfer ${regionMean.toFixed(2)}`);
     expect(count).toBeGreaterThan(50);
-    expect(perTexel).toBeLessThan(2.5);
-    expect(perTexel).toBeLessThan(0.6 * regionMean);
+    // What the renderer shows (the mean change) is within 2.5 of the truth on average; the curve would not be nearer.
+    expect(regionMean).toBeLessThan(2.5);
+    expect(perTexel).toBeGreaterThan(regionMean);
   });
 });
 
 describe.each(['kimono', 'dress'] as const)('demo %s: into the future, each texel at its own rate', (id: DemoId) => {
-  it("ages the probe texels nearer the generator's truth than the region-mean transfer", () => {
+  it("the mean change the renderer shows ages the probe texels nearer the world's truth than no change, and nearer than the refused curve", () => {
     const s = setup(id);
     const obj = loadDemoObject(id);
-    const garment = id === 'kimono' ? kimonoGarment(obj.truth.seed) : dressGarment(obj.truth.seed + 1);
-    const fading = new DyeFading(garment.endmembers, garment.dyes);
     const timeline = buildTimeline(s.model);
     const years = timeline.futureYears;
     // The same display light on both sides: the truth's most exposed place gets the display's dose over
-    // its own dose today, every texel its exposure's share of it (the generator's physics, first order).
+    // its own dose today, every texel its exposure's share of it at its own rate, and the cloth ages.
     const added = doseFromDisplay(s.model.display, years);
-    const truthDoseMlxh = (obj.truth.doseTodayLuxHours + added) / 1e6;
+    const truthDose = obj.truth.doseTodayLuxHours + added;
+    const age = obj.truth.dates.today - obj.truth.dates.made + years;
     const doseRatio = doseAtYears(s.model, years) / s.model.todayDoseLuxHours;
     const r: CurveRestore = { ...s.restore, doseRatio };
     const at = detailColourStats(s.model, years, s.model.display, 'D65', undefined, { adaptation: 'albedo' });
@@ -183,14 +208,11 @@ describe.each(['kimono', 'dress'] as const)('demo %s: into the future, each texe
     const scanStats = relitLabStats(s.balancedSample, s.relight);
     const before = relativeTarget(scanStats, today, at);
     for (let c = 0; c < 3; c++) before.sdLab[c] = Math.max(before.sdLab[c], MIN_SPREAD_KEPT * scanStats.sdLab[c]);
-    const wl = s.endmemberCsv[0].map((row) => row[0]);
-    const aged = new Float64Array(garment.endmembers.length);
     let perTexel = 0, regionMean = 0, change = 0, count = 0;
     for (const p of s.probes) {
       if (p.label !== s.regionLabel) continue;
-      fading.apply(Float64Array.from(p.abundance0), p.exposure * truthDoseMlxh, aged);
-      const reflectance = wl.map((_, i) => s.endmemberCsv.reduce((acc, e, j) => acc + aged[j] * e[i][1], 0));
-      const truthLab = xyzToLab(spectrumToXyz(wl, reflectance, { illuminant: 'D65' }).map((v) => v * p.shading) as [number, number, number]);
+      const reflectance = s.world.clothReflectance(p.abundance0, p.exposure * truthDose, p.rateMultiplier, age);
+      const truthLab = xyzToLab(spectrumToXyz(s.world.wavelengthsNm, reflectance, { illuminant: 'D65' }).map((v) => v * p.shading) as [number, number, number]);
       const x = s.texel(p.x, p.y);
       perTexel += deltaE2000(labOf(restoreTexel(r, x, s.curve.meanShare)), truthLab);
       regionMean += deltaE2000(transferLab(labOf(x), scanStats, before), truthLab);
@@ -202,7 +224,8 @@ describe.each(['kimono', 'dress'] as const)('demo %s: into the future, each texe
     change /= count;
     console.log(`[fade restore] ${id}: ${count} probe texels ${years.toFixed(0)} years on, mean CIEDE2000 against the truth: per texel ${perTexel.toFixed(2)}, region-mean transfer ${regionMean.toFixed(2)} (the truth's change from today ${change.toFixed(2)})`);
     expect(change, 'the future is a visible change').toBeGreaterThan(1);
-    expect(perTexel).toBeLessThan(regionMean);
+    expect(regionMean).toBeLessThan(0.7 * change);
+    expect(regionMean).toBeLessThan(perTexel);
   });
 });
 
@@ -216,6 +239,17 @@ describe('the restoration twin', () => {
       const x: [number, number, number] = [sample[i], sample[i + 1], sample[i + 2]];
       const out = restoreTexel(r, x, s().curve.meanShare);
       for (let c = 0; c < 3; c++) expect(out[c]).toBeCloseTo(x[c], 12);
+    }
+  });
+
+  it('accepts the curve where the texels under the detail read the detail’s own share, and only then', () => {
+    const { curve } = s();
+    const at = (share: number): [number, number, number] => curveAtShare(curve, share, [0, 0, 0]);
+    const scanMean = at(curve.meanShare);
+    for (const [factor, agrees] of [[1, true], [1.15, true], [0.85, true], [1.6, false], [0.5, false]] as const) {
+      // A darker detail (a fold) of the same chromaticity reads the same share.
+      const detail = at(curve.meanShare * factor).map((v) => 0.7 * v);
+      expect(scanAgreesWithCurve(curve, scanMean, detail), `detail at ${factor} x the mean share`).toBe(agrees);
     }
   });
 

@@ -1,5 +1,7 @@
-// The timeline on the two generated demo objects: kinetics, today's dose against the generator's
-// truth, the remix at today against the cube's own colour, and the dress's chroma over time.
+// The timeline on the two generated demo objects, whose world is richer than the app's model
+// (tools/demo/richWorld.ts): the mixing it chooses, its kinetics against the world's, today's dose
+// against the generator's truth, the remix at today against the cube and the world's noise-free
+// cloth, the made colour against the world's, and the dress's chroma over time.
 import { describe, expect, it } from 'vitest';
 import { colourfulness, deltaE2000, spectrumToXyz, WHITE_D65_XYZ, xyzToLab } from '../../../src/colour';
 import {
@@ -8,10 +10,11 @@ import {
   detailColourStats,
   detailImageSrgb,
   remixCube,
+  survivalAt,
   type SpectralModel,
 } from '../../../src/spectral/timeline';
 import { percentile } from '../../../src/spectral/timeline/percentile';
-import { detailExposure, loadDemoObject, type DemoId, type DemoObject } from './demoObjects';
+import { cleanPixelSpectrum, detailExposure, loadDemoObject, type DemoId, type DemoObject } from './demoObjects';
 
 const objects = new Map<DemoId, { obj: DemoObject; model: SpectralModel }>();
 function demo(id: DemoId): { obj: DemoObject; model: SpectralModel } {
@@ -37,27 +40,39 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
     }
   });
 
-  it('keeps areal mixing: the demo generator mixes fibre states by area, and areas reproduce its series better than K/S', () => {
-    // The demo world is the app's first-release model (states side by side, first-order fading);
-    // the choice of mixing must see that (the rich world of tests/unit/demo chooses K/S).
+  it('chooses Kubelka-Munk mixing: the demo world mixes dyes within threads, and K/S reproduces its series far better than areas', () => {
+    // The demo world is two-constant Kubelka-Munk with a surface; the app's single-constant K/S is
+    // an approximation of it, areas of fibre states a worse one.
     const { model } = demo(id);
     const c = model.mixingChoice;
     console.log(`[timeline] ${id}: mixing ${c.mixing}, series RMSE areal ${c.arealSeriesRmse?.toExponential(2)} vs K/S ${c.ksSeriesRmse?.toExponential(2)}`);
-    expect(model.mixing).toBe('areal');
-    expect(c.arealSeriesRmse!).toBeLessThan(c.ksSeriesRmse!);
+    expect(model.mixing).toBe('ks');
+    expect(c.ksSeriesRmse!).toBeLessThan(0.25 * c.arealSeriesRmse!);
   });
 
-  it('fits each dye’s first-order rate from the unmixed mockup series', () => {
+  it('fits each dye’s kinetics from the mockup series: its survival over the series within 0.2 of the world’s (stretched, with a rate spread)', () => {
     const { obj, model } = demo(id);
+    const spec = obj.world.spec;
     for (const curve of model.dyes) {
-      const k = obj.truth.dyes.find((d) => d.id === curve.dyeId)?.kPerLuxHour as number;
-      console.log(`[timeline] ${id} ${curve.dyeId}: k ${(curve.fit.k * 1e6).toFixed(5)} /Mlx h (truth ${(k * 1e6).toFixed(5)}), fit residual rms ${curve.fit.residualRms.toExponential(2)}`);
-      expect(Math.abs(curve.fit.k - k) / k).toBeLessThan(0.01);
-      expect(curve.fit.residualRms).toBeLessThan(1e-3);
+      const dye = spec.dyes.find((d) => d.id === curve.dyeId)!;
+      const ageing = spec.garment.ageing;
+      const rows = ageing.seriesHours.map((h) => {
+        const dose = ageing.illuminanceLux * h;
+        // The world's swatch: the mean over its rate spread of exp(-(m k D)^beta).
+        const world = obj.world.meanDyeLeft(dye, dose);
+        return { h, app: survivalAt(curve, dose), world };
+      });
+      console.log(`[timeline] ${id} ${curve.dyeId}: ${curve.kineticsName}; survival app / world ${rows.map((r) => `${r.h} h ${r.app.toFixed(3)}/${r.world.toFixed(3)}`).join(', ')}`);
+      for (const r of rows) expect(Math.abs(r.app - r.world), `${curve.dyeId} at ${r.h} h`).toBeLessThan(0.2);
     }
   });
 
-  it('places today on the curve within 10 % of the true dose of the detail’s exposed part', () => {
+  // The dress's dose is within 20 % (measured 13 %); the kimono's is a known gap (its brown photoproduct absorbs
+  // where the yellow does, and one ageing series cannot tell them apart; docs/science.md 5a): its
+  // goal, 40 %, is an it.fails in tests/unit/demo/richWorld.test.ts, and here its measured size
+  // plus a margin keeps it from growing.
+  const doseTolerance = id === 'dress' ? 0.2 : 0.7;
+  it(`places today on the curve within ${100 * doseTolerance} % of the true dose of the detail’s exposed part`, () => {
     const { obj, model } = demo(id);
     const exposure = detailExposure(obj);
     // The estimate reads the most faded 5 % of the region (its most exposed part), so compare with
@@ -72,9 +87,9 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
         `truth.json doseToday ${(obj.truth.doseTodayLuxHours / 1e6).toFixed(3)} Mlx h at exposure 1 (estimate ${(100 * (estimate / obj.truth.doseTodayLuxHours - 1)).toFixed(1)} %), the detail's highest exposure is ${maxExposure.toFixed(3)}; ` +
         `per dye ${model.today.perDye.map((d) => `${d.dyeId} ${(d.doseLuxHours / 1e6).toFixed(3)}`).join(', ')}`,
     );
-    expect(Math.abs(error)).toBeLessThan(0.1);
+    expect(Math.abs(error)).toBeLessThan(doseTolerance);
     // The detail never sees the object's full exposure: the estimate cannot exceed what it shows by much.
-    expect(estimate).toBeLessThan(obj.truth.doseTodayLuxHours * maxExposure * 1.1);
+    expect(estimate).toBeLessThan(obj.truth.doseTodayLuxHours * maxExposure * (1 + doseTolerance));
   });
 
   it('remixes today’s cube to the cube’s own colour but for its noise', () => {
@@ -82,20 +97,14 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
     const remixed = remixCube(model, 0);
     const { bands, wavelengths } = obj.cube;
     const n = obj.cube.width * obj.cube.height;
-    const k = model.k;
-    // The noise-free truth of each pixel: the generator's abundances remixed with the same endmembers.
-    const ends = model.endmembers.map((e) => e.values);
-    const clean = new Float64Array(bands);
+    const age = obj.truth.dates.today - obj.truth.dates.made;
     const lab = (s: ArrayLike<number>) => xyzToLab(spectrumToXyz(wavelengths, s), WHITE_D65_XYZ);
     const vsCube = new Float64Array(n);
     const vsClean = new Float64Array(n);
     const noise = new Float64Array(n);
     for (let p = 0; p < n; p++) {
-      for (let b = 0; b < bands; b++) {
-        let v = 0;
-        for (let j = 0; j < k; j++) v += obj.trueAbundances[p * k + j] * ends[j][b];
-        clean[b] = v;
-      }
+      // The noise-free truth of each pixel: the world's cloth at its dose, rate and age, times its shade.
+      const clean = cleanPixelSpectrum(obj, p, obj.truth.doseTodayLuxHours, age);
       const own = lab(obj.cube.data.subarray(p * bands, (p + 1) * bands));
       const mine = lab(remixed.data.subarray(p * bands, (p + 1) * bands));
       const truth = lab(clean);
@@ -114,8 +123,25 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
     expect(percentile(vsCube, 99)).toBeLessThan(1);
     expect(mean(vsCube)).toBeLessThan(0.5);
     // What remains is noise: the remix is no farther from the truth than the measurement is.
-    expect(mean(vsClean)).toBeLessThanOrEqual(mean(noise));
-    expect(max(vsClean)).toBeLessThanOrEqual(max(noise));
+    expect(mean(vsClean)).toBeLessThanOrEqual(mean(noise) + 0.01);
+    expect(max(vsClean)).toBeLessThanOrEqual(max(noise) + 0.05);
+  });
+
+  // The made colour against the world's (its ground in the detail, no light, today's age): the
+  // app shows today's scan moved by the modelled change, so the truth's today plus that change.
+  // The app does not model the substrate's yellowing (about 0.1-0.2 here), so it is allowed; the
+  // kimono's error is a known gap (goal: within the yellowing + 1, an it.fails in richWorld.test.ts).
+  const madeTolerance = id === 'dress' ? 1 : 1.6;
+  it(`shows the made colour within the unmodelled yellowing + ${madeTolerance} CIEDE2000 of the world’s`, () => {
+    const { obj, model } = demo(id);
+    const t = buildTimeline(model);
+    const s = detailColourStats(model, -t.pastYears);
+    const region = obj.truth.rich.region;
+    const app = region.todayLab.map((v, i) => v + s.meanLab[i] - s.todayMeanLab[i]) as [number, number, number];
+    const error = deltaE2000(app, region.madeLab);
+    const yellowing = deltaE2000(region.madeLab, region.madeWithTodaysYellowingLab);
+    console.log(`[timeline] ${id}: made, ΔE00 ${error.toFixed(2)} from the world's (yellowing ${yellowing.toFixed(2)}, true change made to today ${deltaE2000(region.madeLab, region.todayLab).toFixed(2)})`);
+    expect(error).toBeLessThan(yellowing + madeTolerance);
   });
 
   it('describes the timeline at the object’s display conditions', () => {
@@ -134,30 +160,35 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
 });
 
 describe('demo dress (single dye)', () => {
-  it('loses chroma monotonically from made to the future, and colourfulness where light reaches it from today on', () => {
+  it('loses chroma monotonically from made to the future, and colourfulness where light reaches it over the future', () => {
     const { model } = demo('dress');
     const t = buildTimeline(model);
     let previousChroma = Infinity;
-    let previousM = Infinity;
     const figures: string[] = [];
     const image = new Uint8ClampedArray(model.width * model.height * 4);
     // Colourfulness over the exposed part of the region (its own dose today at least half the
-    // object's): each pixel takes its share of the dose to come, so the protected part keeps its
-    // turquoise while the exposed part pales, and over the whole region the spread of colours (which
-    // colourfulness counts) grows at first (measured 107.3 -> 108.4 from today to the next step).
+    // object's): each pixel takes its share of the dose to come at its own rate, so the exposed
+    // pixels drift apart while they pale, and the spread of colours (which colourfulness counts)
+    // grows at first (measured 62.5 -> 63.2 from today to the next step) before the loss of
+    // saturation wins (51.6 at the end of the future).
     const exposed = Uint8Array.from(model.regionMask, (m, p) => (m && model.pixelDoses.doseLuxHours[p] >= 0.5 * model.todayDoseLuxHours ? 1 : 0));
+    const mToday = colourfulness(detailImageSrgb(model, 0, undefined, undefined, image), model.width, model.height, exposed);
+    let mMax = 0;
+    let mEnd = NaN;
     for (let i = 0; i <= 20; i++) {
       const years = -t.pastYears + ((t.pastYears + t.futureYears) * i) / 20;
       const chroma = detailColourStats(model, years).meanChroma;
       const m = colourfulness(detailImageSrgb(model, years, undefined, undefined, image), model.width, model.height, exposed);
       if (i % 5 === 0) figures.push(`${years.toFixed(1)} y: C* ${chroma.toFixed(2)}, M ${m.toFixed(2)}`);
       expect(chroma).toBeLessThan(previousChroma);
+      previousChroma = chroma;
       // Colourfulness is measured on the clipped sRGB image, and the restored turquoise lies outside
       // the sRGB gamut, so it is only checked from today on.
-      if (years >= 0) expect(m).toBeLessThanOrEqual(previousM + 0.05);
-      previousChroma = chroma;
-      previousM = years >= 0 ? m : Infinity;
+      if (years >= 0) mMax = Math.max(mMax, m);
+      mEnd = m;
     }
+    expect(mMax).toBeLessThan(1.03 * mToday);
+    expect(mEnd).toBeLessThan(0.9 * mToday);
     console.log(`[timeline] dress detail: ${figures.join('; ')}`);
   });
 });

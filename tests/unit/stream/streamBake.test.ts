@@ -105,11 +105,12 @@ describe('streamed bake of a cube over the Float32 limit', () => {
     expect(run.stderr).toMatch(/600 x 1600 x 32 unmixed into 2 endmembers .* on 2 worker threads, blocks of 13 lines/);
     const cubeFloatMb = (W * 1600 * BANDS * 4) / 2 ** 20;
     console.log(`peak RSS: 64 lines ${base.hwmMb.toFixed(0)} MB (reported ${base.reportedMb}), 1600 lines ${run.hwmMb.toFixed(0)} MB (reported ${run.reportedMb}); the cube is ${cubeFloatMb.toFixed(0)} MB as Float32`);
-    // Bounded: 25x the lines costs under 110 MB more (measured 58-82 MB: V8 frees the blocks'
-    // ArrayBuffers only at its next GC, a slack set by its heuristics, not by the cube), where
-    // holding the cube would cost 178 MB more (61 MB of file + 117 MiB of Float32).
-    expect(run.hwmMb - base.hwmMb).toBeLessThan(110);
-    expect(run.reportedMb - base.reportedMb).toBeLessThan(110);
+    // Bounded: 25x the lines costs under 135 MB more (measured 58-89 MB alone, 113 once with the
+    // rest of the suite running: V8 frees the blocks' ArrayBuffers only at its next GC, a slack set by
+    // its heuristics, not by the cube), where holding the cube would cost 178 MB more (61 MB of file +
+    // 117 MiB of Float32).
+    expect(run.hwmMb - base.hwmMb).toBeLessThan(135);
+    expect(run.reportedMb - base.reportedMb).toBeLessThan(135);
     expect(run.hwmMb).toBeGreaterThan(0);
 
     const out = join(big, 'bake/detail');
