@@ -5,7 +5,7 @@
 import { dirname } from 'node:path';
 import { displayOf, loadDetailCube, loadObject, loadSpectraForObject, type ObjectManifest, type ResourceBudget } from '../src/dataset';
 import { yearsFromDose } from '../src/spectral';
-import { buildSpectralModelFromObject, detailColourBand, detailColourStats, type MadeFrom, type SpectralModel } from '../src/spectral/timeline';
+import { buildSpectralModelFromObject, DYE_DISAGREEMENT_FACTOR, detailColourBand, detailColourStats, type MadeFrom, type SpectralModel } from '../src/spectral/timeline';
 import type { ObjectFolder } from './objectFolder';
 
 export interface TimelineReport {
@@ -15,6 +15,8 @@ export interface TimelineReport {
   changeProduct: boolean;
   dyes: { id: string; kinetics: string; todayDoseLuxHours: number }[];
   todayDoseLuxHours: number;
+  /** The dye that placed today alone, where the dyes disagreed (null: their weighted mean). */
+  todayFromDye: string | null;
   /** Years of display at the object's display conditions that today's dose stands for. */
   todayYears: number;
   madeFrom: MadeFrom;
@@ -65,6 +67,7 @@ export async function timelineReport(objectJson: string, access: ObjectFolder, b
     changeProduct: !!model.ks?.composition.product,
     dyes: model.dyes.map((c, d) => ({ id: c.dyeId, kinetics: c.kineticsName, todayDoseLuxHours: model.today.perDye[d].doseLuxHours })),
     todayDoseLuxHours: model.todayDoseLuxHours,
+    todayFromDye: model.today.combination?.kind === 'most-pinned' ? model.today.combination.dyeId : null,
     todayYears: yearsFromDose(display, model.todayDoseLuxHours),
     madeFrom: model.madeFrom,
     maxMeasuredDoseLuxHours: model.maxMeasuredDoseLuxHours,
@@ -85,7 +88,7 @@ export function timelineReportLines(r: TimelineReport): string[] {
   return [
     `${r.id}: region ${r.region}; dyes read as ${how} (${why}: series RMSE K/S ${rmse(m.ksSeriesRmse)}, areal ${rmse(m.arealSeriesRmse)}${m.ksUnavailable ? `; K/S: ${m.ksUnavailable}` : ''})${r.changeProduct ? '; a change product learnt from the series' : ''}`,
     `  dyes: ${r.dyes.map((d) => `${d.id} (${d.kinetics}, its own dose ${mlxh(d.todayDoseLuxHours)})`).join(', ')}`,
-    `  today: ${mlxh(r.todayDoseLuxHours)}, ${r.todayYears.toFixed(1)} years at the object's display conditions; the ageing series measured to ${mlxh(r.maxMeasuredDoseLuxHours)}`,
+    `  today: ${mlxh(r.todayDoseLuxHours)}${r.todayFromDye ? ` (from ${r.todayFromDye} alone: the dyes disagree by more than ${DYE_DISAGREEMENT_FACTOR}x)` : ''}, ${r.todayYears.toFixed(1)} years at the object's display conditions; the ageing series measured to ${mlxh(r.maxMeasuredDoseLuxHours)}`,
     `  made: from ${made}`,
     `  predicted change against today (CIEDE2000, D65, 95 % band): ${r.predictions.map((p) => `+${p.years} y ${p.deltaE00.toFixed(2)} (${p.lower.toFixed(2)}-${p.upper.toFixed(2)})${p.extrapolated ? ' extrapolated' : ''}`).join('; ')}`,
     ...(r.sampled ? ["  (the detail was read through the bake's sample: the whole scan is over the budget)"] : []),

@@ -63,6 +63,11 @@ export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectral
         : STRINGS.modelMixingAreal(rmse(choice.ksSeriesRmse), rmse(choice.arealSeriesRmse)!, stated));
     }
     notes.push(STRINGS.modelKinetics(spectral.model.dyes.map((c) => `${c.dyeId}: ${c.kineticsName}`).join(', ')));
+    const combined = spectral.model.today.combination;
+    if (combined?.kind === 'most-pinned') {
+      const mlxh = (v: number): string => `${(v / 1e6).toFixed(2)} Mlx h`;
+      notes.push(STRINGS.modelDoseDisagreement(spectral.model.today.perDye.map((d) => `${d.dyeId} ${mlxh(d.doseLuxHours)}`).join(', '), combined.dyeId, mlxh(combined.weightedLuxHours)));
+    }
     notes.push(STRINGS.modelBand(spectral.timeline.bandLevel));
     notes.push(madeFromText(spectral.model.madeFrom));
     const s = spectral.sample;

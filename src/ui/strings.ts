@@ -66,6 +66,8 @@ export const STRINGS = {
     (product ? ' The series also shows a change the dyes alone do not explain (a coloured product of fading): it is counted as forming with the dye lost, and held at its largest measured amount beyond the last aged mockup.' : ''),
   modelMixingAreal: (ks: string | null, areal: string, stated: boolean) =>
     `Dyed and undyed fibre are read as areas side by side (linear mixing): ${stated ? `the object's record asks for it (reflectance RMSE over the ageing series ${areal}${ks ? `, Kubelka-Munk ${ks}` : ''})` : ks ? `it reproduces the mockup's measured ageing series better than Kubelka-Munk concentrations (reflectance RMSE ${areal} against ${ks})` : 'the object gives no single-dye swatch to read concentrations by'}.`,
+  modelDoseDisagreement: (doses: string, used: string, weighted: string) =>
+    `The dyes disagree about the light the object has had (${doses}): one of them is not described by its curve (a coloured product of fading in the same band can make a dye look slower). Today is placed by ${used} alone, whose curve pins the dose best (their weighted mean would be ${weighted}).`,
   modelKinetics: (parts: string) => `Each dye follows the kinetics fitted to the mockup's ageing series (chosen by AICc): ${parts}. Beyond the last aged mockup the curve is that law extrapolated (hatched on the timeline).`,
   modelBand: (level: number) =>
     `The band and the ± on each predicted ΔE00 are the ${Math.round(level * 100)} % range the measurement noise of the ageing series allows (bootstrap); they leave out the choice of law, reciprocity failure, humidity, temperature and pollutants.`,

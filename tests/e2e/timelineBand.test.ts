@@ -57,6 +57,8 @@ describe('timeline band (kimono)', () => {
     // The demo world (richer than the app's model) mixes dyes inside the fibre, and about says the
     // timeline reads it so, and why.
     expect(read.about.join(' ')).toMatch(/read as concentrations inside the fibre .*better than areas of dyed and undyed fibre \(reflectance RMSE [0-9.e-]+ against [0-9.e-]+\)/);
+    // Its yellow and indigo disagree about the dose, and about says which one placed today.
+    expect(read.about.join(' ')).toMatch(/The dyes disagree about the light the object has had \(yellow [0-9.]+ Mlx h, indigo [0-9.]+ Mlx h\).*by indigo alone/);
     expect(read.about.join(' ')).toMatch(/yellow: (first-order|stretched|power), indigo: (first-order|stretched|power)|indigo: (first-order|stretched|power), yellow/);
     await page.context().close();
   });

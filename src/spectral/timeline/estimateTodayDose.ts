@@ -17,6 +17,15 @@ import type { DyeTodayEstimate, SpectralModel, TodayDoseEstimate, TodayDoseOptio
 
 export type { DyeTodayEstimate, TodayDoseEstimate, TodayDoseOptions } from './modelTypes';
 
+/**
+ * With inverse-variance weighting, dyes whose own doses differ by more than this factor are taken
+ * to disagree: one dye's curve does not describe the object (the rich kimono's yellow shares its band
+ * with a brown photoproduct, so its amounts fade too slowly and its dose comes out four times the
+ * indigo's), and averaging would carry that bias. The dye that pins the dose best (the largest weight:
+ * the steepest curve where it sits, as a conservator reads the most sensitive dosimeter) is used alone.
+ */
+export const DYE_DISAGREEMENT_FACTOR = 2;
+
 type ModelCore = Pick<SpectralModel, 'dyeIds' | 'dyes' | 'regionDyeAmounts' | 'regionPixels'>;
 
 export function estimateTodayDose(model: ModelCore, options: TodayDoseOptions = {}): TodayDoseEstimate {
@@ -63,15 +72,24 @@ export function estimateTodayDose(model: ModelCore, options: TodayDoseOptions = 
   }
   let sw = 0;
   let swd = 0;
+  let lo = Infinity;
+  let hi = 0;
+  let best: DyeTodayEstimate | null = null;
   for (const d of perDye) {
     if (!(d.weight > 0)) continue;
     sw += d.weight;
     swd += d.weight * d.doseLuxHours;
+    lo = Math.min(lo, d.doseLuxHours);
+    hi = Math.max(hi, d.doseLuxHours);
+    if (!best || d.weight > best.weight) best = d;
   }
   if (!(sw > 0)) {
     throw new Error(
       `today's dose cannot be placed on the ageing curve: ${perDye.map((d) => `${d.dyeId} (survival ${d.survival.toFixed(3)}, k ${dyes.find((c) => c.dyeId === d.dyeId)?.fit.k.toExponential(2)} per lx h)`).join(', ')} — no fugitive dye both fades in the mockup series and matches a dose`,
     );
   }
-  return { doseLuxHours: swd / sw, source: 'estimated', unfaded, perDye };
+  if (weighting === 'inverse-variance' && best && lo > 0 && hi > DYE_DISAGREEMENT_FACTOR * lo) {
+    return { doseLuxHours: best.doseLuxHours, source: 'estimated', unfaded, perDye, combination: { kind: 'most-pinned', dyeId: best.dyeId, weightedLuxHours: swd / sw } };
+  }
+  return { doseLuxHours: swd / sw, source: 'estimated', unfaded, perDye, combination: { kind: 'weighted' } };
 }

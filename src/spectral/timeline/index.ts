@@ -17,7 +17,7 @@ export type {
 } from './spectralModel';
 export { buildSpectralModel, withTodayDose, dyeAmounts, DEFAULT_DISPLAY } from './spectralModel';
 export type { TodayDoseOptions, TodayDoseEstimate, DyeTodayEstimate } from './estimateTodayDose';
-export { estimateTodayDose } from './estimateTodayDose';
+export { DYE_DISAGREEMENT_FACTOR, estimateTodayDose } from './estimateTodayDose';
 export { doseAtYears, yearsSinceMade, survivalRatios } from './timelineDose';
 export { abundancesAt } from './abundancesAt';
 export type { Adaptation, LightOptions, LightTristimulus } from './lightTristimulus';

@@ -161,7 +161,8 @@ export interface TodayDoseOptions {
    * 'inverse-variance' (the default with Kubelka-Munk mixing): (unfaded amount x the curve's slope
    * at the dye's own dose)^2, each dye's dose weighted by the inverse of its variance for the same
    * error in the amount, so a dye whose curve has flattened where it sits (the kimono's yellow
-   * past the series) barely counts.
+   * past the series) barely counts; where the dyes' doses differ by more than
+   * DYE_DISAGREEMENT_FACTOR, the best-pinned dye alone (TodayDoseEstimate.combination).
    */
   weighting?: 'amount-rate' | 'amount' | 'inverse-variance';
   /** Skip the estimate and take this dose (lx h). */
@@ -186,6 +187,12 @@ export interface TodayDoseEstimate {
   source: 'estimated' | 'given';
   unfaded: 'mockup' | 'percentile';
   perDye: DyeTodayEstimate[];
+  /**
+   * How the dyes' doses were combined (estimated only): weighted, or, where the dyes disagree by
+   * more than DYE_DISAGREEMENT_FACTOR (inverse-variance weighting), the one that pins the dose best
+   * alone, with what the weighted mean would have been.
+   */
+  combination?: { kind: 'weighted' } | { kind: 'most-pinned'; dyeId: string; weightedLuxHours: number };
 }
 
 export interface PixelDoses {

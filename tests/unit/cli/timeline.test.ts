@@ -35,6 +35,8 @@ describe('fadeatlas timeline', () => {
     expect(r.mixing.ksSeriesRmse!).toBeLessThan(0.25 * r.mixing.arealSeriesRmse!);
     // The kimono's yellow fades into a brown product the series shows; the dress's turquoise has none.
     expect(r.changeProduct).toBe(id === 'kimono');
+    // The kimono's yellow (slowed by its product) and indigo disagree about the dose: the indigo places today alone.
+    expect(r.todayFromDye).toBe(id === 'kimono' ? 'indigo' : null);
     expect(r.dyes.map((d) => d.id).sort()).toEqual(id === 'kimono' ? ['indigo', 'yellow'] : ['turquoise']);
     expect(r.todayDoseLuxHours).toBeGreaterThan(0);
     expect(r.madeFrom.kind).toBe('protected');

@@ -342,14 +342,11 @@ describe('the app against the rich world’s truth (item 8)', () => {
     expect([...model.dyeIds].sort()).toEqual(['indigo', 'yellow']);
   });
 
-  it.each(['dress'] as const)('%s: today’s dose within 40 % of the detail’s most exposed part', (id) => {
-    expect(Math.abs(todayDoseError(id))).toBeLessThan(0.4);
-  });
-
-  it.fails.each(['kimono'] as const)('%s: today’s dose within 40 % of the detail’s most exposed part (fails: +58 %)', (id) => {
-    // Fails: the kimono's yellow reads as fading slowly (its brown photoproduct absorbs where it
-    // does, and one series cannot tell them apart), so its own dose is 13 Mlx h; weighted by the
-    // inverse of each dye's variance it still pulls the indigo's 3.5 (truth 3.24) up to 4.8.
+  it.each(['dress', 'kimono'] as const)('%s: today’s dose within 40 % of the detail’s most exposed part', (id) => {
+    // The kimono's yellow reads as fading slowly (its brown photoproduct absorbs where it does, and
+    // one series cannot tell them apart), so its own dose is 13-15 Mlx h against the indigo's 3.5
+    // (truth 3.24); averaged by the inverse of their variances they gave +58 %, so where the dyes
+    // disagree by more than 2x the best-pinned one (the indigo) places today alone (+6.7 %).
     // Over the app's own region (the pixels it judges pure enough to date the detail by), against
     // the true dose of the most exposed part of the same pixels (the 95th percentile: the estimate
     // reads the most faded 5 %). Tolerance: those pixels also fade faster than the mean (rate spread
@@ -366,7 +363,7 @@ describe('the app against the rich world’s truth (item 8)', () => {
     expect(error).toBeLessThan(yellowing + 1);
   });
 
-  it.fails.each(['kimono'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000 (fails: 1.37 against 1.08)', (id) => {
+  it.fails.each(['kimono'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000 (fails: 1.32 against 1.08)', (id) => {
     const { error, yellowing } = madeError(id);
     expect(error).toBeLessThan(yellowing + 1);
   });
@@ -376,7 +373,7 @@ describe('the app against the rich world’s truth (item 8)', () => {
   });
 
   it.fails('kimono: the future colours the app shows within half the true change + 1 CIEDE2000, to 100 years', () => {
-    // Fails from 25 years on (the dose there is 12 times the last aged mockup's): the yellow's curve,
+    // Fails from 10 years on (the dose there is 6 times the last aged mockup's): the yellow's curve,
     // read slow (see the dose check), extrapolated by its power law keeps too much yellow, and the
     // single-constant model lightens the cloth more than the world's finite layer over its backing
     // does as the dyes go (the shown colour is too light and too yellow).
@@ -390,16 +387,16 @@ describe('the app against the rich world’s truth (item 8)', () => {
 // (With areas of fibre states, 2026-12-20: today's dose +372 % / -42 %, made 2.54 / 2.16, the
 // kimono's future 1.60 / 4.26 / 5.98 / 6.77 with a dose 4.7 times too high, which held it back.)
 describe('the known gaps do not grow (errors measured 2026-12-25, plus a margin)', () => {
-  it('kimono: today’s dose error stays within its measured size (+0.581, bound 0.64)', () => {
-    expect(Math.abs(todayDoseError('kimono'))).toBeLessThan(0.64);
+  it('kimono: the made colour’s error stays within its measured size (1.32, bound 1.45 CIEDE2000)', () => {
+    expect(madeError('kimono').error).toBeLessThan(1.45);
   });
 
-  it('kimono: the made colour’s error stays within its measured size (1.37, bound 1.5 CIEDE2000)', () => {
-    expect(madeError('kimono').error).toBeLessThan(1.5);
-  });
-
-  it('kimono: the future colours’ errors stay within their measured sizes (2.32 / 5.84 / 9.72 / 18.05 at 10 / 25 / 50 / 100 y)', () => {
-    const measured = new Map([[10, 2.32], [25, 5.84], [50, 9.72], [100, 18.05]]);
+  // With today's dose right (+6.7 %) the kimono's future is farther off than with the dose 1.58x too
+  // high (2.32 / 5.84 / 9.72 / 18.05), which slowed the extrapolated future per year and hid part of
+  // the kinetics' error; and the app gives the detail's most exposed part the whole display dose,
+  // where the world's has 0.86 of the object's most exposed place.
+  it('kimono: the future colours’ errors stay within their measured sizes (3.69 / 7.91 / 12.72 / 20.62 at 10 / 25 / 50 / 100 y)', () => {
+    const measured = new Map([[10, 3.69], [25, 7.91], [50, 12.72], [100, 20.62]]);
     const rows = futureRows('kimono');
     expect(rows.map((r) => r.years)).toEqual([...measured.keys()]);
     for (const r of rows) expect(r.error, `+${r.years} y`).toBeLessThan(1.1 * measured.get(r.years)! + 0.1);

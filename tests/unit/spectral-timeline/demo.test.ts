@@ -67,11 +67,10 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
     }
   });
 
-  // The dress's dose is within 20 % (measured 13 %); the kimono's is a known gap (its brown photoproduct absorbs
-  // where the yellow does, and one ageing series cannot tell them apart; docs/science.md 5a): its
-  // goal, 40 %, is an it.fails in tests/unit/demo/richWorld.test.ts, and here its measured size
-  // plus a margin keeps it from growing.
-  const doseTolerance = id === 'dress' ? 0.2 : 0.7;
+  // Measured: dress +13 %, kimono +6.6 % (its yellow, slowed by its brown product, reads 14.6 Mlx h
+  // against the indigo's 3.45: the dyes disagree, and the indigo, whose curve pins the dose best,
+  // places today alone; averaged they gave +51 %).
+  const doseTolerance = 0.2;
   it(`places today on the curve within ${100 * doseTolerance} % of the true dose of the detail’s exposed part`, () => {
     const { obj, model } = demo(id);
     const exposure = detailExposure(obj);
@@ -88,6 +87,8 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
         `per dye ${model.today.perDye.map((d) => `${d.dyeId} ${(d.doseLuxHours / 1e6).toFixed(3)}`).join(', ')}`,
     );
     expect(Math.abs(error)).toBeLessThan(doseTolerance);
+    // The kimono's dyes disagree (yellow 14.6 against indigo 3.45 Mlx h): the indigo alone; the dress has one dye.
+    expect(model.today.combination).toEqual(id === 'kimono' ? expect.objectContaining({ kind: 'most-pinned', dyeId: 'indigo' }) : { kind: 'weighted' });
     // The detail never sees the object's full exposure: the estimate cannot exceed what it shows by much.
     expect(estimate).toBeLessThan(obj.truth.doseTodayLuxHours * maxExposure * (1 + doseTolerance));
   });
@@ -131,7 +132,7 @@ describe.each(['kimono', 'dress'] as const)('demo %s', (id) => {
   // app shows today's scan moved by the modelled change, so the truth's today plus that change.
   // The app does not model the substrate's yellowing (about 0.1-0.2 here), so it is allowed; the
   // kimono's error is a known gap (goal: within the yellowing + 1, an it.fails in richWorld.test.ts).
-  const madeTolerance = id === 'dress' ? 1 : 1.6;
+  const madeTolerance = id === 'dress' ? 1 : 1.45;
   it(`shows the made colour within the unmodelled yellowing + ${madeTolerance} CIEDE2000 of the world’s`, () => {
     const { obj, model } = demo(id);
     const t = buildTimeline(model);
