@@ -6,9 +6,8 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { adaptBradford, illuminantWhiteXyz, linearSrgbToXyz, linearToSrgb, rgbToHsvInto, spectrumToXyz, srgbToLinear, xyzToLinearSrgb } from '../../../src/colour';
+import { adaptBradford, deltaE2000, illuminantWhiteXyz, linearSrgbToXyz, linearToSrgb, rgbToHsvInto, spectrumToXyz, srgbToLinear, WHITE_D65_XYZ, xyzToLab, xyzToLinearSrgb } from '../../../src/colour';
 import { readEnvi } from '../../../src/spectral/readEnvi';
-import { deltaE2000, WHITE_D65_XYZ, xyzToLab } from '../../../src/colour';
 import { dressGarment } from '../../../tools/demo/dressGarment';
 import { hsiNoiseSigma, resampleToBands } from '../../../tools/demo/hsiPatch';
 import { kimonoGarment } from '../../../tools/demo/kimonoGarment';
@@ -44,12 +43,9 @@ const fx = testScaleFixture();
 const load = (id: string) => {
   const truth = readJson<Truth>(join(fx.truthDir, id, 'truth.json'));
   const manifest = readJson<Manifest>(join(fx.outDir, id, 'object.json'));
-  const ends = manifest.spectra[0].dyes.map((d) => readCsv(join(fx.outDir, id, d.path)));
   return {
     truth,
     manifest,
-    wavelengthsNm: ends[0].wavelengthsNm,
-    endmembers: ends.map((e) => e.columns.reflectance),
     atlas: readPng(join(fx.outDir, id, 'atlas.png')),
     probes: readJson<Probe[]>(join(fx.truthDir, id, 'atlas-probes.json')),
     exposure: readFloat32(join(fx.truthDir, id, 'exposure.bin')),
