@@ -20,6 +20,8 @@ export interface TimelineReport {
   /** Years of display at the object's display conditions that today's dose stands for. */
   todayYears: number;
   madeFrom: MadeFrom;
+  /** The substrate's yellowing with age, where object.json gives it: the age at the scan and whether the model applies it (K/S only). */
+  yellowing: { ageYears: number; applied: boolean } | null;
   /** The last dose the ageing series measured: beyond it the kinetics are extrapolated. */
   maxMeasuredDoseLuxHours: number;
   /** Predicted CIEDE2000 of the region's mean against today (D65), with the kinetics' 95 % band. */
@@ -70,6 +72,7 @@ export async function timelineReport(objectJson: string, access: ObjectFolder, b
     todayFromDye: model.today.combination?.kind === 'most-pinned' ? model.today.combination.dyeId : null,
     todayYears: yearsFromDose(display, model.todayDoseLuxHours),
     madeFrom: model.madeFrom,
+    yellowing: model.yellowing ? { ageYears: model.yellowing.ageYearsToday, applied: model.yellowing.applied } : null,
     maxMeasuredDoseLuxHours: model.maxMeasuredDoseLuxHours,
     predictions,
     sampled: sample !== null,
@@ -89,7 +92,7 @@ export function timelineReportLines(r: TimelineReport): string[] {
     `${r.id}: region ${r.region}; dyes read as ${how} (${why}: series RMSE K/S ${rmse(m.ksSeriesRmse)}, areal ${rmse(m.arealSeriesRmse)}${m.ksUnavailable ? `; K/S: ${m.ksUnavailable}` : ''})${r.changeProduct ? '; a change product learnt from the series' : ''}`,
     `  dyes: ${r.dyes.map((d) => `${d.id} (${d.kinetics}, its own dose ${mlxh(d.todayDoseLuxHours)})`).join(', ')}`,
     `  today: ${mlxh(r.todayDoseLuxHours)}${r.todayFromDye ? ` (from ${r.todayFromDye} alone: the dyes disagree by more than ${DYE_DISAGREEMENT_FACTOR}x)` : ''}, ${r.todayYears.toFixed(1)} years at the object's display conditions; the ageing series measured to ${mlxh(r.maxMeasuredDoseLuxHours)}`,
-    `  made: from ${made}`,
+    `  made: from ${made}${r.yellowing ? (r.yellowing.applied ? `, without the substrate's yellowing (a term of its own; ${r.yellowing.ageYears} years old at the scan)` : `; the substrate's yellowing (${r.yellowing.ageYears} years) left out: it is a K/S term and the dyes mix by areas`) : ''}`,
     `  predicted change against today (CIEDE2000, D65, 95 % band): ${r.predictions.map((p) => `+${p.years} y ${p.deltaE00.toFixed(2)} (${p.lower.toFixed(2)}-${p.upper.toFixed(2)})${p.extrapolated ? ' extrapolated' : ''}`).join('; ')}`,
     ...(r.sampled ? ["  (the detail was read through the bake's sample: the whole scan is over the budget)"] : []),
   ];

@@ -63,6 +63,12 @@ export function modelNotesFor(manifest: ObjectManifest, spectral: LoadedSpectral
         : STRINGS.modelMixingAreal(rmse(choice.ksSeriesRmse), rmse(choice.arealSeriesRmse)!, stated));
     }
     notes.push(STRINGS.modelKinetics(spectral.model.dyes.map((c) => `${c.dyeId}: ${c.kineticsName}`).join(', ')));
+    const yellowing = manifest.ageing?.substrateYellowing;
+    if (yellowing) {
+      notes.push(spectral.model.yellowing?.applied
+        ? STRINGS.modelYellowing(yellowing.ageYears, yellowing.ksAt400NmPerYear.toExponential(1), yellowing.source ?? '')
+        : STRINGS.modelYellowingNotApplied(yellowing.ageYears));
+    } else notes.push(STRINGS.modelNoYellowing);
     const combined = spectral.model.today.combination;
     if (combined?.kind === 'most-pinned') {
       const mlxh = (v: number): string => `${(v / 1e6).toFixed(2)} Mlx h`;

@@ -98,9 +98,13 @@ export const SHAPES: Readonly<Record<string, ShapeDef>> = {
   SpectraSeriesSpec: { keys: ['column', 'ageingHours'], required: ['column', 'ageingHours'] },
   DyeSpectrumSpec: { keys: ['id', 'path'], required: ['id', 'path'] },
   AgeingSpec: {
-    keys: ['illuminanceLux', 'hours', 'equivalence', 'display', 'spectralWeighting'],
+    keys: ['illuminanceLux', 'hours', 'equivalence', 'display', 'spectralWeighting', 'substrateYellowing'],
     required: [],
-    nested: { equivalence: 'AgeingEquivalence', display: 'DisplayConditions', spectralWeighting: 'SpectralWeightingSpec' },
+    nested: { equivalence: 'AgeingEquivalence', display: 'DisplayConditions', spectralWeighting: 'SpectralWeightingSpec', substrateYellowing: 'SubstrateYellowingSpec' },
+  },
+  SubstrateYellowingSpec: {
+    keys: ['ageYears', 'ksAt400NmPerYear', 'decayNm', 'source'],
+    required: ['ageYears', 'ksAt400NmPerYear', 'decayNm'],
   },
   SpectralWeightingSpec: {
     keys: ['lamp', 'display', 'bPerNm', 'source'],

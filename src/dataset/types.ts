@@ -231,6 +231,22 @@ export interface AgeingSpec {
    * reciprocity in lux hours.
    */
   spectralWeighting?: SpectralWeightingSpec;
+  /**
+   * Optional slow yellowing of the substrate with calendar time, light-independent (protected
+   * fabric yellows too) and kept apart from the dyes' rates: K/S added per year,
+   * ksAt400NmPerYear x exp(-(lambda - 400 nm) / decayNm). Kubelka-Munk mixing only.
+   */
+  substrateYellowing?: SubstrateYellowingSpec;
+}
+export interface SubstrateYellowingSpec {
+  /** Years from "as made" to the hyperspectral scan (today); 0..10000. */
+  ageYears: number;
+  /** K/S added per calendar year at 400 nm; 0..0.1. */
+  ksAt400NmPerYear: number;
+  /** The e-folding width of its fall towards the red, nm; > 0, <= 1000. */
+  decayNm: number;
+  /** Where the rate comes from (plain text). */
+  source?: string;
 }
 /** A light for the spectral weighting of doses: a CCT on its locus, or a CIE illuminant src/colour tabulates (D65, A, FL1-12, LED-B1...). */
 export type DoseLightSpec = CctIlluminant | CieDoseLight;

@@ -68,6 +68,11 @@ export const STRINGS = {
     `Dyed and undyed fibre are read as areas side by side (linear mixing): ${stated ? `the object's record asks for it (reflectance RMSE over the ageing series ${areal}${ks ? `, Kubelka-Munk ${ks}` : ''})` : ks ? `it reproduces the mockup's measured ageing series better than Kubelka-Munk concentrations (reflectance RMSE ${areal} against ${ks})` : 'the object gives no single-dye swatch to read concentrations by'}.`,
   modelDoseDisagreement: (doses: string, used: string, weighted: string) =>
     `The dyes disagree about the light the object has had (${doses}): one of them is not described by its curve (a coloured product of fading in the same band can make a dye look slower). Today is placed by ${used} alone, whose curve pins the dose best (their weighted mean would be ${weighted}).`,
+  modelYellowing: (ageYears: number, ksAt400: string, source: string) =>
+    `The undyed fibre itself yellows with age, whatever the light (protected parts too): a term of its own, K/S ${ksAt400} per year at 400 nm${source ? ` (${source})` : ''}, not folded into the dyes' rates. The scan is taken as ${ageYears} years old: "made" is the fibre before any yellowing, and the future adds a year's worth for each calendar year.`,
+  modelYellowingNotApplied: (ageYears: number) =>
+    `The record gives the fibre's yellowing with age (${ageYears} years), but it is a Kubelka-Munk term and the dyes here are read as areas, so it is left out: "made" keeps today's yellowing and the future adds none.`,
+  modelNoYellowing: 'No yellowing of the fibre with age is given: any is read as part of the dyes\' state (a yellowed ground reads as a little more yellow dye), and "made" keeps it.',
   modelKinetics: (parts: string) => `Each dye follows the kinetics fitted to the mockup's ageing series (chosen by AICc): ${parts}. Beyond the last aged mockup the curve is that law extrapolated (hatched on the timeline).`,
   modelBand: (level: number) =>
     `The band and the ± on each predicted ΔE00 are the ${Math.round(level * 100)} % range the measurement noise of the ageing series allows (bootstrap); they leave out the choice of law, reciprocity failure, humidity, temperature and pollutants.`,

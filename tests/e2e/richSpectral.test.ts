@@ -33,6 +33,8 @@ describe('the demo kimono in the browser (Kubelka-Munk timeline)', () => {
     expect(mixing).toMatch(/concentrations inside the fibre/);
     expect(mixing).toMatch(/coloured product of fading/);
     expect(about.join(' ')).toMatch(/yellow: (first-order|stretched|power)/);
+    // The substrate's yellowing with age, a term of its own (issue 13 item 5), named with its rate and age.
+    expect(about.join(' ')).toMatch(/yellows with age[^.]*K\/S 2\.0e-4 per year at 400 nm[^]*32 years old/);
 
     const view = page.viewportSize()!;
     const mask = erodeMask(await fugitiveRegionMask(page), view.width, view.height, 2);

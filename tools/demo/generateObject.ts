@@ -18,7 +18,7 @@ import { hsiAtlasRect } from './hsiPatch';
 import { writeFileMkdir, writePng } from './pngFile';
 import { renderPhoto } from './referencePhoto';
 import { RichCapture, spectrumLinear } from './richCapture';
-import { buildRichObject, pixelConcentrationsToday, richSpecFor, richTruth, RichWorld } from './richWorld';
+import { buildRichObject, pixelConcentrationsToday, richSpecFor, richTruth, RichWorld, substrateYellowingRecord } from './richWorld';
 import { fresnelF0, weaveMaps, type WeaveSpec } from './weaveMaps';
 
 export const CAPTURE_ILLUMINANT = { kelvin: 5000, locus: 'daylight' as const };
@@ -203,6 +203,8 @@ export function generateObject(garment: Garment, scale: DemoScale, seed: number,
       hours: garment.ageing.hours,
       equivalence: { hours: garment.ageing.hours, displayYears: Math.round((ageingDoseMlxh / displayMlxhPerYear) * 100) / 100 },
       display: { ...d },
+      // Issue 13 item 5: the substrate's yellowing with calendar time, a term of its own.
+      substrateYellowing: substrateYellowingRecord(world),
     },
     hyperspectral: [
       {

@@ -100,7 +100,9 @@ function hashGaussian(a: number, b: number, c: number, d: number): number {
   return Math.sqrt(-2 * Math.log(u)) * Math.cos(2 * Math.PI * v);
 }
 
-const YELLOWING_SHAPE = Float64Array.from(W, (w) => Math.exp(-(w - 400) / 45));
+/** The yellowing's e-folding width from 400 nm towards the red (object.json's substrateYellowing.decayNm). */
+export const YELLOWING_DECAY_NM = 45;
+const YELLOWING_SHAPE = Float64Array.from(W, (w) => Math.exp(-(w - 400) / YELLOWING_DECAY_NM));
 
 /** Log-normal rate multipliers (mean 1) at 8 Gauss-Hermite nodes, for the swatch's average. */
 function rateQuadrature(sigma: number): { m: Float64Array; w: Float64Array } {
@@ -326,12 +328,34 @@ export interface RichObject {
     regions: { id: string; fugitive: boolean; mockups: string[]; spectra: string; hyperspectral: string }[];
     mockups: { id: string; fibre: string }[];
     spectra: { id: string; path: string; series: { column: string; ageingHours: number }[]; dyes: { id: string; path: string }[] }[];
-    ageing: { illuminanceLux: number; hours: number; display: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number } };
+    ageing: {
+      illuminanceLux: number;
+      hours: number;
+      display: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number };
+      substrateYellowing?: SubstrateYellowingRecord;
+    };
     hyperspectral: { id: string; protected: boolean }[];
   };
   readonly texts: Record<string, string>;
   /** The endmember spectra as the CSVs hold them (unaged swatches of each fibre state, on W). */
   readonly endmemberSpectra: Float64Array[];
+}
+
+/** object.json's ageing.substrateYellowing. */
+export interface SubstrateYellowingRecord {
+  ageYears: number;
+  ksAt400NmPerYear: number;
+  decayNm: number;
+  source: string;
+}
+
+/**
+ * Issue 13 item 5: the world's substrate yellowing as object.json states it, a term of its own: the
+ * world's rate and age, as a museum would give them from the literature or a dated undyed area. The
+ * app reads them in single-constant K/S; the world adds them to the two-constant K of each thread.
+ */
+export function substrateYellowingRecord(world: RichWorld): SubstrateYellowingRecord {
+  return { ageYears: world.spec.ageYears, ksAt400NmPerYear: world.spec.yellowingPerYear, decayNm: YELLOWING_DECAY_NM, source: "the demo world's own rate" };
 }
 
 /** Builds the object the app reads: unaged swatches of each fibre state, the ageing series, the detail. */
@@ -357,7 +381,7 @@ export function buildRichObject(world: RichWorld, pixelMm: number): RichObject {
     regions: [{ id: 'ground', fugitive: true, mockups: mockupIds, spectra: `${stem}-ageing`, hyperspectral: 'detail' }],
     mockups: mockupIds.map((id) => ({ id, fibre: g.info.fibre })),
     spectra: [{ id: `${stem}-ageing`, path: seriesPath, series: g.ageing.seriesHours.map((h) => ({ column: `h${h}`, ageingHours: h })), dyes }],
-    ageing: { illuminanceLux: g.ageing.illuminanceLux, hours: g.ageing.hours, display: { ...g.ageing.display } },
+    ageing: { illuminanceLux: g.ageing.illuminanceLux, hours: g.ageing.hours, display: { ...g.ageing.display }, substrateYellowing: substrateYellowingRecord(world) },
     hyperspectral: [{ id: 'detail', protected: true }],
   };
   return { world, detail: renderRichDetail(world, pixelMm), manifest, texts, endmemberSpectra };

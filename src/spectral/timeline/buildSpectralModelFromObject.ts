@@ -13,7 +13,7 @@ import type { SaundersonConstants } from '../kubelkaMunk/saunderson';
 import type { EndmemberInput } from './endmemberSet';
 import { arealSeriesChangeRmse, holdsFromCoefficients, ksBasis, MOCKUP_DYE_SHARE, swatchUnitKs, withSeriesProduct, type KsComposition, type Mixing } from './ksDetail';
 import type { TodayDoseOptions } from './estimateTodayDose';
-import { buildSpectralModel, DEFAULT_DISPLAY, type AgeingSpectrumStep, type SpectralModel } from './spectralModel';
+import { buildSpectralModel, DEFAULT_DISPLAY, type AgeingSpectrumStep, type SpectralModel, type SubstrateYellowingInput } from './spectralModel';
 
 // The parts of object.json read here, structurally (src/spectral may not import src/dataset): an
 // ObjectManifest from validateObject fits these types as it is.
@@ -23,6 +23,7 @@ export interface AgeingSpec {
   equivalence?: { hours: number; displayYears: number };
   display?: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number };
   spectralWeighting?: { lamp: DoseLight; display: DoseLight; bPerNm: number; source?: string };
+  substrateYellowing?: { ageYears: number; ksAt400NmPerYear: number; decayNm: number; source?: string };
 }
 export type DoseLight = { kelvin: number; locus: 'planckian' | 'daylight' } | { cie: string };
 export interface SpectraSpec {
@@ -121,6 +122,14 @@ export function ageingDoseLuxHours(ageing: AgeingSpec | undefined, hours: number
     return equivalentDose({ hours: ageing.equivalence.hours, displayYears: ageing.equivalence.displayYears, display }, hours);
   }
   throw new Error('ageing: neither illuminanceLux nor an equivalence is given, so the ageing steps have no light dose');
+}
+
+/** object.json's yellowing (K/S per year falling exponentially from 400 nm) on the cube's bands. */
+export function substrateYellowingOf(ageing: AgeingSpec | undefined, wavelengthsNm: ArrayLike<number>): SubstrateYellowingInput | undefined {
+  const y = ageing?.substrateYellowing;
+  if (!y) return undefined;
+  const w = Float64Array.from(wavelengthsNm);
+  return { wavelengthsNm: w, ksPerYear: Float64Array.from(w, (l) => y.ksAt400NmPerYear * Math.exp(-(l - 400) / y.decayNm)), ageYears: y.ageYears, source: y.source };
 }
 
 function seriesSteps(spec: SpectraSpec, text: string, ageing: AgeingSpec | undefined): AgeingSpectrumStep[] {
@@ -281,6 +290,7 @@ export function buildSpectralModelFromObject(
     protectedEvidence: isProtected && today.unfaded === 'percentile' ? `the hyperspectral detail ${JSON.stringify(hsi!.id)}` : undefined,
     mixing: requested,
     saunderson: options.saunderson,
+    substrateYellowing: substrateYellowingOf(manifest.ageing, loaded.cube.wavelengths),
   });
   // Areas won with the areal dye composition, under which K/S has no swatch per dye: the choice
   // still reports how well K/S, with its own composition, reproduced the series.

@@ -10,7 +10,7 @@ import { ksPixelXyz } from './ksDetail';
 import { KsStepper } from './ksStepper';
 import { lightBandTristimulus, lightTristimulus, type BandTristimulus, type LightOptions, type LightTristimulus } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
-import { doseAtYears } from './timelineDose';
+import { ageAtYears, doseAtYears } from './timelineDose';
 
 export interface DetailColourStats {
   tYears: number;
@@ -218,10 +218,10 @@ function regionLabSumsKs(model: SpectralModel, bandWeights: BandTristimulus, whi
 }
 
 /** The region's Lab sums at a dose (and band scale) under the light, in the model's own mixing. */
-function labSumsAt(model: SpectralModel, table: LightTristimulus, light: IlluminantOption, lightOptions: LightOptions, dose: number, scale?: Float64Array): Float64Array {
+function labSumsAt(model: SpectralModel, table: LightTristimulus, light: IlluminantOption, lightOptions: LightOptions, dose: number, scale?: Float64Array, ageYears?: number): Float64Array {
   if (model.ks) {
     const scratch = ksScratchFor(model);
-    scratch.stepper.prepare(dose, scale);
+    scratch.stepper.prepare(dose, scale, ageYears);
     return regionLabSumsKs(model, lightBandTristimulus(model, light, lightOptions), table.whiteXyz, scratch);
   }
   const scratch = scratchFor(model);
@@ -262,7 +262,7 @@ export function detailColourStats(
     table.today = today;
   }
   const dose = doseAtYears(model, tYears, display);
-  out.meanChroma = writeStats(labSumsAt(model, table, light, lightOptions, dose), n, out.meanLab, out.sdLab);
+  out.meanChroma = writeStats(labSumsAt(model, table, light, lightOptions, dose, undefined, ageAtYears(model, tYears, display)), n, out.meanLab, out.sdLab);
   out.tYears = tYears;
   out.doseLuxHours = dose;
   out.extrapolated = dose > model.maxMeasuredDoseLuxHours;
@@ -315,7 +315,7 @@ export function detailColourBand(
   const table = lightTristimulus(model, light, lightOptions);
   const n = model.regionPixels.length;
   const edge = (scale: Float64Array): number => {
-    writeStats(labSumsAt(model, table, light, lightOptions, dose, scale), n, bandMean, bandSd);
+    writeStats(labSumsAt(model, table, light, lightOptions, dose, scale, ageAtYears(model, tYears, display)), n, bandMean, bandSd);
     return deltaE2000(bandMean, stats.todayMeanLab);
   };
   const a = edge(lowScale);

@@ -7,7 +7,7 @@ import { ksPixelXyz } from './ksDetail';
 import { KsStepper } from './ksStepper';
 import { lightBandTristimulus, lightTristimulus, type LightOptions } from './lightTristimulus';
 import type { SpectralModel } from './spectralModel';
-import { doseAtYears } from './timelineDose';
+import { ageAtYears, doseAtYears } from './timelineDose';
 
 // A module constant, not the imported binding: under tsx an import can be a getter per call.
 const toSrgb = linearToSrgb;
@@ -35,7 +35,7 @@ export function detailImageSrgb(
   const group = model.pixelDoses.group;
   // Areal: abundances moved and remixed; Kubelka-Munk: concentrations moved, through K/S to the spectrum.
   const stepper = model.ks ? null : new AbundanceStepper(model).prepare(dose);
-  const ksStepper = model.ks ? new KsStepper(model).prepare(dose) : null;
+  const ksStepper = model.ks ? new KsStepper(model).prepare(dose, undefined, ageAtYears(model, tYears, display)) : null;
   const bandWeights = model.ks ? lightBandTristimulus(model, light, lightOptions) : null;
   const a = new Float64Array(model.ks ? model.ks.composition.unitKs.length : k);
   const pixelXyz = new Float64Array(3);

@@ -11,6 +11,7 @@ import { ksPixelXyz } from './ksDetail';
 import { KsStepper, moveConcentrations } from './ksStepper';
 import { lightBandTristimulus, lightTristimulus, type LightOptions } from './lightTristimulus';
 import { transitionMatrix } from './stateTransition';
+import { ageAtDose } from './timelineDose';
 import type { SpectralModel } from './spectralModel';
 
 /** Samples on the curve: the shader's uniform array holds this many. */
@@ -120,11 +121,14 @@ export function regionFadingCurve(
   const pixelXyz = new Float64Array(3);
   const ksColourAt = (share: number): [number, number, number] => {
     for (let d = 0; d < dyes.length; d++) ratios[d] = survivalAt(dyes[d], share * d0);
+    // The yellowing follows the object's age at that share of its dose (a texel's own exposure
+    // does not change its calendar age: the curve, one function of the share, can only approximate that).
+    const age = model.yellowing?.applied ? ageAtDose(model, share * d0) : undefined;
     const { pixels, c: madeC } = made_!;
     xyz[0] = xyz[1] = xyz[2] = 0;
     for (let i = 0; i < pixels.length; i++) {
       for (let j = 0; j < basis; j++) c[j] = madeC[i * basis + j];
-      moveConcentrations(ks!.composition, c, ratios, 0, null);
+      moveConcentrations(ks!.composition, c, ratios, 0, null, age);
       ksPixelXyz(ks!, pixels[i], c, bandWeights!, pixelXyz);
       xyz[0] += pixelXyz[0] / pixels.length;
       xyz[1] += pixelXyz[1] / pixels.length;

@@ -13,12 +13,14 @@ export type {
   DyeAmountSeries,
   MadeFrom,
   SpectralModel,
+  SubstrateYellowing,
+  SubstrateYellowingInput,
   UnmixedAgeingStep,
 } from './spectralModel';
 export { buildSpectralModel, withTodayDose, dyeAmounts, DEFAULT_DISPLAY } from './spectralModel';
 export type { TodayDoseOptions, TodayDoseEstimate, DyeTodayEstimate } from './estimateTodayDose';
 export { DYE_DISAGREEMENT_FACTOR, estimateTodayDose } from './estimateTodayDose';
-export { doseAtYears, yearsSinceMade, survivalRatios } from './timelineDose';
+export { ageAtDose, ageAtYears, doseAtYears, yearsSinceMade, survivalRatios } from './timelineDose';
 export { abundancesAt } from './abundancesAt';
 export type { Adaptation, LightOptions, LightTristimulus } from './lightTristimulus';
 export { lightTristimulus } from './lightTristimulus';
@@ -33,7 +35,7 @@ export type {
   SpectralModelFromObjectOptions,
   ObjectManifest as SpectralObjectManifest,
 } from './buildSpectralModelFromObject';
-export { buildSpectralModelFromObject, ageingDoseLuxHours, doseLightSpd } from './buildSpectralModelFromObject';
+export { buildSpectralModelFromObject, ageingDoseLuxHours, doseLightSpd, substrateYellowingOf } from './buildSpectralModelFromObject';
 export type { DoseLight } from './buildSpectralModelFromObject';
 export type { FadingCurve } from './fadingCurve';
 export { regionFadingCurve, FADING_CURVE_SAMPLES } from './fadingCurve';

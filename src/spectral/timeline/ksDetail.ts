@@ -53,6 +53,14 @@ export interface KsComposition {
    * baseline below the unaged mockup, so a pixel less changed than the mockup still has an amount >= 0.
    */
   baselineKs?: Float64Array;
+  /**
+   * The substrate's yellowing (issue 13 item 5), the last basis entry of a detail's composition:
+   * unitKs[basisIndex] is the K/S added per calendar year and a pixel's "concentration" of it is the
+   * object's age in years. It is not solved from the pixel (the age is known: buildKsDetail puts
+   * today's age in and takes its K/S off before unmixing the dyes), and moves with calendar time,
+   * not with light. Absent or null: none.
+   */
+  yellowing?: { basisIndex: number } | null;
 }
 
 /** The K/S every basis amount is counted from: the substrate's, plus the composition's baseline. */
@@ -208,29 +216,48 @@ export interface KsDetail {
   rmse: Float32Array;
 }
 
-/** Every pixel of the cube unmixed in K/S (with shade), with its own K/S today. */
-export function buildKsDetail(cube: HyperCube, composition: KsComposition, substrate: Float64Array, saunderson?: SaundersonConstants): KsDetail {
+/**
+ * Every pixel of the cube unmixed in K/S (with shade), with its own K/S today. With a yellowing
+ * term the substrate is taken as aged by ageYears (its K/S raised by ageYears x ksPerYear) while the
+ * dyes are unmixed, so the yellowing is not read as dye, and the term joins the basis (last) at
+ * that age.
+ */
+export function buildKsDetail(
+  cube: HyperCube,
+  dyeComposition: KsComposition,
+  substrate: Float64Array,
+  saunderson?: SaundersonConstants,
+  yellowing?: { ksPerYear: Float64Array; ageYears: number },
+): KsDetail {
   const bands = cube.bands;
+  const solved = dyeComposition.unitKs.length;
+  const composition: KsComposition = yellowing
+    ? { ...dyeComposition, unitKs: [...dyeComposition.unitKs, yellowing.ksPerYear], yellowing: { basisIndex: solved } }
+    : dyeComposition;
   const basis = composition.unitKs.length;
+  const unmixBaseline = yellowing
+    ? Float64Array.from(yellowing.ksPerYear, (v, b) => yellowing.ageYears * v + (dyeComposition.baselineKs ? dyeComposition.baselineKs[b] : 0))
+    : dyeComposition.baselineKs;
   const pixels = cube.width * cube.height;
   // Bands weighted by K/S's noise gain at the cube's mean reflectance (ksBandWeights).
   const mean = new Float64Array(bands);
   for (let p = 0; p < pixels; p++) for (let b = 0; b < bands; b++) mean[b] += cube.data[p * bands + b] / pixels;
-  const u = new KsUnmixer({ unitKs: composition.unitKs, substrate, saunderson, baselineKs: composition.baselineKs, bandWeights: ksBandWeights(mean), warmStart: true });
+  const u = new KsUnmixer({ unitKs: dyeComposition.unitKs, substrate, saunderson, baselineKs: unmixBaseline, bandWeights: ksBandWeights(mean), warmStart: true });
   const concentrations = new Float32Array(pixels * basis);
   const shade = new Float32Array(pixels);
   const rmse = new Float32Array(pixels);
   const ownKs = new Float32Array(pixels * bands);
-  const substrateKs = baseKs(composition, substrate, saunderson);
+  const substrateKs = baseKs(dyeComposition, substrate, saunderson);
   const unitKsFlat = new Float64Array(basis * bands);
   composition.unitKs.forEach((k, i) => unitKsFlat.set(k, i * bands));
-  const c = new Float64Array(basis);
+  const c = new Float64Array(solved);
   const data = cube.data;
   for (let p = 0; p < pixels; p++) {
     const s = u.solve(data, p * bands, c);
     shade[p] = s;
     rmse[p] = u.lastRmse;
-    for (let i = 0; i < basis; i++) concentrations[p * basis + i] = c[i];
+    for (let i = 0; i < solved; i++) concentrations[p * basis + i] = c[i];
+    if (yellowing) concentrations[p * basis + solved] = yellowing.ageYears;
     for (let b = 0; b < bands; b++) ownKs[p * bands + b] = toKs(data[p * bands + b] / s, saunderson);
   }
   return { composition, saunderson, bands, substrateKs, unitKsFlat, concentrations, shade, ownKs, rmse };

@@ -63,6 +63,32 @@ export interface BuildSpectralModelInput {
   mixing?: 'auto' | Mixing;
   /** Saunderson surface constants for the K/S path (default none: the measured reflectance is the body's). */
   saunderson?: SaundersonConstants;
+  /**
+   * Slow yellowing of the substrate itself with calendar time (issue 13 item 5), light-independent
+   * and kept apart from the dyes' rates: a K/S spectrum added per year. Applied in Kubelka-Munk
+   * mixing only (it is a K/S term); with areal mixing the model records it as not applied.
+   */
+  substrateYellowing?: SubstrateYellowingInput;
+}
+
+/** The substrate's yellowing: K/S added per calendar year on wavelengthsNm, and the object's age at the scan. */
+export interface SubstrateYellowingInput {
+  wavelengthsNm: ArrayLike<number>;
+  ksPerYear: ArrayLike<number>;
+  /** Years from "as made" to the scan (today); >= 0. */
+  ageYears: number;
+  /** Where the rate comes from (plain text, for "about the model"). */
+  source?: string;
+}
+
+/** The yellowing term as the model holds it. */
+export interface SubstrateYellowing {
+  /** K/S per calendar year on the model's bands. */
+  ksPerYear: Float64Array;
+  ageYearsToday: number;
+  /** False where the model's mixing is areal (the term is then left out, and said so). */
+  applied: boolean;
+  source?: string;
 }
 
 /** Which mixing the model uses and how well each reproduced the ageing series (reflectance RMSE, mean over the steps). */
@@ -132,6 +158,8 @@ export interface SpectralModel {
   maxMeasuredDoseLuxHours: number;
   display: DisplayConditions;
   transitions: StateTransitions;
+  /** The substrate's yellowing with calendar time, when object.json gives it; null otherwise. */
+  yellowing: SubstrateYellowing | null;
   /** Colour tables per light, filled on first use. */
   lightCache: Map<string, unknown>;
   lightCacheBySpd: WeakMap<object, unknown>;

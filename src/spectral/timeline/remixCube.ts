@@ -9,14 +9,14 @@ import { remix } from '../remix';
 import { abundancesAt } from './abundancesAt';
 import { ksPixelSpectrum } from './ksDetail';
 import { KsStepper } from './ksStepper';
-import { doseAtYears } from './timelineDose';
+import { ageAtYears, doseAtYears } from './timelineDose';
 import type { SpectralModel } from './spectralModel';
 
 export function remixCube(model: SpectralModel, tYears: number, display: DisplayConditions = model.display): HyperCube {
   let data: Float32Array;
   if (model.ks) {
     // Kubelka-Munk: each pixel's measured spectrum times the model's change (at today the cube itself).
-    const stepper = new KsStepper(model).prepare(doseAtYears(model, tYears, display));
+    const stepper = new KsStepper(model).prepare(doseAtYears(model, tYears, display), undefined, ageAtYears(model, tYears, display));
     const pixels = model.width * model.height;
     const c = new Float64Array(stepper.basis);
     const spectrum = new Float64Array(model.bands);

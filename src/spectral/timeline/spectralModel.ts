@@ -15,9 +15,9 @@ import { arealSeriesChangeRmse, buildKsDetail, givenKsComposition, withSeriesPro
 import { estimateTodayDose } from './estimateTodayDose';
 import { computePixelDoses } from './pixelDoses';
 import { buildStateTransitions } from './stateTransition';
-import type { AgeingSpectrumStep, BuildSpectralModelInput, MadeFrom, MixingChoice, SpectralModel, UnmixedAgeingStep } from './modelTypes';
+import type { AgeingSpectrumStep, BuildSpectralModelInput, MadeFrom, MixingChoice, SpectralModel, SubstrateYellowing, UnmixedAgeingStep } from './modelTypes';
 
-export type { AgeingEvidence, AgeingSpectrumStep, BuildSpectralModelInput, DyeAmountSeries, MadeFrom, MixingChoice, SpectralModel, UnmixedAgeingStep } from './modelTypes';
+export type { AgeingEvidence, AgeingSpectrumStep, BuildSpectralModelInput, DyeAmountSeries, MadeFrom, MixingChoice, SpectralModel, SubstrateYellowing, SubstrateYellowingInput, UnmixedAgeingStep } from './modelTypes';
 export { dyeAmounts } from './dyeAmounts';
 export { DEFAULT_DISPLAY } from '../displayDose';
 
@@ -55,6 +55,21 @@ function unmixAgeingSpectra(cube: HyperCube, endmembers: readonly Endmember[], s
     abundances: Float64Array.from(result.abundances.subarray(i * k, i * k + k)),
     rmse: result.rmse[i],
   }));
+}
+
+/** The yellowing input on the cube's bands, checked. */
+function yellowingOnBands(cube: HyperCube, input: NonNullable<BuildSpectralModelInput['substrateYellowing']>, applied: boolean): SubstrateYellowing {
+  if (!(Number.isFinite(input.ageYears) && input.ageYears >= 0)) throw new RangeError(`substrateYellowing.ageYears must be a finite number >= 0, got ${input.ageYears}`);
+  let ksPerYear: Float64Array;
+  try {
+    ksPerYear = resampleSpectrum(input.wavelengthsNm, input.ksPerYear, cube.wavelengths);
+  } catch (error) {
+    throw new RangeError(`substrateYellowing.ksPerYear: ${(error as Error).message}`, { cause: error });
+  }
+  ksPerYear.forEach((v, b) => {
+    if (!(Number.isFinite(v) && v >= 0)) throw new RangeError(`substrateYellowing.ksPerYear at ${cube.wavelengths[b]} nm is ${v}: K/S added per year must be finite and >= 0`);
+  });
+  return { ksPerYear, ageYearsToday: input.ageYears, applied, source: input.source };
 }
 
 function resampleSpectrumOnto(step: AgeingSpectrumStep, wavelengths: Float64Array): Float64Array {
@@ -122,10 +137,13 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
   const mixing = mixingChoice.mixing;
 
   const { abundances: abundancesToday, rmse: rmseToday } = unmix(cube, endmembers.map((e) => e.values), { method });
-  const ks = mixing === 'ks' ? buildKsDetail(cube, composition!, endmembers[substrateIndex].values, saunderson) : null;
+  const yellowing = input.substrateYellowing ? yellowingOnBands(cube, input.substrateYellowing, mixing === 'ks') : null;
+  const ks = mixing === 'ks'
+    ? buildKsDetail(cube, composition!, endmembers[substrateIndex].values, saunderson, yellowing ? { ksPerYear: yellowing.ksPerYear, ageYears: yellowing.ageYearsToday } : undefined)
+    : null;
   const pixelDyeAmounts = new Float32Array(pixels * dyeCount);
   if (ks) {
-    const basis = composition!.unitKs.length;
+    const basis = ks.composition.unitKs.length;
     for (let p = 0; p < pixels; p++) for (let d = 0; d < dyeCount; d++) pixelDyeAmounts[p * dyeCount + d] = ks.concentrations[p * basis + composition!.fugitiveBasis[d]];
   } else {
     const scratch = new Float64Array(dyeCount);
@@ -159,7 +177,7 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
     const fugitive = new Set(ks.composition.fugitiveBasis);
     const other = (p: number): number => {
       let o = 0;
-      for (let i = 0; i < basis; i++) if (!fugitive.has(i) && i !== ks.composition.product?.basisIndex) o += ks.concentrations[p * basis + i];
+      for (let i = 0; i < basis; i++) if (!fugitive.has(i) && i !== ks.composition.product?.basisIndex && i !== ks.composition.yellowing?.basisIndex) o += ks.concentrations[p * basis + i];
       return o;
     };
     const sums: number[] = [];
@@ -213,6 +231,7 @@ export function buildSpectralModel(input: BuildSpectralModelInput): SpectralMode
     maxMeasuredDoseLuxHours: Math.min(...dyes.map((c) => c.maxMeasuredDoseLuxHours)),
     display: { ...(input.display ?? DEFAULT_DISPLAY) },
     transitions: buildStateTransitions(endmembers, dyeIds, substrateIndex),
+    yellowing,
     lightCache: new Map(),
     lightCacheBySpd: new WeakMap(),
   };

@@ -13,6 +13,30 @@ export function doseAtYears(model: DoseModel, tYears: number, display: DisplayCo
   return Math.max(0, model.todayDoseLuxHours + doseFromDisplay(display, tYears));
 }
 
+type AgeModel = Pick<SpectralModel, 'todayDoseLuxHours' | 'display' | 'yellowing'>;
+
+/**
+ * The object's calendar age (years since made) at the object's dose, for the substrate's yellowing:
+ * into the future today's age plus the years the extra dose takes at the display conditions; into
+ * the past in proportion to the dose (light and years taken to have accrued together, so "as made",
+ * dose 0, is age 0). Undefined when the model has no yellowing term.
+ */
+export function ageAtDose(model: AgeModel, doseLuxHours: number, display: DisplayConditions = model.display): number | undefined {
+  const y = model.yellowing;
+  if (!y) return undefined;
+  const d0 = model.todayDoseLuxHours;
+  if (doseLuxHours > d0) return y.ageYearsToday + yearsFromDose(display, doseLuxHours - d0);
+  return d0 > 0 ? (y.ageYearsToday * Math.max(0, doseLuxHours)) / d0 : y.ageYearsToday;
+}
+
+/** The object's age at tYears from today (ageAtDose of doseAtYears; exactly today's age + t into the future). */
+export function ageAtYears(model: AgeModel, tYears: number, display: DisplayConditions = model.display): number | undefined {
+  const y = model.yellowing;
+  if (!y) return undefined;
+  if (tYears >= 0) return y.ageYearsToday + tYears;
+  return ageAtDose(model, doseAtYears(model, tYears, display), display);
+}
+
 /** Years from "as made" (dose 0) to today at these display conditions. */
 export function yearsSinceMade(model: DoseModel, display: DisplayConditions = model.display): number {
   return yearsFromDose(display, model.todayDoseLuxHours);

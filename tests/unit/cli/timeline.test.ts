@@ -40,6 +40,8 @@ describe('fadeatlas timeline', () => {
     expect(r.dyes.map((d) => d.id).sort()).toEqual(id === 'kimono' ? ['indigo', 'yellow'] : ['turquoise']);
     expect(r.todayDoseLuxHours).toBeGreaterThan(0);
     expect(r.madeFrom.kind).toBe('protected');
+    // The demo objects state their substrate's yellowing (issue 13 item 5): applied, at the world's age.
+    expect(r.yellowing).toEqual({ ageYears: id === 'kimono' ? 32 : 137, applied: true });
     expect(r.predictions.map((p) => p.years)).toEqual([...REPORT_YEARS]);
     for (const p of r.predictions) {
       expect(p.lower).toBeLessThanOrEqual(p.deltaE00 + 1e-9);
@@ -68,6 +70,7 @@ describe('fadeatlas timeline', () => {
     });
     expect(code, stderr).toBe(0);
     expect(stderr).toMatch(/dyes read as Kubelka-Munk concentrations/);
+    expect(stderr).toMatch(/made: from light-protected evidence [^\n]*, without the substrate's yellowing \(a term of its own; 137 years old at the scan\)/);
     expect(stderr).toMatch(/\+100 y \d+\.\d\d \(/);
     const parsed = JSON.parse(stdout);
     expect(parsed.id).toBe('dress');
