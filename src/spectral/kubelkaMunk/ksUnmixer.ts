@@ -66,7 +66,18 @@ export class KsUnmixer {
   private readonly tMax: number;
   private readonly substrateR: Float64Array;
   private readonly brightness: number;
+  /** 1 / (brightness x substrate reflectance) per band: the brightness bound by multiplication. */
+  private readonly inverseBrightest: Float64Array;
   private readonly warmStart: boolean;
+  /**
+   * The weighted unit K/S band-major, padded to groups of 4 per band (wide[band * 4 groups + i],
+   * zeros past k): the band passes accumulate 4 dyes at a time in scalars, not k array stores per band.
+   */
+  private readonly wide: Float64Array;
+  private readonly groups: number;
+  /** y and y' per band, for the groups past the first (more than 4 dyes). */
+  private readonly ys: Float64Array;
+  private readonly yps: Float64Array;
   /** Band passes made so far (evaluations), for the benchmarks. */
   passes = 0;
   private readonly b: Float64Array;
@@ -105,7 +116,13 @@ export class KsUnmixer {
     this.brightness = options.substrateBrightness ?? 1.1;
     this.warmStart = options.warmStart ?? false;
     if (!(this.brightness > 0)) throw new RangeError(`substrateBrightness (${this.brightness}) must be above 0`);
+    this.inverseBrightest = Float64Array.from(this.substrateR, (r) => 1 / (this.brightness * r));
     const k = this.k;
+    this.groups = Math.max(1, Math.ceil(k / 4));
+    this.wide = new Float64Array(bands * this.groups * 4);
+    for (let band = 0; band < bands; band++) for (let i = 0; i < k; i++) this.wide[band * this.groups * 4 + i] = this.system.rows[i][band];
+    this.ys = new Float64Array(bands);
+    this.yps = new Float64Array(bands);
     this.b = new Float64Array(k);
     this.bd = new Float64Array(k);
     this.z = new Float64Array(k);
@@ -117,23 +134,31 @@ export class KsUnmixer {
 
   /**
    * One pass over the bands at brightening t = 1 / shade: b = E^T y, bd = E^T y', and the sums,
-   * with y = K/S(t R) - K/S_substrate and y' = dy/dt.
+   * with y = K/S(t R) - K/S_substrate and y' = dy/dt. The basis is read 4 dyes at a time from the
+   * padded band-major copy, into scalar accumulators; with more than 4 dyes y and y' are kept per
+   * band and the further groups of 4 take a pass each.
    */
   private evaluate(data: ArrayLike<number>, offset: number, t: number, b: Float64Array, bd: Float64Array): void {
-    const k = this.k;
-    const rows = this.system.rows;
+    const wide = this.wide;
     const sub = this.substrateKs;
+    const weights = this.weights;
     const sa = this.saunderson;
     const surface = sa ? (sa.specularExcluded ? 0 : sa.k1) : 0;
     const a = sa ? (1 - sa.k1) * (1 - sa.k2) : 1;
     const k2 = sa ? sa.k2 : 0;
+    const bands = this.bands;
+    const groups = this.groups;
+    const keep = groups > 1;
+    const ys = this.ys;
+    const yps = this.yps;
     this.passes++;
-    b.fill(0);
-    bd.fill(0);
+    let b0 = 0, b1 = 0, b2 = 0, b3 = 0;
+    let d0 = 0, d1 = 0, d2 = 0, d3 = 0;
     let yy = 0;
     let yd = 0;
     let dd = 0;
-    for (let band = 0; band < this.bands; band++) {
+    const stride = groups * 4;
+    for (let band = 0; band < bands; band++) {
       const observed = data[offset + band];
       let ri: number;
       let dri: number;
@@ -141,7 +166,7 @@ export class KsUnmixer {
         const x = t * observed - surface;
         const denominator = a + k2 * x;
         ri = x / denominator;
-        dri = ((a / (denominator * denominator)) * observed);
+        dri = (a / (denominator * denominator)) * observed;
       } else {
         ri = t * observed;
         dri = observed;
@@ -154,42 +179,107 @@ export class KsUnmixer {
         ri = 1;
         dri = 0;
       }
+      // K/S = (1 - R)^2 / 2R and its slope -(1 - R^2) / 2R^2, with one division.
+      const half = 0.5 / ri;
       const one = 1 - ri;
-      const w = this.weights[band];
-      const y = ((one * one) / (2 * ri) - sub[band]) * w;
-      const yp = (-(1 - ri * ri) / (2 * ri * ri)) * dri * w;
+      const w = weights[band];
+      const y = (one * one * half - sub[band]) * w;
+      const yp = -(1 - ri * ri) * half * half * 2 * dri * w;
       yy += y * y;
       yd += y * yp;
       dd += yp * yp;
-      for (let i = 0; i < k; i++) {
-        const e = rows[i][band];
-        b[i] += e * y;
-        bd[i] += e * yp;
+      const o = band * stride;
+      const e0 = wide[o];
+      const e1 = wide[o + 1];
+      const e2 = wide[o + 2];
+      const e3 = wide[o + 3];
+      b0 += e0 * y;
+      b1 += e1 * y;
+      b2 += e2 * y;
+      b3 += e3 * y;
+      d0 += e0 * yp;
+      d1 += e1 * yp;
+      d2 += e2 * yp;
+      d3 += e3 * yp;
+      if (keep) {
+        ys[band] = y;
+        yps[band] = yp;
       }
     }
     this.yy = yy;
     this.yd = yd;
     this.dd = dd;
+    this.store(0, b, b0, b1, b2, b3);
+    this.store(0, bd, d0, d1, d2, d3);
+    for (let g = 1; g < groups; g++) {
+      b0 = b1 = b2 = b3 = d0 = d1 = d2 = d3 = 0;
+      for (let band = 0; band < bands; band++) {
+        const o = band * stride + g * 4;
+        const y = ys[band];
+        const yp = yps[band];
+        b0 += wide[o] * y;
+        b1 += wide[o + 1] * y;
+        b2 += wide[o + 2] * y;
+        b3 += wide[o + 3] * y;
+        d0 += wide[o] * yp;
+        d1 += wide[o + 1] * yp;
+        d2 += wide[o + 2] * yp;
+        d3 += wide[o + 3] * yp;
+      }
+      this.store(g * 4, b, b0, b1, b2, b3);
+      this.store(g * 4, bd, d0, d1, d2, d3);
+    }
+  }
+
+  /** out[from .. from + 4) = the four sums, as far as the basis goes. */
+  private store(from: number, out: Float64Array, s0: number, s1: number, s2: number, s3: number): void {
+    const k = this.k;
+    if (from < k) out[from] = s0;
+    if (from + 1 < k) out[from + 1] = s1;
+    if (from + 2 < k) out[from + 2] = s2;
+    if (from + 3 < k) out[from + 3] = s3;
   }
 
   /** evaluate() at t = 1 without the derivative sums: all a fully lit pixel needs. */
   private evaluateLit(data: ArrayLike<number>, offset: number, b: Float64Array): void {
-    const k = this.k;
-    const rows = this.system.rows;
+    const wide = this.wide;
     const sub = this.substrateKs;
+    const weights = this.weights;
     const sa = this.saunderson;
-    b.fill(0);
+    const bands = this.bands;
+    const groups = this.groups;
+    const ys = this.ys;
+    const stride = groups * 4;
+    let b0 = 0, b1 = 0, b2 = 0, b3 = 0;
     let yy = 0;
-    for (let band = 0; band < this.bands; band++) {
+    for (let band = 0; band < bands; band++) {
       let ri = sa ? internalReflectance(data[offset + band], sa) : data[offset + band];
       if (ri < MIN_REFLECTANCE) ri = MIN_REFLECTANCE;
       else if (ri > 1) ri = 1;
       const one = 1 - ri;
-      const y = ((one * one) / (2 * ri) - sub[band]) * this.weights[band];
+      const y = ((one * one) / (2 * ri) - sub[band]) * weights[band];
       yy += y * y;
-      for (let i = 0; i < k; i++) b[i] += rows[i][band] * y;
+      const o = band * stride;
+      b0 += wide[o] * y;
+      b1 += wide[o + 1] * y;
+      b2 += wide[o + 2] * y;
+      b3 += wide[o + 3] * y;
+      ys[band] = y;
     }
     this.yy = yy;
+    this.store(0, b, b0, b1, b2, b3);
+    for (let g = 1; g < groups; g++) {
+      b0 = b1 = b2 = b3 = 0;
+      for (let band = 0; band < bands; band++) {
+        const o = band * stride + g * 4;
+        const y = ys[band];
+        b0 += wide[o] * y;
+        b1 += wide[o + 1] * y;
+        b2 += wide[o + 2] * y;
+        b3 += wide[o + 3] * y;
+      }
+      this.store(g * 4, b, b0, b1, b2, b3);
+    }
   }
 
   /** ||y - E c||^2 from the Gram-domain pieces. */
@@ -227,10 +317,18 @@ export class KsUnmixer {
     // The brightest the pixel may be made: no band above substrateBrightness x the substrate.
     let tMax = this.tMax;
     if (Number.isFinite(this.brightness)) {
+      // t <= brightness x substrate / observed on every band above 2 %: one division, at the band
+      // whose observed / (brightness x substrate) is largest.
+      const inverse = this.inverseBrightest;
+      let worst = 0;
       for (let band = 0; band < this.bands; band++) {
         const observed = data[offset + band];
-        if (observed > 0.02) tMax = Math.min(tMax, (this.brightness * this.substrateR[band]) / observed);
+        if (observed > 0.02) {
+          const v = observed * inverse[band];
+          if (v > worst) worst = v;
+        }
       }
+      if (worst > 0) tMax = Math.min(tMax, 1 / worst);
       tMax = Math.max(tMax, this.tMin);
     }
     if (this.warmStart && this.lastShade > 0) t = 1 / this.lastShade;

@@ -281,6 +281,7 @@ export function ksPixelSpectrum(ks: KsDetail, p: number, c: ArrayLike<number>, o
 }
 
 let deltaScratch = new Float64Array(8);
+let movedScratch = new Int32Array(8);
 
 /**
  * Pixel p's XYZ with basis concentrations c under a light given as per-band tristimulus weights
@@ -292,9 +293,18 @@ export function ksPixelXyz(ks: KsDetail, p: number, c: ArrayLike<number>, weight
   const basis = ks.composition.unitKs.length;
   const o = p * bands;
   const s = ks.shade[p];
-  // The change in concentrations, once per pixel (into the scratch below).
+  // The change in concentrations, once per pixel, for the basis entries that change (a dye that
+  // does not fade, or the yellowing at today's age, costs nothing per band).
   const delta = deltaScratch.length >= basis ? deltaScratch : (deltaScratch = new Float64Array(basis));
-  for (let i = 0; i < basis; i++) delta[i] = c[i] - concentrations[p * basis + i];
+  const moved = movedScratch.length >= basis ? movedScratch : (movedScratch = new Int32Array(basis));
+  let m = 0;
+  for (let i = 0; i < basis; i++) {
+    const d = c[i] - concentrations[p * basis + i];
+    if (d !== 0) {
+      delta[m] = d;
+      moved[m++] = i * bands;
+    }
+  }
   const offset = saunderson ? (saunderson.specularExcluded ? 0 : saunderson.k1) : 0;
   const scale = saunderson ? (1 - saunderson.k1) * (1 - saunderson.k2) : 1;
   const k2 = saunderson ? saunderson.k2 : 0;
@@ -304,12 +314,12 @@ export function ksPixelXyz(ks: KsDetail, p: number, c: ArrayLike<number>, weight
   const { xyz: bandXyz, first, end } = weights;
   for (let b = first; b < end; b++) {
     let v = ownKs[o + b];
-    for (let i = 0; i < basis; i++) v += delta[i] * unitKsFlat[i * bands + b];
+    for (let j = 0; j < m; j++) v += delta[j] * unitKsFlat[moved[j] + b];
     const r = v > 0 ? 1 / (1 + v + Math.sqrt(v * v + 2 * v)) : 1;
-    const m = s * (offset + (scale * r) / (1 - k2 * r));
-    X += m * bandXyz[b * 3];
-    Y += m * bandXyz[b * 3 + 1];
-    Z += m * bandXyz[b * 3 + 2];
+    const measured = s * (offset + (scale * r) / (1 - k2 * r));
+    X += measured * bandXyz[b * 3];
+    Y += measured * bandXyz[b * 3 + 1];
+    Z += measured * bandXyz[b * 3 + 2];
   }
   out[0] = X;
   out[1] = Y;
