@@ -16,6 +16,7 @@ import { defaultLocusForKelvin, lightSourceIlluminant, relightMatrix, type Light
 import { fetchBytes } from '../../render/imagePixels';
 import { STRINGS } from '../../ui/strings';
 import type { EvidencePlugin } from './types';
+import { runInSlices } from './slices';
 
 export interface SpectralEvidence {
   /** The object's equivalent light dose today, lux-hours. */
@@ -110,14 +111,15 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
   // The timeline model (and the unmixing it runs) loads only for objects that have spectral evidence.
-  const { buildSpectralModelFromObject, buildTimeline, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await import('../../spectral/timeline');
+  const { buildSpectralModelFromObject, buildTimeline, timelineSteps, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await import('../../spectral/timeline');
   let model: SpectralModel;
   let timeline: Timeline;
   // The model keeps what it needs (abundances, doses); the cube itself is not kept past this call.
   let display = displayOf(manifest);
   try {
     model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionId: region.id });
-    timeline = buildTimeline(model, display);
+    // The timeline's ~300 passes over the detail in slices: the page keeps drawing and answering meanwhile.
+    timeline = await runInSlices(timelineSteps(model, display));
   } catch (e) {
     return { evidence: null, unavailable: (e as Error).message };
   }

@@ -71,6 +71,20 @@ function fillBandGaps(samples: TimelineSample[]): void {
 }
 
 export function buildTimeline(model: SpectralModel, display: DisplayConditions = model.display, options: TimelineOptions = {}): Timeline {
+  const steps = timelineSteps(model, display, options);
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
+}
+
+/**
+ * buildTimeline one sample at a time: the generator yields after each sample's statistics (and each
+ * few bisection steps) and returns the timeline, so a page can build it in slices between frames
+ * (a K/S timeline costs some 300 passes over the detail: about a second on a slow CPU) instead of
+ * blocking its main thread. Nothing is scheduled here; the caller decides when to go on.
+ */
+export function* timelineSteps(model: SpectralModel, display: DisplayConditions = model.display, options: TimelineOptions = {}): Generator<void, Timeline, void> {
   const jnd = options.jndDeltaE ?? 1.6;
   if (!(jnd > 0)) throw new RangeError(`jndDeltaE must be > 0, got ${jnd}`);
   const light = options.light ?? 'D65';
@@ -92,13 +106,18 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
   // The band costs two more passes and a bootstrap percentile per time: it is computed at every
   // BAND_STRIDE-th sample (and today and the ends) and its offsets from the central ΔE00
   // interpolated between them (the band is smooth in time).
-  const samples = years.map((y, i): TimelineSample => {
+  const samples: TimelineSample[] = [];
+  for (let i = 0; i < years.length; i++) {
+    const y = years[i];
     detailColourStats(model, y, display, light, stats);
     const sample = { years: y, doseLuxHours: stats.doseLuxHours, deltaE00: stats.deltaE00VsToday, extrapolated: stats.extrapolated };
-    if (i % BAND_STRIDE !== 0 && i !== years.length - 1 && y !== 0) return { ...sample, deltaE00Lower: NaN, deltaE00Upper: NaN };
-    const band = detailColourBand(model, y, display, light, bandLevel, {}, stats);
-    return { ...sample, deltaE00Lower: band.lower, deltaE00Upper: band.upper };
-  });
+    if (i % BAND_STRIDE !== 0 && i !== years.length - 1 && y !== 0) samples.push({ ...sample, deltaE00Lower: NaN, deltaE00Upper: NaN });
+    else {
+      const band = detailColourBand(model, y, display, light, bandLevel, {}, stats);
+      samples.push({ ...sample, deltaE00Lower: band.lower, deltaE00Upper: band.upper });
+    }
+    yield;
+  }
   fillBandGaps(samples);
 
   // First future crossing of the JND, refined by bisection between the bracketing samples.
@@ -113,6 +132,7 @@ export function buildTimeline(model: SpectralModel, display: DisplayConditions =
       const mid = 0.5 * (lo + hi);
       if (deltaAt(mid) >= jnd) hi = mid;
       else lo = mid;
+      if (it % 2 === 1) yield;
     }
     noticeableAtYears = hi;
     break;

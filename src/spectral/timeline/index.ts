@@ -29,7 +29,7 @@ export { detailColourStats, createDetailColourStats, detailColourBand } from './
 export { detailImageSrgb } from './detailImageSrgb';
 export { remixCube } from './remixCube';
 export type { Timeline, TimelineOptions, TimelineSample } from './buildTimeline';
-export { buildTimeline } from './buildTimeline';
+export { buildTimeline, timelineSteps } from './buildTimeline';
 export type {
   LoadedSpectralAssets,
   SpectralModelFromObjectOptions,
