@@ -89,7 +89,7 @@ export function validateAgeing(sink: Sink, path: string, value: unknown): void {
     const yellowing = expectShape(sink, p, v, 'SubstrateYellowingSpec');
     if (!yellowing) return;
     field(yellowing, p, 'ageYears', (ap, av) => expectNumber(sink, ap, av, { min: 0, max: 10000 }));
-    // Naturally aged silk gains some 0.01-0.05 K/S at 400 nm per century; 0.1 per year would turn it brown in a decade.
+    // 0.1 K/S a year would brown undyed fibre within a decade: a slip of the decimal point, not a rate.
     field(yellowing, p, 'ksAt400NmPerYear', (kp, kv) => expectNumber(sink, kp, kv, { min: 0, max: 0.1 }));
     field(yellowing, p, 'decayNm', (dp, dv) => expectNumber(sink, dp, dv, { min: 0, minExclusive: true, max: 1000 }));
     validateText(sink, yellowing, p, 'source');

@@ -26,7 +26,8 @@ export function ageAtDose(model: AgeModel, doseLuxHours: number, display: Displa
   if (!y) return undefined;
   const d0 = model.todayDoseLuxHours;
   if (doseLuxHours > d0) return y.ageYearsToday + yearsFromDose(display, doseLuxHours - d0);
-  return d0 > 0 ? (y.ageYearsToday * Math.max(0, doseLuxHours)) / d0 : y.ageYearsToday;
+  if (doseLuxHours === d0 || !(d0 > 0)) return y.ageYearsToday;
+  return (y.ageYearsToday * Math.max(0, doseLuxHours)) / d0;
 }
 
 /** The object's age at tYears from today (ageAtDose of doseAtYears; exactly today's age + t into the future). */
