@@ -12,7 +12,7 @@ import { STRINGS } from '../ui/strings';
 import type { AppState, OpenObject } from './appState';
 import type { Store } from './store';
 import { objectOpened } from './actions';
-import { loadEvidence, summarise, targetsOf } from './evidence';
+import { loadEvidence, summarise, targetsOf, type EvidenceOutcome } from './evidence';
 import { fetchManifest, resolveObjectRequest, ObjectLoadError, type IndexEntry } from './objectSource';
 import { openDroppedFiles, type DroppedFile } from './droppedObject';
 import { droppedModel, initDroppedModel, type InitRerunOptions, type MadeObject } from './droppedModel';
@@ -65,10 +65,10 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
   const update = (fn: (s: AppState) => AppState): void => store.update(fn);
   let editable = o.editable;
 
-  async function build(scene: ObjectScene, pickerValue: string): Promise<{ object: OpenObject; notes: string[] }> {
+  async function build(scene: ObjectScene, evidence: Promise<EvidenceOutcome>, pickerValue: string): Promise<{ object: OpenObject; notes: string[] }> {
     let outcome;
     try {
-      outcome = await loadEvidence(scene);
+      outcome = await evidence;
     } catch (e) {
       scene.dispose();
       throw e;
@@ -105,8 +105,13 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       const { manifest, baseUrl, pickerValue } = prepared;
       update((s) => ({ ...s, loadingTitle: manifest.title }));
       o.willOpen?.();
-      const scene = await openObjectScene(manifest, baseUrl, viewer.renderer, { editable: prepared.editable ?? editable, gpuCopies: o.gpuCopies });
-      const { object, notes } = await build(scene, pickerValue);
+      // The scene and the evidence load side by side: the spectral model and the photographs read
+      // only their own files, so their fetching and modelling overlap the mesh's and the atlas's.
+      const sceneLoad = openObjectScene(manifest, baseUrl, viewer.renderer, { editable: prepared.editable ?? editable, gpuCopies: o.gpuCopies });
+      const evidenceLoad = loadEvidence({ manifest, baseUrl, scene: sceneLoad });
+      evidenceLoad.catch(() => undefined); // a scene that fails fails the open below; build reports an evidence failure
+      const scene = await sceneLoad;
+      const { object, notes } = await build(scene, evidenceLoad, pickerValue);
       if (mine !== generation) {
         scene.dispose(); // a newer request won; this one is dropped
         releaseVirtualFolder(baseUrl);

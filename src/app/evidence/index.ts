@@ -9,7 +9,7 @@ import type { EvidenceSummary } from '../../render/modeRegistry';
 import { mockupEvidence } from './mockups';
 import { photoEvidence } from './photos';
 import { spectralEvidence } from './spectral';
-import type { EvidencePlugin } from './types';
+import type { EvidencePlugin, EvidenceSource } from './types';
 
 export const EVIDENCE = { mockups: mockupEvidence, photos: photoEvidence, spectral: spectralEvidence } as const;
 export type EvidenceKind = keyof typeof EVIDENCE;
@@ -24,10 +24,13 @@ export interface EvidenceOutcome {
   notes: string[];
 }
 
-/** Loads every kind of evidence at once; the first file problem rejects, naming its object.json field. */
-export async function loadEvidence(scene: ObjectScene): Promise<EvidenceOutcome> {
+/**
+ * Loads every kind of evidence at once, alongside the scene (source.scene: plug-ins that need it await
+ * it); the first file problem rejects, naming its object.json field.
+ */
+export async function loadEvidence(source: EvidenceSource): Promise<EvidenceOutcome> {
   const kinds = Object.keys(EVIDENCE) as EvidenceKind[];
-  const loads = await Promise.all(kinds.map((k) => (EVIDENCE[k] as EvidencePlugin<unknown>).load(scene)));
+  const loads = await Promise.all(kinds.map((k) => (EVIDENCE[k] as EvidencePlugin<unknown>).load(source)));
   const evidence = Object.fromEntries(kinds.map((k, i) => [k, loads[i].evidence])) as LoadedEvidence;
   return { evidence, notes: loads.flatMap((l) => l.notes) };
 }

@@ -22,7 +22,10 @@ export function mockupDose(manifest: ObjectManifest, ageingHours: number): numbe
 export const mockupEvidence: EvidencePlugin<MockupEvidence> = {
   kind: 'mockups',
   // The maps themselves are GPU textures the scene loads with the mesh; nothing more to read.
-  load: async (scene) => ({ evidence: scene.mockups.length ? { mockups: scene.mockups } : null, notes: [] }),
+  load: async (source) => {
+    const scene = await source.scene;
+    return { evidence: scene.mockups.length ? { mockups: scene.mockups } : null, notes: [] };
+  },
   target: (evidence, { scene, display, todayDoseLuxHours }) => {
     const manifest = scene.manifest;
     return {

@@ -15,15 +15,16 @@ export interface PhotoEvidence {
 
 export const photoEvidence: EvidencePlugin<PhotoEvidence> = {
   kind: 'photos',
-  load: async (scene) => {
-    const photos = scene.manifest.photos ?? [];
+  // Its own files only: decoded while the scene loads.
+  load: async ({ manifest, baseUrl }) => {
+    const photos = manifest.photos ?? [];
     if (!photos.length) return { evidence: null, notes: [] };
     const stats = new Map<string, LabStats>();
     await Promise.all(
       photos.map(async (photo, i) => {
         try {
           // Archive photos are often JPEG: the same decoder as the mockup maps reads every format.
-          const image = await decodeImage(await fetchBytes(resolveInsideFolder(scene.baseUrl, photo.path, `photos[${i}].path`).href), photo.path, true);
+          const image = await decodeImage(await fetchBytes(resolveInsideFolder(baseUrl, photo.path, `photos[${i}].path`).href), photo.path, true);
           stats.set(photo.id, photoRegionStats(toRgba8(image), image.width, image.height, photo.region, photo.greyPatch, {
             greyCardReflectance: photo.greyCardReflectance,
             captureWhiteXyz: photo.captureIlluminant ? captureWhiteXyz(photo.captureIlluminant) : undefined,

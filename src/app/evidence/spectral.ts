@@ -15,7 +15,7 @@ import { lightSourceOf, type LightSetting } from '../../render/modes';
 import { defaultLocusForKelvin, lightSourceIlluminant, relightMatrix, type LightSource } from '../../colour';
 import { fetchBytes } from '../../render/imagePixels';
 import { STRINGS } from '../../ui/strings';
-import type { EvidencePlugin } from './types';
+import type { EvidencePlugin, EvidenceSource } from './types';
 import { runInSlices } from './slices';
 
 export interface SpectralEvidence {
@@ -72,9 +72,9 @@ export function implausibleReflectance(cube: HyperCube): string | null {
  * loaders validate the bytes the model then reads). Its own function, so that no closure of the
  * evidence keeps the fetched bytes (the cube alone is ~90 MB at paper scale) alive.
  */
-async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, csvPaths: string[]): Promise<{ cube: HyperCube; sample: CubeSample | null; texts: Map<string, string> }> {
-  const manifest = scene.manifest;
-  const folder = scene.baseUrl.href;
+async function readEvidenceFiles(source: EvidenceSource, hyperspectralId: string, csvPaths: string[]): Promise<{ cube: HyperCube; sample: CubeSample | null; texts: Map<string, string> }> {
+  const manifest = source.manifest;
+  const folder = source.baseUrl.href;
   const fetched = new Map<string, Promise<Uint8Array>>();
   const fetcher = (url: string): Promise<Uint8Array> => {
     let bytes = fetched.get(url);
@@ -88,7 +88,7 @@ async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, cs
     const [, { cube, sample }] = await Promise.all([loadSpectraForObject(fetcher, folder, manifest, budget), loadDetailCube(fetcher, folder, manifest, hyperspectralId, budget)]);
     const decoder = new TextDecoder();
     const texts = new Map<string, string>();
-    for (const p of csvPaths) texts.set(p, decoder.decode(await fetcher(resolveInsideFolder(scene.baseUrl, p, 'spectra').href)));
+    for (const p of csvPaths) texts.set(p, decoder.decode(await fetcher(resolveInsideFolder(source.baseUrl, p, 'spectra').href)));
     return { cube, sample, texts };
   } catch (e) {
     if (e instanceof ManifestError) throw new Error(formatProblems(e.problems));
@@ -98,15 +98,15 @@ async function readEvidenceFiles(scene: ObjectScene, hyperspectralId: string, cs
   }
 }
 
-async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome> {
-  const manifest = scene.manifest;
+async function loadSpectralEvidence(source: EvidenceSource): Promise<SpectralOutcome> {
+  const manifest = source.manifest;
   const regions = manifest.regions ?? [];
   const regionIndex = regions.findIndex((r) => r.fugitive !== false && r.spectra && r.hyperspectral);
   if (regionIndex < 0) return { evidence: null, unavailable: null };
   const region = regions[regionIndex];
   const spec = manifest.spectra?.find((s) => s.id === region.spectra);
   if (!spec?.dyes?.length) return { evidence: null, unavailable: null };
-  const { cube, sample, texts } = await readEvidenceFiles(scene, region.hyperspectral!, [spec.path, ...spec.dyes.map((d) => d.path)]);
+  const { cube, sample, texts } = await readEvidenceFiles(source, region.hyperspectral!, [spec.path, ...spec.dyes.map((d) => d.path)]);
   const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
@@ -169,8 +169,9 @@ async function loadSpectralEvidence(scene: ObjectScene): Promise<SpectralOutcome
 
 export const spectralEvidence: EvidencePlugin<LoadedSpectralEvidence> = {
   kind: 'spectral',
-  load: async (scene) => {
-    const { evidence, unavailable } = await loadSpectralEvidence(scene);
+  // Its own files only: it reads and models them while the scene loads.
+  load: async (source) => {
+    const { evidence, unavailable } = await loadSpectralEvidence(source);
     return { evidence, notes: unavailable ? [STRINGS.spectralUnavailable, unavailable] : [] };
   },
   // Relative transfer: the scan's region (white-balanced to D65 and relit, as the original mode shows it) moved

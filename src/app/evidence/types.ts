@@ -4,6 +4,7 @@
 import type { DisplayConditions } from '../../spectral';
 import type { ObjectScene } from '../../render/objectScene';
 import type { TargetProvider } from '../../render/appearance';
+import type { ObjectManifest } from '../../dataset';
 
 export interface EvidenceLoad<E> {
   /** null when the object carries none of this evidence (or it cannot be modelled: see notes). */
@@ -21,10 +22,22 @@ export interface EvidenceContext {
   todayDoseLuxHours: number | undefined;
 }
 
+/**
+ * What a plug-in's load reads: the object's record and folder at once, and its scene (mesh, atlas,
+ * mockup maps), which loads alongside. A plug-in that reads only its own files does not wait for the
+ * scene, so its fetching and modelling overlap the scene's (the spectral model used to start only
+ * once the scene had loaded, and the object to show only after both, one after the other).
+ */
+export interface EvidenceSource {
+  manifest: ObjectManifest;
+  baseUrl: URL;
+  scene: Promise<ObjectScene>;
+}
+
 export interface EvidencePlugin<E> {
   kind: string;
   /** Reads and validates this evidence's files; a file problem throws an error naming its object.json field. */
-  load(scene: ObjectScene): Promise<EvidenceLoad<E>>;
+  load(source: EvidenceSource): Promise<EvidenceLoad<E>>;
   /** The part of the renderer's targets this evidence answers. */
   target(evidence: E, context: EvidenceContext): Partial<TargetProvider>;
 }
