@@ -105,17 +105,24 @@ async function newPage(browser: Browser): Promise<Page> {
   return context.newPage();
 }
 
-/** fadeatlas: navigation -> ready -> one frame drawn and finished; then median frame time; canvas size. */
-async function fadeatlasRun(browser: Browser, url: string): Promise<{ firstMs: number; frameMs: number; size: [number, number] }> {
+/**
+ * fadeatlas: navigation -> the first object's first frame (its mesh and atlas, before its evidence:
+ * window.fadeatlas.firstFrame) finished on the GPU; navigation -> ready (every evidence loaded) -> one
+ * frame finished; then median frame time; canvas size.
+ */
+async function fadeatlasRun(browser: Browser, url: string): Promise<{ firstMs: number; readyMs: number; frameMs: number; size: [number, number] }> {
   const page = await newPage(browser);
   try {
     await page.goto(`${url}&quality=full`);
-    const firstMs = await page.evaluate(async () => {
+    const { firstMs, readyMs } = await page.evaluate(async () => {
+      const gl = (document.getElementById('canvas') as HTMLCanvasElement).getContext('webgl2')!;
+      await window.fadeatlas.firstFrame;
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      const firstMs = performance.now();
       await window.fadeatlas.ready;
       await window.fadeatlas.frame();
-      const gl = (document.getElementById('canvas') as HTMLCanvasElement).getContext('webgl2')!;
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-      return performance.now();
+      return { firstMs, readyMs: performance.now() };
     });
     const { times, size } = await page.evaluate(async (frames) => {
       const canvas = document.getElementById('canvas') as HTMLCanvasElement;
@@ -130,7 +137,7 @@ async function fadeatlasRun(browser: Browser, url: string): Promise<{ firstMs: n
       }
       return { times, size: [canvas.width, canvas.height] as [number, number] };
     }, FRAMES);
-    return { firstMs, frameMs: median(times), size };
+    return { firstMs, readyMs, frameMs: median(times), size };
   } finally {
     await page.context().close();
   }
@@ -189,7 +196,7 @@ export async function runPeerBench(): Promise<BenchRow[]> {
   const before = loadavg()[0];
   try {
     for (const id of OBJECTS) {
-      const ours: { firstMs: number; frameMs: number }[] = [];
+      const ours: { firstMs: number; readyMs: number; frameMs: number }[] = [];
       const theirs: { firstMs: number; frameMs: number }[] = [];
       let size: [number, number] = [WIDTH, HEIGHT];
       let scale = '';
@@ -203,7 +210,9 @@ export async function runPeerBench(): Promise<BenchRow[]> {
       }
       const first = ours.map((o, i) => o.firstMs / theirs[i].firstMs);
       const frame = ours.map((o, i) => o.frameMs / theirs[i].frameMs);
-      rows.push({ name: `peer ${id}: first frame, fadeatlas / model-viewer`, median: median(first), unit: 'ratio', runs: LOADS, note: `goal <= 0.5; fadeatlas ${ours.map((o) => o.firstMs.toFixed(0)).join(', ')} ms, model-viewer ${theirs.map((o) => o.firstMs.toFixed(0)).join(', ')} ms` });
+      const ready = ours.map((o, i) => o.readyMs / theirs[i].firstMs);
+      rows.push({ name: `peer ${id}: first frame, fadeatlas / model-viewer`, median: median(first), unit: 'ratio', runs: LOADS, note: `goal <= 0.5; the mesh and atlas before the evidence; fadeatlas ${ours.map((o) => o.firstMs.toFixed(0)).join(', ')} ms, model-viewer ${theirs.map((o) => o.firstMs.toFixed(0)).join(', ')} ms` });
+      rows.push({ name: `peer ${id}: ready with evidence + a frame, fadeatlas / model-viewer's first`, median: median(ready), unit: 'ratio', runs: LOADS, note: `fadeatlas ${ours.map((o) => o.readyMs.toFixed(0)).join(', ')} ms` });
       rows.push({ name: `peer ${id}: median frame, fadeatlas / model-viewer`, median: median(frame), unit: 'ratio', runs: LOADS, note: `fadeatlas ${ours.map((o) => o.frameMs.toFixed(0)).join(', ')} ms, model-viewer ${theirs.map((o) => o.frameMs.toFixed(0)).join(', ')} ms; canvas ${size.join('x')} / ${scale}` });
     }
     rows.push({ name: 'peer bench machine load (1-min load average, after)', median: loadavg()[0], unit: 'load', runs: 1, note: `${before.toFixed(2)} before` });

@@ -143,13 +143,12 @@ export function kioskReset(s: AppState): AppState {
 }
 
 /** A newly opened object: today in the original mode, under the object's own key light. */
+/** The appearance an object opens with: the original mode, today, its own key light's kelvin (if it states one). */
+export function openingAppearance(s: AppState, manifest: OpenObject['scene']['manifest']): AppState['appearance'] {
+  const kelvin = manifest.lights?.find((l) => l.type !== 'ambient')?.kelvin ?? s.appearance.light.kelvin;
+  return { ...s.appearance, mode: 'original', photoId: null, timeYears: 0, light: { ...s.appearance.light, kelvin } };
+}
+
 export function objectOpened(s: AppState, object: OpenObject, notes: string[]): AppState {
-  const kelvin = object.scene.manifest.lights?.find((l) => l.type !== 'ambient')?.kelvin ?? s.appearance.light.kelvin;
-  return {
-    ...s,
-    object,
-    compare: null,
-    errors: notes,
-    appearance: { ...s.appearance, mode: 'original', photoId: null, timeYears: 0, light: { ...s.appearance.light, kelvin } },
-  };
+  return { ...s, object, compare: null, errors: notes, appearance: openingAppearance(s, object.scene.manifest) };
 }

@@ -71,7 +71,14 @@ export interface DebugHooks {
 }
 
 export interface FadeatlasApi {
+  /** The first object with all its evidence loaded (page state 'ready'). */
   ready: Promise<void>;
+  /**
+   * performance.now() when the page's first object was first on screen: its mesh and atlas in the
+   * original mode, drawn before its evidence (the spectral model) has loaded. Rejects as `ready` does
+   * when the page cannot show it.
+   */
+  firstFrame: Promise<number>;
   getState(): AppStateSnapshot;
   listObjects(): ObjectListing[];
   loadObject(id: string): Promise<void>;

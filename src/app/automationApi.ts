@@ -17,6 +17,7 @@ import type { Stage } from './stage';
 
 export interface ApiParts {
   ready: Promise<void>;
+  firstFrame: Promise<number>;
   store: Store<AppState>;
   viewer: Viewer;
   session: ObjectSession;
@@ -110,6 +111,7 @@ export function createAutomationApi(p: ApiParts): FadeatlasApi {
   );
   return {
     ready: p.ready,
+    firstFrame: p.firstFrame,
     getState: () => snapshotOf(store.get(), viewer),
     listObjects: p.listObjects,
     loadObject: (id) => session.loadObject(id),
@@ -153,8 +155,11 @@ export function unavailableApi(errors: string[]): FadeatlasApi {
     errors,
   };
   const debug = Object.assign(fail, { useReferenceMaterial: fail, meshMaterials: fail, pixels: fail, gpuAssets: fail, subscriptions: fail, session: fail, mountCurator: fail, unmountCurator: fail }) as DebugHooks;
+  const firstFrame = ready.then(() => 0);
+  firstFrame.catch(() => undefined);
   return {
     ready,
+    firstFrame,
     getState: () => ({ ...snapshot, errors: [...errors] }),
     listObjects: () => [],
     loadObject: fail,

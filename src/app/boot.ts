@@ -11,7 +11,7 @@ import { createVisitorPanel } from '../ui/visitorPanel';
 import { createDetailPanel } from '../ui/detailPanel';
 import { createAboutPanel } from '../ui/aboutPanel';
 import type { KioskController } from '../ui/kiosk';
-import { chooseMode, scrubTime, setDiffuseOnly, setKelvin, setSplit, toggleCompare } from './actions';
+import { chooseMode, openingAppearance, scrubTime, setDiffuseOnly, setKelvin, setSplit, toggleCompare } from './actions';
 import { initialState } from './appState';
 import { createAutomationApi, unavailableApi } from './automationApi';
 import { createCompareWipe } from './compareWipe';
@@ -31,6 +31,9 @@ import { createStage } from './stage';
 import { createStore } from './store';
 import { applyUrlState, parseUrlState } from './urlState';
 import { createViewSync } from './viewSync';
+import { noTargets } from './evidence';
+import { applyAppearance } from '../render/appearance';
+import { displayOf } from '../dataset';
 
 export async function boot(): Promise<void> {
   setPageState('loading');
@@ -64,6 +67,10 @@ export async function boot(): Promise<void> {
   const resetView = (scene: ObjectScene | undefined = store.get().object?.scene): void => {
     if (scene) viewer.frameObject(scene.root, scene.manifest.camera ? { ...scene.manifest.camera } : undefined);
   };
+  let firstFrameOk!: (at: number) => void;
+  let firstFrameFail!: (e: unknown) => void;
+  const firstFrame = new Promise<number>((ok, fail) => ((firstFrameOk = ok), (firstFrameFail = fail)));
+  firstFrame.catch(() => undefined);
   const session = createObjectSession({
     viewer,
     store,
@@ -74,6 +81,14 @@ export async function boot(): Promise<void> {
     frame: resetView,
     // The manifest is valid: the GPU prefilters the room while the object's files are read.
     willOpen: () => stage.prepare(store.get().appearance.light),
+    // The first object on screen before its evidence: the scan alone, in the original mode, under the key light.
+    preview: (scene) => {
+      const appearance = openingAppearance(store.get(), scene.manifest);
+      applyAppearance(scene, scene.materials, appearance, noTargets(), displayOf(scene.manifest).illuminanceLux);
+      stage.sync(appearance.light, scene);
+      resetView(scene);
+    },
+    firstFrame: () => firstFrameOk(performance.now()),
   });
   const act = (fn: Parameters<typeof store.update>[0]): void => store.update(fn);
   const panel = createVisitorPanel(page.controls, {
@@ -102,6 +117,7 @@ export async function boot(): Promise<void> {
   const curator = createCuratorMount({ viewer, viewport: page.viewport, store, session, api: () => api, made });
   const api = createAutomationApi({
     ready,
+    firstFrame,
     store,
     viewer,
     session,
@@ -179,5 +195,6 @@ export async function boot(): Promise<void> {
     if (!store.get().errors.length) store.update((s) => ({ ...s, errors: [String((e as Error)?.message ?? e)] }));
     store.update((s) => ({ ...s, page: 'error' }));
     readyFail(e);
+    firstFrameFail(e); // no effect once the first frame was shown
   }
 }

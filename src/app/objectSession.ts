@@ -31,6 +31,14 @@ export interface ObjectSessionOptions {
   frame(scene: ObjectScene): void;
   /** Called once an object's manifest is read and valid, before its files are fetched and decoded. */
   willOpen?(): void;
+  /**
+   * The page's first object is shown from its mesh and atlas as soon as they have loaded, in the
+   * original mode, while its evidence still loads (issue 16: the first frame does not wait for the
+   * spectral model): this readies its materials and the stage for that frame and frames the camera.
+   */
+  preview?(scene: ObjectScene): void;
+  /** Called once, when the page's first object is first on screen (preview or whole). */
+  firstFrame?(): void;
 }
 
 export interface ObjectSession {
@@ -64,6 +72,12 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
   const listeners = new Set<(scene: ObjectScene) => void>();
   const update = (fn: (s: AppState) => AppState): void => store.update(fn);
   let editable = o.editable;
+  let firstShown = false;
+  const markFirstFrame = (): void => {
+    if (firstShown) return;
+    firstShown = true;
+    o.firstFrame?.();
+  };
 
   async function build(scene: ObjectScene, evidence: Promise<EvidenceOutcome>, pickerValue: string): Promise<{ object: OpenObject; notes: string[] }> {
     let outcome;
@@ -111,8 +125,26 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       const evidenceLoad = loadEvidence({ manifest, baseUrl, scene: sceneLoad });
       evidenceLoad.catch(() => undefined); // a scene that fails fails the open below; build reports an evidence failure
       const scene = await sceneLoad;
-      const { object, notes } = await build(scene, evidenceLoad, pickerValue);
+      // The page's first object (none shown yet) goes on screen now, from its mesh and atlas; an
+      // object that replaces another waits for its evidence, so that the one open stays until the
+      // new one has loaded whole (or failed).
+      const previewed = !previous && !firstShown && mine === generation && !!o.preview;
+      if (previewed) {
+        viewer.scene.add(scene.root);
+        o.preview!(scene);
+        await viewer.nextFrame();
+        markFirstFrame();
+      }
+      let built: Awaited<ReturnType<typeof build>>;
+      try {
+        built = await build(scene, evidenceLoad, pickerValue);
+      } catch (e) {
+        if (previewed) viewer.scene.remove(scene.root);
+        throw e;
+      }
+      const { object, notes } = built;
       if (mine !== generation) {
+        if (previewed) viewer.scene.remove(scene.root);
         scene.dispose(); // a newer request won; this one is dropped
         releaseVirtualFolder(baseUrl);
         return;
@@ -128,9 +160,11 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       viewer.scene.add(scene.root);
       shown = true;
       update((s) => objectOpened(s, object, notes));
-      o.frame(scene);
+      // A previewed object was framed for its first frame; the visitor may have turned it since.
+      if (!previewed) o.frame(scene);
       for (const fn of listeners) fn(scene);
       await viewer.nextFrame();
+      markFirstFrame();
       // What the first frame did not sample goes to the GPU once that frame is on screen, so no
       // later mode change stalls and the decoded pixels are dropped before the visitor does anything.
       await new Promise((resolve) => setTimeout(resolve, 0));

@@ -44,10 +44,15 @@ export function summarise(scene: ObjectScene, evidence: LoadedEvidence): Evidenc
   };
 }
 
+/** Targets that answer null everywhere: the scan alone (an object shown before its evidence has loaded). */
+export function noTargets(): TargetProvider {
+  return { spectral: () => null, reference: () => null, mockupAt: () => null };
+}
+
 /** The renderer's targets: each plug-in answers its part; a kind the object lacks answers null. */
 export function targetsOf(scene: ObjectScene, evidence: LoadedEvidence, display: () => DisplayConditions): TargetProvider {
   const context = { scene, display, todayDoseLuxHours: evidence.spectral?.todayDoseLuxHours };
-  const none: TargetProvider = { spectral: () => null, reference: () => null, mockupAt: () => null };
+  const none = noTargets();
   const parts = (Object.keys(EVIDENCE) as EvidenceKind[]).map((k) => {
     const loaded = evidence[k];
     return loaded === null ? {} : (EVIDENCE[k] as EvidencePlugin<unknown>).target(loaded, context);
