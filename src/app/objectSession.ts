@@ -73,6 +73,13 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
   const update = (fn: (s: AppState) => AppState): void => store.update(fn);
   let editable = o.editable;
   let firstShown = false;
+  /** The scene on screen as a preview (the page's first object, its evidence still loading), if any. */
+  let previewing: ObjectScene | null = null;
+  const endPreview = (scene: ObjectScene): void => {
+    if (previewing !== scene) return;
+    viewer.scene.remove(scene.root);
+    previewing = null;
+  };
   const markFirstFrame = (): void => {
     if (firstShown) return;
     firstShown = true;
@@ -130,6 +137,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       // new one has loaded whole (or failed).
       const previewed = !previous && !firstShown && mine === generation && !!o.preview;
       if (previewed) {
+        previewing = scene;
         viewer.scene.add(scene.root);
         o.preview!(scene);
         await viewer.nextFrame();
@@ -139,12 +147,12 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       try {
         built = await build(scene, evidenceLoad, pickerValue);
       } catch (e) {
-        if (previewed) viewer.scene.remove(scene.root);
+        endPreview(scene);
         throw e;
       }
       const { object, notes } = built;
       if (mine !== generation) {
-        if (previewed) viewer.scene.remove(scene.root);
+        endPreview(scene);
         scene.dispose(); // a newer request won; this one is dropped
         releaseVirtualFolder(baseUrl);
         return;
@@ -157,6 +165,9 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
         previous.scene.dispose();
         releaseVirtualFolder(previous.scene.baseUrl);
       }
+      // A first object still previewed when a later request opens whole leaves the stage to it.
+      if (previewing && previewing !== scene) viewer.scene.remove(previewing.root);
+      previewing = null;
       viewer.scene.add(scene.root);
       shown = true;
       update((s) => objectOpened(s, object, notes));

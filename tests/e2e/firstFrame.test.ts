@@ -54,6 +54,43 @@ describe('first frame before the evidence', () => {
     }
   });
 
+  it('a second object asked for while the first is previewed replaces it: one object on the stage', async () => {
+    const countFugitiveMeshes = (): number => {
+      let n = 0;
+      (window.fadeatlas.debug().scene as { traverse(f: (o: { isMesh?: boolean; material?: { name?: string } }) => void): void }).traverse((o) => {
+        if (o.isMesh && o.material?.name === 'FugitiveMaterial') n++;
+      });
+      return n;
+    };
+    const dressAlone = await chromium.open('object=dress');
+    const expected = await dressAlone.evaluate(countFugitiveMeshes);
+    await dressAlone.context().close();
+    const context = await chromium.browser.newContext({ viewport: { width: 640, height: 480 }, deviceScaleFactor: 1 });
+    try {
+      const page = await context.newPage();
+      await page.goto(`${chromium.baseUrl}?object=kimono`, { waitUntil: 'commit' });
+      await page.waitForFunction(() => !!window.fadeatlas, undefined, { timeout: 120_000 });
+      const r = await page.evaluate(async (count) => {
+        const meshes = new Function(`return (${count})()`) as () => number;
+        await window.fadeatlas.firstFrame;
+        const during = window.fadeatlas.getState().state;
+        await window.fadeatlas.loadObject('dress');
+        const onceOpen = meshes();
+        // Let the kimono's own load finish too (it lost: it is dropped, not shown).
+        await new Promise((ok) => setTimeout(ok, 3000));
+        return { during, onceOpen, objectId: window.fadeatlas.getState().objectId };
+      }, countFugitiveMeshes.toString());
+      expect(r.during).toBe('loading');
+      expect(r.objectId).toBe('dress');
+      expect(expected).toBeGreaterThan(0);
+      // The moment the dress is open the kimono's preview is off the stage, and stays off.
+      expect(r.onceOpen).toBe(expected);
+      expect(await page.evaluate(countFugitiveMeshes)).toBe(expected);
+    } finally {
+      await context.close();
+    }
+  });
+
   it('keeps the open object on screen while the next one loads (no preview then)', async () => {
     const page = await chromium.open('object=kimono');
     const first = await page.evaluate(() => window.fadeatlas.firstFrame);
