@@ -49,6 +49,19 @@ describe('first frame before the evidence', () => {
       expect(r.differingShare).toBeLessThan(0.05);
       expect(r.largest).toBeLessThanOrEqual(12);
       expect(await page.evaluate(() => window.fadeatlas.getState().state)).toBe('ready');
+      // An object that replaces an open one gets no preview: the kimono stays the open object (and on
+      // screen) until the dress has loaded whole, and firstFrame stays the page's first object's.
+      const states = await page.evaluate(async () => {
+        const seen: (string | null)[] = [];
+        const loading = window.fadeatlas.loadObject('dress');
+        await new Promise((ok) => setTimeout(ok, 50));
+        seen.push(window.fadeatlas.getState().objectId);
+        await loading;
+        seen.push(window.fadeatlas.getState().objectId);
+        return seen;
+      });
+      expect(states).toEqual(['kimono', 'dress']);
+      expect(await page.evaluate(() => window.fadeatlas.firstFrame)).toBe(r.first);
     } finally {
       await context.close();
     }
@@ -62,9 +75,6 @@ describe('first frame before the evidence', () => {
       });
       return n;
     };
-    const dressAlone = await chromium.open('object=dress');
-    const expected = await dressAlone.evaluate(countFugitiveMeshes);
-    await dressAlone.context().close();
     const context = await chromium.browser.newContext({ viewport: { width: 640, height: 480 }, deviceScaleFactor: 1 });
     try {
       const page = await context.newPage();
@@ -78,35 +88,18 @@ describe('first frame before the evidence', () => {
         const onceOpen = meshes();
         // Let the kimono's own load finish too (it lost: it is dropped, not shown).
         await new Promise((ok) => setTimeout(ok, 3000));
-        return { during, onceOpen, objectId: window.fadeatlas.getState().objectId };
+        // The open object's own meshes (all drawn with FugitiveMaterial): what the stage should hold.
+        const expected = window.fadeatlas.debug.meshMaterials().filter((m) => m.drawn === 'FugitiveMaterial').length;
+        return { during, onceOpen, expected, objectId: window.fadeatlas.getState().objectId };
       }, countFugitiveMeshes.toString());
       expect(r.during).toBe('loading');
       expect(r.objectId).toBe('dress');
-      expect(expected).toBeGreaterThan(0);
+      expect(r.expected).toBeGreaterThan(0);
       // The moment the dress is open the kimono's preview is off the stage, and stays off.
-      expect(r.onceOpen).toBe(expected);
-      expect(await page.evaluate(countFugitiveMeshes)).toBe(expected);
+      expect(r.onceOpen).toBe(r.expected);
+      expect(await page.evaluate(countFugitiveMeshes)).toBe(r.expected);
     } finally {
       await context.close();
     }
-  });
-
-  it('keeps the open object on screen while the next one loads (no preview then)', async () => {
-    const page = await chromium.open('object=kimono');
-    const first = await page.evaluate(() => window.fadeatlas.firstFrame);
-    const states = await page.evaluate(async () => {
-      const seen: (string | null)[] = [];
-      const loading = window.fadeatlas.loadObject('dress');
-      // While the dress loads, the kimono is still the open object.
-      await new Promise((ok) => setTimeout(ok, 50));
-      seen.push(window.fadeatlas.getState().objectId);
-      await loading;
-      seen.push(window.fadeatlas.getState().objectId);
-      return seen;
-    });
-    expect(states).toEqual(['kimono', 'dress']);
-    // firstFrame stays the page's first object's.
-    expect(await page.evaluate(() => window.fadeatlas.firstFrame)).toBe(first);
-    await page.context().close();
   });
 });
