@@ -8,6 +8,7 @@ import { deltaE2000, spectrumToXyz, WHITE_D65_XYZ, xyzToLab } from '../../../src
 import type { HyperCube } from '../../../src/spectral/hyperCube';
 import { buildSpectralModelFromObject, detailColourStats, remixCube, type SpectralObjectManifest } from '../../../src/spectral/timeline';
 import { ksBasis, swatchUnitKs } from '../../../src/spectral/timeline/ksDetail';
+import { spectraCsv, twoDyeObject } from './twoDyeObject';
 
 const W = Float64Array.from({ length: 31 }, (_, i) => 400 + 10 * i);
 const gauss = (mu: number, sigma: number, peak: number): Float64Array => W.map((w) => peak * Math.exp(-0.5 * ((w - mu) / sigma) ** 2));
@@ -31,10 +32,7 @@ const aged = (mlxh: number, withProduct: boolean): Float64Array => {
   return fibre(a, Math.exp(-RATE_B * mlxh), withProduct ? YIELD * (1 - a) : 0);
 };
 
-function csv(columns: Record<string, ArrayLike<number>>): string {
-  const names = Object.keys(columns);
-  return ['wavelength_nm,' + names.join(','), ...Array.from(W, (w, i) => [w, ...names.map((n) => columns[n][i].toFixed(9))].join(','))].join('\n');
-}
+const csv = (columns: Record<string, ArrayLike<number>>): string => spectraCsv(W, columns);
 
 const HOURS = [0, 25, 50, 100, 150, 200, 300];
 const LUX = 10000; // 0 .. 3 Mlx h
@@ -62,32 +60,14 @@ function detail(shaded: boolean, withProduct: boolean): { cube: HyperCube; expos
 }
 
 function objectFiles(withProduct: boolean) {
-  const texts: Record<string, string> = {
-    'spectra/ageing.csv': csv(Object.fromEntries(HOURS.map((h) => [`h${h}`, aged((LUX * h) / 1e6, withProduct)]))),
-    'spectra/sub.csv': csv({ reflectance: SUB_R }),
-    'spectra/a.csv': csv({ reflectance: fibre(1, 0, 0) }),
-    'spectra/b.csv': csv({ reflectance: fibre(0, 1, 0) }),
-    'spectra/ab.csv': csv({ reflectance: fibre(1, 1, 0) }),
-  };
-  const manifest: SpectralObjectManifest = {
+  return twoDyeObject({
     id: 'textbook',
-    regions: [{ id: 'ground', fugitive: true, mockups: ['m0'], spectra: 'ageing', hyperspectral: 'detail' }],
-    mockups: [{ id: 'm0', fibre: 'sub' }],
-    spectra: [{
-      id: 'ageing',
-      path: 'spectra/ageing.csv',
-      series: HOURS.map((h) => ({ column: `h${h}`, ageingHours: h })),
-      dyes: [
-        { id: 'ab', path: 'spectra/ab.csv' },
-        { id: 'sub', path: 'spectra/sub.csv' },
-        { id: 'a', path: 'spectra/a.csv' },
-        { id: 'b', path: 'spectra/b.csv' },
-      ],
-    }],
+    wavelengthsNm: W,
+    hours: HOURS,
+    step: (h) => aged((LUX * h) / 1e6, withProduct),
+    swatches: { substrate: SUB_R, a: fibre(1, 0, 0), b: fibre(0, 1, 0), ab: fibre(1, 1, 0) },
     ageing: { illuminanceLux: LUX, hours: 300, display: { illuminanceLux: 200, hoursPerDay: 10, daysPerYear: 300 } },
-    hyperspectral: [{ id: 'detail', protected: true }],
-  };
-  return { texts, manifest };
+  });
 }
 
 const labOf = (spectrum: ArrayLike<number>): [number, number, number] => xyzToLab(spectrumToXyz(W, spectrum), WHITE_D65_XYZ) as [number, number, number];

@@ -10,7 +10,8 @@ import { deltaE2000, spectrumToXyz, WHITE_D65_XYZ, xyzToLab } from '../../../src
 import { modelNotesFor } from '../../../src/app/timeline';
 import { validateObject, type ObjectManifest } from '../../../src/dataset';
 import type { HyperCube } from '../../../src/spectral/hyperCube';
-import { ageAtYears, buildSpectralModelFromObject, detailColourStats, doseAtYears, yearsSinceMade, type SpectralModel, type SpectralObjectManifest } from '../../../src/spectral/timeline';
+import { ageAtYears, buildSpectralModelFromObject, detailColourStats, doseAtYears, yearsSinceMade, type SpectralModel } from '../../../src/spectral/timeline';
+import { twoDyeObject } from './twoDyeObject';
 
 const W = Float64Array.from({ length: 31 }, (_, i) => 400 + 10 * i);
 const gauss = (mu: number, sigma: number, peak: number): Float64Array => W.map((w) => peak * Math.exp(-0.5 * ((w - mu) / sigma) ** 2));
@@ -35,10 +36,6 @@ function fibre(a: number, b: number, ageYears: number, out: Float64Array = new F
   return out;
 }
 
-function csv(columns: Record<string, ArrayLike<number>>): string {
-  const names = Object.keys(columns);
-  return ['wavelength_nm,' + names.join(','), ...Array.from(W, (w, i) => [w, ...names.map((n) => columns[n][i].toFixed(9))].join(','))].join('\n');
-}
 
 const WIDTH = 30;
 const HEIGHT = 12;
@@ -60,42 +57,24 @@ const HOURS = [0, 25, 50, 100, 150, 200, 300];
 const LUX = 10000;
 
 function objectFiles(yellowing: boolean, mixing?: 'kubelka-munk' | 'areal') {
-  const texts: Record<string, string> = {
-    // New mockups aged in a lamp: no calendar years, so no yellowing in the series.
-    'spectra/ageing.csv': csv(Object.fromEntries(HOURS.map((h) => {
-      const d = (LUX * h) / 1e6;
-      return [`h${h}`, fibre(Math.exp(-RATE_A * d), Math.exp(-RATE_B * d), 0)];
-    }))),
-    'spectra/sub.csv': csv({ reflectance: SUB_R }),
-    'spectra/a.csv': csv({ reflectance: fibre(1, 0, 0) }),
-    'spectra/b.csv': csv({ reflectance: fibre(0, 1, 0) }),
-    'spectra/ab.csv': csv({ reflectance: fibre(1, 1, 0) }),
-  };
-  const manifest: SpectralObjectManifest = {
+  return twoDyeObject({
     id: 'yellowing',
-    regions: [{ id: 'ground', fugitive: true, mockups: ['m0'], spectra: 'ageing', hyperspectral: 'detail' }],
-    mockups: [{ id: 'm0', fibre: 'sub' }],
-    spectra: [{
-      id: 'ageing',
-      path: 'spectra/ageing.csv',
-      series: HOURS.map((h) => ({ column: `h${h}`, ageingHours: h })),
-      dyes: [
-        { id: 'ab', path: 'spectra/ab.csv' },
-        { id: 'sub', path: 'spectra/sub.csv' },
-        { id: 'a', path: 'spectra/a.csv' },
-        { id: 'b', path: 'spectra/b.csv' },
-      ],
-      ...(mixing ? { mixing } : {}),
-    }],
+    wavelengthsNm: W,
+    hours: HOURS,
+    // New mockups aged in a lamp: no calendar years, so no yellowing in the series.
+    step: (h) => {
+      const d = (LUX * h) / 1e6;
+      return fibre(Math.exp(-RATE_A * d), Math.exp(-RATE_B * d), 0);
+    },
+    swatches: { substrate: SUB_R, a: fibre(1, 0, 0), b: fibre(0, 1, 0), ab: fibre(1, 1, 0) },
     ageing: {
       illuminanceLux: LUX,
       hours: 300,
       display: DISPLAY,
       ...(yellowing ? { substrateYellowing: { ageYears: AGE_TODAY, ksAt400NmPerYear: YELLOWING_AT_400, decayNm: YELLOWING_DECAY_NM, source: 'the test world' } } : {}),
     },
-    hyperspectral: [{ id: 'detail', protected: true }],
-  };
-  return { texts, manifest };
+    mixing,
+  });
 }
 
 const build = (yellowing: boolean, mixing?: 'kubelka-munk' | 'areal'): SpectralModel => {
