@@ -136,7 +136,7 @@ export class KsUnmixer {
    * One pass over the bands at brightening t = 1 / shade: b = E^T y, bd = E^T y', and the sums,
    * with y = K/S(t R) - K/S_substrate and y' = dy/dt. The basis is read 4 dyes at a time from the
    * padded band-major copy, into scalar accumulators; with more than 4 dyes y and y' are kept per
-   * band and the further groups of 4 take a pass each.
+   * band and each further group of 4 takes a pass over each (furtherGroups).
    */
   private evaluate(data: ArrayLike<number>, offset: number, t: number, b: Float64Array, bd: Float64Array): void {
     const wide = this.wide;
@@ -211,23 +211,27 @@ export class KsUnmixer {
     this.dd = dd;
     this.store(0, b, b0, b1, b2, b3);
     this.store(0, bd, d0, d1, d2, d3);
-    for (let g = 1; g < groups; g++) {
-      b0 = b1 = b2 = b3 = d0 = d1 = d2 = d3 = 0;
-      for (let band = 0; band < bands; band++) {
+    if (keep) {
+      this.furtherGroups(ys, b);
+      this.furtherGroups(yps, bd);
+    }
+  }
+
+  /** out[4 ..) = E^T v for the dyes past the first four, a pass over the kept per-band values per group. */
+  private furtherGroups(v: Float64Array, out: Float64Array): void {
+    const wide = this.wide;
+    const stride = this.groups * 4;
+    for (let g = 1; g < this.groups; g++) {
+      let s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+      for (let band = 0; band < this.bands; band++) {
         const o = band * stride + g * 4;
-        const y = ys[band];
-        const yp = yps[band];
-        b0 += wide[o] * y;
-        b1 += wide[o + 1] * y;
-        b2 += wide[o + 2] * y;
-        b3 += wide[o + 3] * y;
-        d0 += wide[o] * yp;
-        d1 += wide[o + 1] * yp;
-        d2 += wide[o + 2] * yp;
-        d3 += wide[o + 3] * yp;
+        const x = v[band];
+        s0 += wide[o] * x;
+        s1 += wide[o + 1] * x;
+        s2 += wide[o + 2] * x;
+        s3 += wide[o + 3] * x;
       }
-      this.store(g * 4, b, b0, b1, b2, b3);
-      this.store(g * 4, bd, d0, d1, d2, d3);
+      this.store(g * 4, out, s0, s1, s2, s3);
     }
   }
 
@@ -264,22 +268,11 @@ export class KsUnmixer {
       b1 += wide[o + 1] * y;
       b2 += wide[o + 2] * y;
       b3 += wide[o + 3] * y;
-      ys[band] = y;
+      if (groups > 1) ys[band] = y;
     }
     this.yy = yy;
     this.store(0, b, b0, b1, b2, b3);
-    for (let g = 1; g < groups; g++) {
-      b0 = b1 = b2 = b3 = 0;
-      for (let band = 0; band < bands; band++) {
-        const o = band * stride + g * 4;
-        const y = ys[band];
-        b0 += wide[o] * y;
-        b1 += wide[o + 1] * y;
-        b2 += wide[o + 2] * y;
-        b3 += wide[o + 3] * y;
-      }
-      this.store(g * 4, b, b0, b1, b2, b3);
-    }
+    if (groups > 1) this.furtherGroups(ys, b);
   }
 
   /** ||y - E c||^2 from the Gram-domain pieces. */
