@@ -47,6 +47,8 @@ interface Loaded {
   given: () => SpectralModel;
   /** Dyes given, the app's own region (the pixels it judges pure enough to date the detail by). */
   ownRegion: () => SpectralModel;
+  /** As given, but without object.json's substrate yellowing term. */
+  givenWithoutYellowing: () => SpectralModel;
   /** Each pixel's true light exposure (truth/exposure.f32). */
   exposure: Float32Array;
 }
@@ -66,6 +68,7 @@ function load(id: 'kimono' | 'dress'): Loaded {
   let inferred: SpectralModel | null = null;
   let given: SpectralModel | null = null;
   let own: SpectralModel | null = null;
+  let plain: SpectralModel | null = null;
   const raw = readFileSync(join(dir, 'truth/exposure.f32'));
   const exposure = new Float32Array(raw.buffer, raw.byteOffset, raw.byteLength / 4);
   return {
@@ -76,6 +79,8 @@ function load(id: 'kimono' | 'dress'): Loaded {
     dir,
     inferred: () => (inferred ??= buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionMask })),
     given: () => (given ??= buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionMask, dyes: { dyeIds: fugitive, holds } })),
+    givenWithoutYellowing: () =>
+      (plain ??= buildSpectralModelFromObject({ ...manifest, ageing: { ...manifest.ageing, substrateYellowing: undefined } }, { spectraCsvTexts: texts, cube }, { regionMask, dyes: { dyeIds: fugitive, holds } })),
   };
 }
 
@@ -355,17 +360,34 @@ describe('the app against the rich world’s truth (item 8)', () => {
     expect(Math.abs(todayDoseError(id))).toBeLessThan(0.4);
   });
 
-  // Tolerance: "made" comes from the protected part of the detail (exposure a few per cent), so
-  // what the app cannot know is the substrate's yellowing since (it takes the yellowed protected
-  // part as made) and the noise.
-  it.each(['dress'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000', (id) => {
+  // Tolerance: "made" comes from the protected part of the detail (exposure a few per cent), which
+  // has yellowed since; object.json states the world's yellowing and the app takes it off, but it
+  // sees only part of it (the next test), so the yellowing's size + 1 for it and the noise.
+  it.each(['dress'] as const)('%s: the made colour within the yellowing + 1 CIEDE2000', (id) => {
     const { error, yellowing } = madeError(id);
     expect(error).toBeLessThan(yellowing + 1);
   });
 
-  it.fails.each(['kimono'] as const)('%s: the made colour within the unmodelled yellowing + 1 CIEDE2000 (fails: 1.32 against 1.08)', (id) => {
+  it.fails.each(['kimono'] as const)('%s: the made colour within the yellowing + 1 CIEDE2000 (fails: 1.33 against 1.08)', (id) => {
     const { error, yellowing } = madeError(id);
     expect(error).toBeLessThan(yellowing + 1);
+  });
+
+  // Issue 13 item 5 against a richer world than the term assumes: the world adds its yellowing to
+  // each thread's two-constant K (in units of its own S), most visibly in the bright weft; the app
+  // adds the same K/S per year to a pixel's single-constant K/S. The term must move the made colour
+  // the way the world's yellowing does (b*, towards blue, as the yellowing is taken off), and by no
+  // more than the world's own yellowing (measured: dress 0.05 of the world's 0.23, kimono 0.01 of 0.11).
+  it.each(['dress', 'kimono'] as const)('%s: the yellowing term moves the made colour as the world’s yellowing does, by no more', (id) => {
+    const { truth, given, givenWithoutYellowing } = get(id);
+    const withTerm = shown(given(), truth, -1e4);
+    const without = shown(givenWithoutYellowing(), truth, -1e4);
+    const app = withTerm[2] - without[2];
+    const world = truth.region.madeLab[2] - truth.region.madeWithTodaysYellowingLab[2];
+    console.log(`[rich] ${id}: yellowing term moves the made b* by ${app.toFixed(3)}; the world's yellowing since made ${(-world).toFixed(3)} (made b* ${truth.region.madeLab[2].toFixed(2)}, with today's yellowing ${truth.region.madeWithTodaysYellowingLab[2].toFixed(2)})`);
+    expect(world).toBeLessThan(0);
+    expect(app).toBeLessThan(0);
+    expect(Math.abs(app)).toBeLessThanOrEqual(Math.abs(world));
   });
 
   it('dress: the future colours the app shows within half the true change + 1 CIEDE2000, to 100 years', () => {
@@ -387,7 +409,7 @@ describe('the app against the rich world’s truth (item 8)', () => {
 // (With areas of fibre states, 2026-12-20: today's dose +372 % / -42 %, made 2.54 / 2.16, the
 // kimono's future 1.60 / 4.26 / 5.98 / 6.77 with a dose 4.7 times too high, which held it back.)
 describe('the known gaps do not grow (errors measured 2026-12-25, plus a margin)', () => {
-  it('kimono: the made colour’s error stays within its measured size (1.32, bound 1.45 CIEDE2000)', () => {
+  it('kimono: the made colour’s error stays within its measured size (1.33, bound 1.45 CIEDE2000)', () => {
     expect(madeError('kimono').error).toBeLessThan(1.45);
   });
 
