@@ -121,6 +121,11 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
     // A dropped or made object's files, served from memory: released if it does not open.
     let prepared: Prepared | undefined;
     let shown = false;
+    // The page's first frame, where this object may be the one it shows (a preview): the evidence's
+    // main-thread work waits for it. Resolved at once for an object that replaces another.
+    let firstFrameDone!: () => void;
+    const firstFrame = new Promise<void>((ok) => (firstFrameDone = ok));
+    if (previous || firstShown || !o.preview) firstFrameDone();
     try {
       prepared = await prepare();
       const { manifest, baseUrl, pickerValue } = prepared;
@@ -129,7 +134,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       // The scene and the evidence load side by side: the spectral model and the photographs read
       // only their own files, so their fetching and modelling overlap the mesh's and the atlas's.
       const sceneLoad = openObjectScene(manifest, baseUrl, viewer.renderer, { editable: prepared.editable ?? editable, gpuCopies: o.gpuCopies });
-      const evidenceLoad = loadEvidence({ manifest, baseUrl, scene: sceneLoad });
+      const evidenceLoad = loadEvidence({ manifest, baseUrl, scene: sceneLoad, firstFrame });
       evidenceLoad.catch(() => undefined); // a scene that fails fails the open below; build reports an evidence failure
       const scene = await sceneLoad;
       // The page's first object (none shown yet) goes on screen now, from its mesh and atlas; an
@@ -143,6 +148,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
         await viewer.nextFrame();
         markFirstFrame();
       }
+      firstFrameDone();
       let built: Awaited<ReturnType<typeof build>>;
       try {
         built = await build(scene, evidenceLoad, pickerValue);
@@ -182,6 +188,7 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       if (mine === generation) scene.uploadRest();
       update((s) => ({ ...s, page: 'ready', loadingTitle: null }));
     } catch (e) {
+      firstFrameDone();
       if (prepared && !shown) releaseVirtualFolder(prepared.baseUrl);
       const reason = e instanceof ObjectLoadError ? e.lines : [String((e as Error)?.message ?? e)];
       const lines = [STRINGS.loadFailed, ...reason];

@@ -1,7 +1,7 @@
 // Issue 16 item 4: the mesh and the atlas first, the evidence after. The page's first object is on
 // screen (window.fadeatlas.firstFrame) while its spectral model still loads: the page is still
 // 'loading' then, the frame shows the object (not an empty stage), and it is the original mode as the
-// page shows it once 'ready' comes (same light, same relit scan), so nothing jumps when it does.
+// page shows it once 'ready' comes (same light, same relit scan), so nothing jumps when it does. The spectral model, one main-thread piece, is built only after that frame.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { useChromium } from './chromium';
 
@@ -36,10 +36,15 @@ describe('first frame before the evidence', () => {
           if (d > 0) differing++;
           if (d > largest) largest = d;
         }
-        return { first, readyAt, stateAtFirst, stateAtShot, objectShare: object / (bytes.length / 4), differingShare: differing / (bytes.length / 4), largest };
+        // The spectral model (one main-thread piece) is built only once the first frame is on screen.
+        const model = performance.getEntriesByName('fadeatlas:spectral-model', 'measure')[0];
+        return { first, readyAt, stateAtFirst, stateAtShot, objectShare: object / (bytes.length / 4), differingShare: differing / (bytes.length / 4), largest, modelStart: model?.startTime ?? null, modelMs: model?.duration ?? null };
       });
       console.log(`[firstFrame] kimono: first frame at ${r.first.toFixed(0)} ms (page ${r.stateAtFirst}), ready at ${r.readyAt.toFixed(0)} ms; ${(100 * r.objectShare).toFixed(1)} % of the frame (page ${r.stateAtShot}) differs from the background; against the frame once ready ${(100 * r.differingShare).toFixed(2)} % of pixels differ, by at most ${r.largest} (sum over RGB)`);
       expect(r.first).toBeGreaterThan(0);
+      console.log(`[firstFrame] kimono: spectral model built from ${r.modelStart?.toFixed(0)} ms for ${r.modelMs?.toFixed(0)} ms`);
+      expect(r.modelStart).not.toBeNull();
+      expect(r.modelStart!).toBeGreaterThanOrEqual(r.first);
       expect(r.stateAtFirst).toBe('loading');
       // The kimono's spectral model and timeline take well over 0.2 s after its scene has loaded.
       expect(r.readyAt - r.first).toBeGreaterThan(200);

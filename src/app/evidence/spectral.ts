@@ -106,20 +106,30 @@ async function loadSpectralEvidence(source: EvidenceSource): Promise<SpectralOut
   const region = regions[regionIndex];
   const spec = manifest.spectra?.find((s) => s.id === region.spectra);
   if (!spec?.dyes?.length) return { evidence: null, unavailable: null };
+  // The timeline model (and the unmixing it runs) loads only for objects that have spectral evidence;
+  // its module is fetched alongside the files.
+  const timelineModule = import('../../spectral/timeline');
+  timelineModule.catch(() => undefined); // a file problem below is the error to report
   const { cube, sample, texts } = await readEvidenceFiles(source, region.hyperspectral!, [spec.path, ...spec.dyes.map((d) => d.path)]);
   const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
-  // The timeline model (and the unmixing it runs) loads only for objects that have spectral evidence.
-  const { buildSpectralModelFromObject, buildTimeline, timelineSteps, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await import('../../spectral/timeline');
+  const { buildSpectralModelFromObject, buildTimeline, timelineSteps, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await timelineModule;
+  // Issue 16: the model holds the main thread in one piece; the page's first frame goes first.
+  await source.firstFrame;
   let model: SpectralModel;
   let timeline: Timeline;
   // The model keeps what it needs (abundances, doses); the cube itself is not kept past this call.
   let display = displayOf(manifest);
+  // User Timing entries (DevTools' Performance panel; tests/e2e/firstFrame.test.ts reads them).
+  const started = performance.now();
   try {
     model = buildSpectralModelFromObject(manifest, { spectraCsvTexts: texts, cube }, { regionId: region.id });
+    performance.measure('fadeatlas:spectral-model', { start: started });
     // The timeline's ~300 passes over the detail in slices: the page keeps drawing and answering meanwhile.
+    const timelineStarted = performance.now();
     timeline = await runInSlices(timelineSteps(model, display));
+    performance.measure('fadeatlas:spectral-timeline', { start: timelineStarted });
   } catch (e) {
     return { evidence: null, unavailable: (e as Error).message };
   }

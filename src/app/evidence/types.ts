@@ -32,6 +32,13 @@ export interface EvidenceSource {
   manifest: ObjectManifest;
   baseUrl: URL;
   scene: Promise<ObjectScene>;
+  /**
+   * Resolves once the page's first frame is on screen where this object is the page's first (it is
+   * previewed from its mesh and atlas), else at once. Work that holds the main thread and that the
+   * first frame does not need (the spectral model: about 0.3 s in one piece on a laptop-class CPU)
+   * waits for it, so that it does not delay that frame; fetching need not. Never rejects.
+   */
+  firstFrame: Promise<void>;
 }
 
 export interface EvidencePlugin<E> {
