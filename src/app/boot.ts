@@ -140,6 +140,10 @@ export async function boot(): Promise<void> {
   };
 
   try {
+    // The gallery environment is prefiltered now, while the page fetches its index and the object's
+    // record (the GPU is otherwise idle then), not once the record is read: on a software rasteriser it
+    // is about a third of the first frame (issue 16). Wasted only on an object that opens without it.
+    stage.prepare(store.get().appearance.light);
     const site = await fetchIndex();
     index = site.entries;
     setActiveBudget(site.budget); // before any object is read
