@@ -1,6 +1,6 @@
 // Two projects: `unit` (plain Node, pure modules and tools) and `e2e` (builds the app, serves it on
-// 127.0.0.1 and drives the system Chromium with playwright-core). `npm test` runs them as two
-// processes side by side (tools/runTests.ts); `vitest run` alone runs both in one process.
+// 127.0.0.1 and drives the system Chromium with playwright-core). `npm test` runs them one after
+// the other (tools/runTests.ts); `vitest run` alone runs both in one process.
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
@@ -11,6 +11,11 @@ export default defineConfig({
           name: 'unit',
           environment: 'node',
           include: ['tests/unit/**/*.test.ts'],
+          // Files share their worker's module cache: each file no longer imports the pure modules,
+          // three.js and the tools anew. Measured on this 2-core machine: 281 s isolated, 161 s not
+          // (the imports alone 61 s of worker time against 6 s). A file that changes shared state
+          // (a fixture on disk, a module's settings) must put it back.
+          isolate: false,
           testTimeout: 60_000,
           hookTimeout: 120_000,
         },

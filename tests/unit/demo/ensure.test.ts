@@ -1,6 +1,6 @@
 // The staleness rules of `npm run demo`: the input hash covers exactly the generator's import
 // closure, and a missing stamp, a changed hash or a deleted output file each trigger regeneration.
-import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -31,7 +31,15 @@ describe('ensure', () => {
     writeFileSync(stamp, JSON.stringify({ hash: 'abc', scale: 'test', seed: fx.seed, objects: ['kimono', 'dress'] }));
     expect(staleReason(root, fx.outDir, fx.truthDir, stamp, 'abc')).toBeNull();
     expect(staleReason(root, fx.outDir, fx.truthDir, stamp, 'def')).toBe('generator inputs changed');
-    rmSync(join(fx.outDir, 'dress', 'photos', '2024-reverse.png'));
-    expect(staleReason(root, fx.outDir, fx.truthDir, stamp, 'abc')).toBe('dress/photos/2024-reverse.png missing');
+    // The fixture is shared by every unit file in this worker (the unit project does not isolate files):
+    // the file is put back.
+    const photo = join(fx.outDir, 'dress', 'photos', '2024-reverse.png');
+    const bytes = readFileSync(photo);
+    rmSync(photo);
+    try {
+      expect(staleReason(root, fx.outDir, fx.truthDir, stamp, 'abc')).toBe('dress/photos/2024-reverse.png missing');
+    } finally {
+      writeFileSync(photo, bytes);
+    }
   });
 });
