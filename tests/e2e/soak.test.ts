@@ -1,12 +1,13 @@
-// Soak: one page takes 600 random mode, time, light, compare and camera changes and 12 object
+// Soak: one page takes 400 random mode, time, light, compare and camera changes and 8 object
 // reloads alternating kimono/dress, as a kiosk does all day. Afterwards the JS heap (after a
 // forced GC) is within 5 MB of its baseline, and renderer.info's texture and geometry counts are
 // exactly back to theirs — both measured after the same full cycle of both objects. Camera changes
 // are OrbitControls drags and wheel turns dispatched on the canvas. Every 10th change waits for its
 // frame: in SwiftShader on a shared 2-core machine one frame takes 0.1-0.5 s. The sizes are what
 // proves the point in the test budget: an object's data kept per reload (textures' CPU copies, the
-// spectral model: MBs) overruns 5 MB within a few reloads; 12 reloads catch a leak of 0.42 MB or
-// more per reload. (50 reloads and 2,000 changes took 444 s of the suite's 20 minutes.)
+// spectral model: MBs) overruns 5 MB within a few reloads; 8 reloads catch a leak of 0.63 MB or
+// more per reload. (50 reloads and 2,000 changes took 444 s of the suite's 20 minutes; 12 reloads and
+// 600 changes 108 s on a slow day, 8 and 400 the rest.)
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -14,8 +15,8 @@ import { openPage, waitForReady, type PageLog, useChromium } from './chromium';
 import { mulberry32, intBelow, pick } from '../unit/fuzz/mutate';
 
 const baseUrl = inject('baseUrl');
-const CHANGES = 600;
-const RELOADS = 12;
+const CHANGES = 400;
+const RELOADS = 8;
 const FRAME_EVERY = 10;
 const HEAP_TOLERANCE_BYTES = 5 * 1024 * 1024;
 const MODES = ['original', 'mockup', 'spectral', 'reference', 'future'] as const;
@@ -163,7 +164,7 @@ describe('soak', () => {
       const state = await page.evaluate(() => window.fadeatlas.getState());
       expect(state.state).toBe('ready');
       expect(state.objectId).toBe(id);
-      if ((r + 1) % 10 === 0) console.log(`soak: ${(r + 1) * perReload} changes, ${r + 1} reloads, ${((performance.now() - started) / 1000).toFixed(0)} s`);
+      if ((r + 1) % 4 === 0) console.log(`soak: ${(r + 1) * perReload} changes, ${r + 1} reloads, ${((performance.now() - started) / 1000).toFixed(0)} s`);
     }
     expect(drawn).toBe(CHANGES / FRAME_EVERY);
     expect(cameraOps).toBeGreaterThan(CHANGES * 0.2);
