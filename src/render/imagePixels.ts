@@ -84,22 +84,6 @@ export async function decodeColourBitmap(bytes: Uint8Array, name: string): Promi
   return createImageBitmap(pixels, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
 }
 
-/**
- * A colour image's RGBA bytes, for statistics (the caller drops them once measured), as its bitmap
- * holds them. An 8-bit PNG without a palette (nearly every atlas) by the app's own exact decoder,
- * which needs no GPU. A bitmap read back through a 2D canvas waits for the GPU process, which on a
- * software rasteriser is still prefiltering the gallery environment when the atlas arrives: the
- * kimono's 2048² atlas took 1.0-1.7 s on SwiftShader read back, 0.15-0.26 s decoded (issue 16).
- * Anything else is read back from the bitmap.
- */
-export async function colourImageRgba(bytes: Uint8Array, bitmap: ImageBitmap): Promise<Uint8Array> {
-  if (imageKind(bytes, '') === 'png' && bytes[24] === 8 && bytes[25] !== 3) {
-    const png = await readPng(bytes);
-    if (png.width === bitmap.width && png.height === bitmap.height) return toRgba8({ width: png.width, height: png.height, channels: png.channels, data: png.data });
-  }
-  return bitmapRgba(bitmap);
-}
-
 /** RGBA bytes of a bitmap (for statistics; the caller drops them once measured). */
 export function bitmapRgba(bitmap: ImageBitmap): Uint8Array {
   const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);

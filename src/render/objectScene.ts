@@ -18,7 +18,7 @@ import { activeBudget } from './budgetState';
 import { readSegmentationPng, SEGMENTATION_DEFAULTS, fugitiveGrid, footprintTouchesFugitive, fugitiveLabelsOf, type RegionRule } from '../segmentation';
 import { applyModelPbr, modelPbrSourceOf, modelTextures, type ModelPbrSource } from './modelMaterial';
 import { loadGltf, configureTexture } from './loaders';
-import { fetchBytes, decodeColourBitmap, colourImageRgba, imageKind } from './imagePixels';
+import { fetchBytes, decodeColourBitmap, bitmapRgba, imageKind } from './imagePixels';
 import { loadGpuCopy, pickGpuCopy, compressedArrayFromLayers, uploadAndRelease, restorePixels, type GpuFormat, type GpuCopyPreference } from './gpuTextures';
 import {
   FugitiveMaterial,
@@ -213,7 +213,7 @@ export async function openObjectScene(
   const budget = activeBudget();
   const ledger = new TexelLedger(budget);
   const { widthPx, heightPx } = manifest.model.atlas;
-  const [gltf, { bitmap: atlasBitmap, digest: atlasDigest, bytes: atlasBytes }, atlasGpu, segBytes, mockupData] = await Promise.all([
+  const [gltf, { bitmap: atlasBitmap, digest: atlasDigest }, atlasGpu, segBytes, mockupData] = await Promise.all([
     guarded(modelPath, () => loadGltf(inside(baseUrl, modelPath), renderer)),
     guarded(atlasPath, async () => {
       const bytes = await fetchBytes(inside(baseUrl, atlasPath));
@@ -226,7 +226,7 @@ export async function openObjectScene(
       }
       ledger.add(header.width * header.height, 'the atlas');
       const [bitmap, digest] = await Promise.all([decodeColourBitmap(bytes, atlasPath), digestOf(bytes)]);
-      return { bitmap, digest, bytes };
+      return { bitmap, digest };
     }),
     atlasCopy
       ? guarded(atlasCopyField, () => loadGpuCopy(inside(baseUrl, atlasCopy.path), atlasCopy.format)).catch((e: Error) => {
@@ -288,8 +288,7 @@ export async function openObjectScene(
     const editable = options.editable ?? false;
     // The atlas pixels are read once, for the segmentation (if needed), the colour statistics (unless
     // these very files were measured before) and the curator's edits.
-    // (No closure here reads the atlas's bytes or pixels: the scene's closures share this scope and would keep them.)
-    const rgba = recalled && !editable ? null : await colourImageRgba(atlasBytes, atlasBitmap);
+    const rgba = recalled && !editable ? null : bitmapRgba(atlasBitmap);
     let labels: Uint8Array;
     if (segBytes) {
       const decoded = await guarded(segPath!, () => readSegmentationPng(segBytes));
@@ -308,8 +307,8 @@ export async function openObjectScene(
     };
     if (!recalled) rememberStats(key, measured);
     const { captured: capturedStats, balanced: balancedStats } = measured;
-    const scanSamples = measured.samples ?? regionSamples(rgba ?? (await colourImageRgba(atlasBytes, atlasBitmap)), labels, regionCount, wb.elements);
-    const detailSamplesByLabel = measured.detailSamples ?? detailSamples(rgba ?? (await colourImageRgba(atlasBytes, atlasBitmap)), labels, width, height, regionCount, rects, wb.elements);
+    const scanSamples = measured.samples ?? regionSamples(rgba ?? bitmapRgba(atlasBitmap), labels, regionCount, wb.elements);
+    const detailSamplesByLabel = measured.detailSamples ?? detailSamples(rgba ?? bitmapRgba(atlasBitmap), labels, width, height, regionCount, rects, wb.elements);
 
     let atlas: Texture;
     if (gpuAtlas) {
