@@ -33,6 +33,9 @@ export default defineConfig({
           // a test timed out.
           fileParallelism: false,
           maxWorkers: 1,
+          // One module cache for every file (playwright-core and the helpers imported once, not per
+          // file: 30 s of the project's time in the last isolated run). Each file still launches its own browser.
+          isolate: false,
         },
       },
     ],
