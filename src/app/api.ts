@@ -92,7 +92,7 @@ export interface FadeatlasApi {
   /** 'camera' (the light's cast shows) or 'eye' (CAT16 or Bradford to the light's white; degree 0..1, default from the display illuminance). */
   setAdaptation(adaptation: AdaptationSetting): void;
   /** Display conditions (lux, hours/day, days/year) the timeline's years are read at. */
-  setDisplay(display: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number }): void;
+  setDisplay(display: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number }): Promise<void>;
   /** The before/after wipe: the current state on the left, this one on the right (null: off). */
   setCompare(state: CompareSetting | null): void;
   stats(): RenderStats;

@@ -51,7 +51,11 @@ export interface ObjectSession {
   readonly objectListenerCount: number;
   /** Whether the next object opens editable (keeping its CPU copies for the curator). */
   readonly editable: boolean;
-  setDisplay(display: DisplayConditions): void;
+  /**
+   * New display conditions for the open object; throws a RangeError on values that give no light. The
+   * timeline follows once rebuilt (in slices, the page drawing meanwhile): the promise resolves then.
+   */
+  setDisplay(display: DisplayConditions): Promise<void>;
   /** Replaces the open object's segmentation labels; the view re-applies. */
   setLabels(labels: Uint8Array): void;
   /** Replaces the open object's manifest (edited rules) without reloading its assets. */
@@ -241,12 +245,24 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
     },
     setDisplay(d) {
       const current = store.get().object;
-      if (!current) return;
+      if (!current) return Promise.resolve();
       // doseLuxHoursPerYear throws a RangeError naming a bad field; 0 lux would make years meaningless.
       if (!(doseLuxHoursPerYear(d) > 0)) throw new RangeError('display conditions must give some light (lux, hours/day and days/year above 0)');
       const display = { illuminanceLux: d.illuminanceLux, hoursPerDay: d.hoursPerDay, daysPerYear: d.daysPerYear };
-      current.evidence.spectral?.setDisplay(display);
-      edit((obj) => ({ ...obj, display, timeline: timelineFor(obj.scene.manifest, obj.evidence.spectral, display), revision: obj.revision + 1 }));
+      const apply = (): void => {
+        // Still the same object (another may have opened meanwhile).
+        if (store.get().object?.scene !== current.scene) return;
+        edit((obj) => ({ ...obj, display, timeline: timelineFor(obj.scene.manifest, obj.evidence.spectral, display), revision: obj.revision + 1 }));
+      };
+      const spectral = current.evidence.spectral;
+      if (!spectral) {
+        apply();
+        return Promise.resolve();
+      }
+      // Display and timeline change together, once the timeline is rebuilt; a later call wins.
+      return spectral.setDisplay(display).then((applied) => {
+        if (applied) apply();
+      });
     },
     setLabels(labels) {
       const current = store.get().object;

@@ -172,7 +172,29 @@ describe('display conditions', () => {
     const span = () => page.evaluate(() => Number((document.getElementById('timeline') as HTMLInputElement).min));
     try {
       const before = await span();
-      await page.evaluate((d) => window.fadeatlas.setDisplay({ ...d, illuminanceLux: 2 * d.illuminanceLux }), own);
+      // The timeline is rebuilt in slices: the call returns at once, the timeline following when it
+      // resolves, and no task holds the page meanwhile (in one piece it was one task of 1.2-1.5 s here).
+      type Pending = { pendingDisplay: Promise<void>; longTasks: number[]; longObserver: PerformanceObserver };
+      const during = await page.evaluate((d) => {
+        const w = window as unknown as Pending;
+        w.longTasks = [];
+        w.longObserver = new PerformanceObserver((l) => {
+          for (const e of l.getEntries()) w.longTasks.push(e.duration);
+        });
+        w.longObserver.observe({ type: 'longtask' });
+        w.pendingDisplay = window.fadeatlas.setDisplay({ ...d, illuminanceLux: 2 * d.illuminanceLux });
+        return Number((document.getElementById('timeline') as HTMLInputElement).min);
+      }, own);
+      expect(during).toBe(before);
+      const longest = await page.evaluate(async () => {
+        const w = window as unknown as Pending;
+        await w.pendingDisplay;
+        await new Promise((ok) => setTimeout(ok, 100)); // the observer reports after the task
+        w.longObserver.disconnect();
+        return Math.max(0, ...w.longTasks);
+      });
+      console.log(`[display] the longest task while the timeline was rebuilt: ${longest.toFixed(0)} ms`);
+      expect(longest).toBeLessThan(400);
       const after = await span();
       expect(after / before).toBeCloseTo(0.5, 1);
       const bad = await page.evaluate(() => {

@@ -36,8 +36,12 @@ export interface LoadedSpectralEvidence extends SpectralEvidence {
   sample: CubeSample | null;
   /** The detail as RGBA at tYears under a light of `kelvin` (for the visitor's detail panel). */
   imageAt(tYears: number, kelvin: number, out: Uint8ClampedArray): Uint8ClampedArray;
-  /** New display conditions (the curator's): the timeline's years are re-read at them. */
-  setDisplay(display: DisplayConditions): void;
+  /**
+   * New display conditions (the curator's): the timeline's years are re-read at them, the timeline
+   * rebuilt in slices (about a second of SwiftShader's main thread in one piece before). Resolves true
+   * once `timeline` and the years follow them, false where a later call superseded this one.
+   */
+  setDisplay(display: DisplayConditions): Promise<boolean>;
   /**
    * Issue 14: the region's fading curve under the light, in the shader's albedo space, out to the
    * timeline's far end (and at least twice today's dose), with the object's dose at tYears over today's.
@@ -114,7 +118,7 @@ async function loadSpectralEvidence(source: EvidenceSource): Promise<SpectralOut
   const hsiIndex = (manifest.hyperspectral ?? []).findIndex((h) => h.id === region.hyperspectral);
   const lie = implausibleReflectance(cube);
   if (lie) throw new Error(`hyperspectral[${hsiIndex}].header (${manifest.hyperspectral![hsiIndex].header}): ${lie}`);
-  const { buildSpectralModelFromObject, buildTimeline, timelineSteps, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await timelineModule;
+  const { buildSpectralModelFromObject, timelineSteps, detailColourStats, createDetailColourStats, detailImageSrgb, doseAtYears, regionFadingCurve } = await timelineModule;
   // Issue 16: the model holds the main thread in one piece; the page's first frame goes first.
   await source.firstFrame;
   let model: SpectralModel;
@@ -136,16 +140,21 @@ async function loadSpectralEvidence(source: EvidenceSource): Promise<SpectralOut
   const out = createDetailColourStats();
   let lastKey = '';
   const curves = new Map<string, FadingCurve | null>();
+  let displayCalls = 0;
   const evidence: LoadedSpectralEvidence = {
       model,
       timeline,
       regionIndex,
       sample,
-      setDisplay: (d) => {
+      setDisplay: async (d) => {
+        const mine = ++displayCalls;
+        const next = await runInSlices(timelineSteps(model, d));
+        if (mine !== displayCalls) return false;
         display = d;
-        evidence.timeline = buildTimeline(model, d);
+        evidence.timeline = next;
         lastKey = '';
         curves.clear();
+        return true;
       },
       fadingCurveAt(tYears: number, light: LightSetting) {
         const d0 = model.todayDoseLuxHours;

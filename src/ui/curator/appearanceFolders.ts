@@ -80,7 +80,7 @@ export function mountAppearanceFolders(gui: GUI, host: CuratorPort): () => void 
   const conditions = { ...host.display() };
   const setDisplay = (): void => {
     try {
-      host.setDisplay({ ...conditions });
+      host.setDisplay({ ...conditions }).catch((e: unknown) => host.alert([(e as Error).message]));
     } catch (e) {
       host.alert([(e as Error).message]);
     }

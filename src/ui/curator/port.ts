@@ -66,8 +66,8 @@ export interface CuratorPort {
   alert(lines: string[]): void;
   /** The display conditions the timeline reads years at (object.json's until the curator changes them). */
   display(): DisplayConditions;
-  /** Sets them: the timeline, the spectral target and the mockup choice follow. Throws a RangeError on bad values. */
-  setDisplay(display: DisplayConditions): void;
+  /** Sets them: the timeline, the spectral target and the mockup choice follow once the timeline is rebuilt (the promise resolves then). Throws a RangeError on bad values. */
+  setDisplay(display: DisplayConditions): Promise<void>;
   /** The open object's model, where init made it from a drop in this session; else null. */
   madeModel(): MadeModelInfo | null;
   /** Runs init again on that model with these options and opens what it makes (the page's progress line shows it); rejects as a drop would. */
