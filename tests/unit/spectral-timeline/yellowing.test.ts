@@ -36,7 +36,6 @@ function fibre(a: number, b: number, ageYears: number, out: Float64Array = new F
   return out;
 }
 
-
 const WIDTH = 30;
 const HEIGHT = 12;
 const exposureOf = (p: number): number => (p % WIDTH) / (WIDTH - 1);
