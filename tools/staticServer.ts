@@ -19,6 +19,7 @@ const MIME: Record<string, string> = {
   '.glb': 'model/gltf-binary',
   '.gltf': 'model/gltf+json',
   '.bin': 'application/octet-stream',
+  '.pmrem': 'application/octet-stream',
   '.wasm': 'application/wasm',
   '.hdr': 'text/plain; charset=utf-8',
   '.raw': 'application/octet-stream',

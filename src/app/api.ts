@@ -95,7 +95,8 @@ export interface FadeatlasApi {
   setDisplay(display: { illuminanceLux: number; hoursPerDay: number; daysPerYear: number }): Promise<void>;
   /** The before/after wipe: the current state on the left, this one on the right (null: off). */
   setCompare(state: CompareSetting | null): void;
-  stats(): RenderStats;
+  /** Render counters, memory estimates, adaptive quality, and where the gallery environment came from ('file', 'prefiltered' in the page where the file could not be read, null while none is ready). */
+  stats(): RenderStats & { environment: 'file' | 'prefiltered' | null };
   /** Hasler & Suesstrunk colourfulness of the rendered object alone (masked) and of the whole frame. */
   colourfulness(): Promise<{ object: number; frame: number }>;
   /** Renders one frame now and resolves when it is on screen. */

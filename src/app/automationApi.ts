@@ -122,7 +122,7 @@ export function createAutomationApi(p: ApiParts): FadeatlasApi {
     setAdaptation: (adaptation) => store.update((s) => setAdaptation(s, adaptation)),
     setDisplay: (d) => session.setDisplay(d),
     setCompare: (c) => store.update((s) => setCompareFromApi(s, c)),
-    stats: () => collectStats(viewer),
+    stats: () => ({ ...collectStats(viewer), environment: p.stage.environmentSource }),
     colourfulness: async () => (store.get().object ? frameColourfulness(viewer, [p.stage.plinth]) : { object: 0, frame: 0 }),
     frame: () => viewer.nextFrame({ still: true }),
     shareUrl: () => shareUrlOf(store.get(), viewer),

@@ -79,7 +79,7 @@ export async function boot(): Promise<void> {
     gpuCopies,
     onClose: (scene) => reference.release(scene),
     frame: resetView,
-    // The manifest is valid: the GPU prefilters the room while the object's files are read.
+    // The manifest is valid: the gallery environment (read at boot) is awaited beside the object's files.
     willOpen: () => stage.prepare(store.get().appearance.light),
     // The first object on screen before its evidence: the scan alone, in the original mode, under the key light.
     preview: (scene) => {
@@ -129,10 +129,10 @@ export async function boot(): Promise<void> {
   });
   window.fadeatlas = api;
 
-  // After a lost WebGL context the open object reads its dropped pixels again before drawing.
+  // After a lost WebGL context the open object (and the gallery environment) read their dropped pixels again before drawing.
   viewer.onContextRestore = async () => {
     try {
-      await store.get().object?.scene.restorePixels();
+      await Promise.all([store.get().object?.scene.restorePixels(), stage.restore()]);
     } catch (e) {
       store.update((s) => ({ ...s, errors: [STRINGS.restoreFailed, String((e as Error)?.message ?? e)] }));
       throw e;
@@ -140,10 +140,10 @@ export async function boot(): Promise<void> {
   };
 
   try {
-    // The gallery environment is prefiltered now, while the page fetches its index and the object's
-    // record (the GPU is otherwise idle then), not once the record is read: on a software rasteriser it
-    // is about a third of the first frame (issue 16). Wasted only on an object that opens without it.
-    stage.prepare(store.get().appearance.light);
+    // The gallery environment's file is read now, beside the page's index and the object's record
+    // (issue 16: prefiltering the room in the page was about a third of the first frame on a software
+    // rasteriser; that is now only the fallback where the file cannot be read).
+    void stage.prepare(store.get().appearance.light);
     const site = await fetchIndex();
     index = site.entries;
     setActiveBudget(site.budget); // before any object is read

@@ -29,8 +29,11 @@ export interface ObjectSessionOptions {
   onClose(scene: ObjectScene): void;
   /** Frames the camera on the newly opened object. */
   frame(scene: ObjectScene): void;
-  /** Called once an object's manifest is read and valid, before its files are fetched and decoded. */
-  willOpen?(): void;
+  /**
+   * Called once an object's manifest is read and valid, before its files are fetched and decoded; what
+   * it returns (the stage's gallery environment) is awaited, beside the files, before the object is drawn.
+   */
+  willOpen?(): Promise<void> | void;
   /**
    * The page's first object is shown from its mesh and atlas as soon as they have loaded, in the
    * original mode, while its evidence still loads (issue 16: the first frame does not wait for the
@@ -134,13 +137,14 @@ export function createObjectSession(o: ObjectSessionOptions): ObjectSession {
       prepared = await prepare();
       const { manifest, baseUrl, pickerValue } = prepared;
       update((s) => ({ ...s, loadingTitle: manifest.title }));
-      o.willOpen?.();
+      const stageReady = o.willOpen?.();
       // The scene and the evidence load side by side: the spectral model and the photographs read
       // only their own files, so their fetching and modelling overlap the mesh's and the atlas's.
       const sceneLoad = openObjectScene(manifest, baseUrl, viewer.renderer, { editable: prepared.editable ?? editable, gpuCopies: o.gpuCopies });
       const evidenceLoad = loadEvidence({ manifest, baseUrl, scene: sceneLoad, firstFrame });
       evidenceLoad.catch(() => undefined); // a scene that fails fails the open below; build reports an evidence failure
       const scene = await sceneLoad;
+      await stageReady;
       // The page's first object (none shown yet) goes on screen now, from its mesh and atlas; an
       // object that replaces another waits for its evidence, so that the one open stays until the
       // new one has loaded whole (or failed).

@@ -1,6 +1,6 @@
 // Render statistics for the automation API and the benchmarks: renderer.info counters plus an
 // estimate of GPU memory from every live texture (with its mip chain) and geometry buffer.
-import type { BufferGeometry, Mesh, Texture } from 'three';
+import { FloatType, HalfFloatType, type BufferGeometry, type Mesh, type Texture } from 'three';
 import type { Viewer } from './viewer';
 import type { QualityReport } from './adaptiveQuality';
 import { softwareRendererName } from './softwareRenderer';
@@ -33,6 +33,7 @@ export function textureBytes(texture: Texture): number {
   if ((texture as Texture & { isCompressedTexture?: boolean }).isCompressedTexture) {
     return mipmaps.reduce((sum, m) => sum + (m?.data?.byteLength ?? 0), 0);
   }
+  if ((texture as Texture & { isCubeTexture?: boolean }).isCubeTexture && Array.isArray(texture.image)) return cubeBytes(texture);
   const image = texture.image as { width?: number; height?: number; depth?: number; data?: ArrayBufferView | null } | undefined;
   const w = image?.width ?? 0;
   const h = image?.height ?? 0;
@@ -42,6 +43,24 @@ export function textureBytes(texture: Texture): number {
   const base = w * h * bpp;
   // A full mip chain adds one third.
   return texture.generateMipmaps || mipmaps.length > 1 ? Math.ceil((base * 4) / 3) : base;
+}
+
+/** Bytes per texel of an uncompressed texture with no CPU data to measure (a render target's). */
+function bytesPerTexel(texture: Texture): number {
+  const channels = 4; // three.js renders cube targets as RGBA
+  return texture.type === HalfFloatType ? 2 * channels : texture.type === FloatType ? 4 * channels : BYTES_PER_TEXEL_RGBA8;
+}
+
+/** A cube texture: six faces (DataTextures, images or a render target's sizes), with the mip chain. */
+function cubeBytes(texture: Texture): number {
+  const face = (texture.image as unknown[])[0] as { width?: number; height?: number; data?: ArrayBufferView | null; isDataTexture?: boolean; image?: { width: number; height: number; data: ArrayBufferView | null } } | undefined;
+  const image = face?.isDataTexture ? face.image : face;
+  const w = image?.width ?? 0;
+  const h = image?.height ?? 0;
+  if (!w || !h) return 0;
+  const bpp = image?.data ? image.data.byteLength / (w * h) : bytesPerTexel(texture);
+  const base = 6 * w * h * bpp;
+  return texture.generateMipmaps || (texture.mipmaps?.length ?? 0) > 0 ? Math.ceil((base * 4) / 3) : base;
 }
 
 export function geometryBytes(geometry: BufferGeometry): number {

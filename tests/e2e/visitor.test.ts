@@ -331,7 +331,7 @@ describe('kiosk', () => {
     // Mockup mode samples every texture: the atlas, the labels and the four mockup arrays.
     await page.evaluate(() => window.fadeatlas.setMode('mockup'));
     const before = await shot(page);
-    // Issue 18: the gallery environment (a PMREM render target, no CPU copy) is lit in every material.
+    // Issue 18: the gallery environment is lit in every material (issue 16: from its file, its CPU texels dropped once uploaded).
     const environments = (): Promise<{ maxLod: number; map: string | null }[]> => page.evaluate(() => {
       const out: { maxLod: number; map: string | null }[] = [];
       (window.fadeatlas.debug().objectRoot as { traverse(fn: (o: { material?: unknown }) => void): void }).traverse((o) => {
@@ -355,11 +355,13 @@ describe('kiosk', () => {
     await page.waitForFunction(() => window.fadeatlas.debug().contextLosses === 1);
     // The textures dropped their CPU copies after upload: the object reads them again, then draws.
     await page.waitForFunction(() => window.fadeatlas.debug().contextRestores === 1, undefined, { timeout: 20_000 });
-    // The lost PMREM is prefiltered again and every material samples the new one (it once came back
-    // switched off, with the ambient term it replaces still left out: lit by the spot alone).
+    // The environment's texels are read again from its file into the same texture, and every material
+    // samples it (it once came back switched off, with the ambient term it replaces still left out: lit
+    // by the spot alone). The frame below shows it was uploaded again: without it the silk goes flat.
     const envAfter = await environments();
     expect(envAfter.map((e) => e.maxLod), 'the environment is on again after the restore').toEqual(envBefore.map((e) => e.maxLod));
-    expect(envAfter.every((e) => e.map && e.map !== envBefore[0].map), 'a PMREM made in the restored context').toBe(true);
+    expect(envAfter.every((e) => e.map && e.map === envBefore[0].map), 'the file\'s texture, read again').toBe(true);
+    expect(await page.evaluate(() => window.fadeatlas.stats().environment)).toBe('file');
     const after = await shot(page, 'kimono-after-context-loss');
     const diff = count(changed(before, after, 12));
     expect(diff, 'the restored frame matches the one before the loss').toBeLessThan(0.01 * VIEW.width * VIEW.height);

@@ -13,7 +13,7 @@ import {
   FugitiveMaterial, packMockupTextures, bindMockupTextures, setLights, setRegion, setFibreSheen, whiteBalanceMatrix,
   type FugitiveDebugOutput, type FugitiveMode, type LightParams,
 } from '../../../src/render/material';
-import { createGalleryEnvironment, setEnvironment } from '../../../src/render/galleryEnvironment';
+import { prefilterGalleryEnvironment, setEnvironment } from '../../../src/render/galleryEnvironment';
 import { evalShDiffuse, ROOM_RADIANCE_SH, shDiffuseCoefficients } from '../../../src/render/roomSh';
 
 const WIDTH = 160;
@@ -243,7 +243,7 @@ function run(): { renderer: WebGLRenderer; environment: Omit<EnvironmentResult, 
   }
 
   // The environment: a white diffuser (no specular, no sheen, no other light) under the room alone.
-  const env = createGalleryEnvironment(renderer);
+  const env = prefilterGalleryEnvironment(renderer);
   const white: SheenScene = { ...SHEEN_SCENES[0], mode: 'mockup', diffuseSrgb8: [255, 255, 255], specularSrgb8: [0, 0, 0], f0Byte: 0, sheen: { colour: [0, 0, 0], roughness: 0.5 }, lights: [], camera: low };
   prepare(white);
   setEnvironment(material, env, [1, 1, 1], 1);
