@@ -3,12 +3,14 @@
 // R_observed = s R(c), so a fold that gets 10 % less light gives the same concentrations instead of
 // more dye. The shade is found by Gauss-Newton on the variable-projection residual (the NNLS is
 // re-solved at each step in the Gram domain), so a pixel costs a few passes over its bands and
-// nothing is allocated per pixel.
+// nothing is allocated per pixel. Without a Saunderson correction a pixel costs one pass whatever the
+// steps (ksShadeSums.ts: K/S(tR) is, band by band, a sum of 1/t, t and a constant), where no band clips.
 import { buildGramSystem, type GramSystem } from '../gramSystem';
 import { NnlsGramSolver } from '../nnlsGram';
 import { createSubsetSolver, type SubsetSolver } from '../subsetSolver';
 import { MIN_REFLECTANCE, ksFromReflectance } from './kubelkaMunk';
 import { internalReflectance, type SaundersonConstants } from './saunderson';
+import { furtherGroupSums, KsShadeSums, storeSums, type BandBasis } from './ksShadeSums';
 
 export interface KsUnmixerOptions {
   /** Unit K/S spectrum of each dye (unitKsFromMockups), on the pixels' bands. */
@@ -44,6 +46,12 @@ export interface KsUnmixerOptions {
    * steps instead of four or five. The result is the same optimum unless a pixel has two.
    */
   warmStart?: boolean;
+  /**
+   * Take the shade search's steps from one pass over the bands (default true; see the top of the
+   * file); false evaluates every step by a pass over the bands, as the Saunderson path always does.
+   * The same optimum either way (tests/unit/kinetics/kubelkaMunk.test.ts compares them).
+   */
+  closedForm?: boolean;
 }
 
 const MAX_SHADE_ITERATIONS = 12;
@@ -80,6 +88,11 @@ export class KsUnmixer {
   private readonly yps: Float64Array;
   /** Band passes made so far (evaluations), for the benchmarks. */
   passes = 0;
+  /** The one-pass shade search's sums (null with a Saunderson correction or closedForm false). */
+  private readonly sums: KsShadeSums | null;
+  private readonly basis: BandBasis;
+  /** 1 / the pixel's brightest band (no search starts above it). */
+  private tUnclipped = Infinity;
   private readonly b: Float64Array;
   private readonly bd: Float64Array;
   private readonly z: Float64Array;
@@ -130,6 +143,48 @@ export class KsUnmixer {
     this.cTrial = new Float64Array(k);
     this.bTrial = new Float64Array(k);
     this.bdTrial = new Float64Array(k);
+    const closedForm = (options.closedForm ?? true) && !this.saunderson;
+    this.basis = { k, bands, groups: this.groups, wide: this.wide, weights: this.weights, substrateKs: this.substrateKs };
+    this.sums = closedForm ? new KsShadeSums(this.basis) : null;
+  }
+
+  /**
+   * The brightness bound's largest observed / (brightness x substrate) over bands above 2 %, and
+   * tUnclipped; with the closed form its pass over the bands (the only one where no band clips).
+   */
+  private scan(data: ArrayLike<number>, offset: number): number {
+    if (this.sums) {
+      this.passes++;
+      const worst = this.sums.scan(data, offset, this.inverseBrightest);
+      this.tUnclipped = this.sums.tUnclipped;
+      return worst;
+    }
+    const inverse = this.inverseBrightest;
+    let worst = 0;
+    let brightest = 0;
+    for (let band = 0; band < this.bands; band++) {
+      const observed = data[offset + band];
+      if (observed > brightest) brightest = observed;
+      if (observed > 0.02) {
+        const v = observed * inverse[band];
+        if (v > worst) worst = v;
+      }
+    }
+    this.tUnclipped = brightest > 0 ? 1 / brightest : Infinity;
+    return worst;
+  }
+
+  /** evaluate() at t: from the closed form's sums where they are exact at t, else by a pass over the bands. */
+  private evaluateAt(data: ArrayLike<number>, offset: number, t: number, b: Float64Array, bd: Float64Array): void {
+    const sums = this.sums;
+    if (!sums || !sums.covers(t)) {
+      this.evaluate(data, offset, t, b, bd);
+      return;
+    }
+    sums.at(t, b, bd);
+    this.yy = sums.yy;
+    this.yd = sums.yd;
+    this.dd = sums.dd;
   }
 
   /**
@@ -209,39 +264,12 @@ export class KsUnmixer {
     this.yy = yy;
     this.yd = yd;
     this.dd = dd;
-    this.store(0, b, b0, b1, b2, b3);
-    this.store(0, bd, d0, d1, d2, d3);
+    storeSums(b, 0, this.k, b0, b1, b2, b3);
+    storeSums(bd, 0, this.k, d0, d1, d2, d3);
     if (keep) {
-      this.furtherGroups(ys, b);
-      this.furtherGroups(yps, bd);
+      furtherGroupSums(this.basis, ys, b);
+      furtherGroupSums(this.basis, yps, bd);
     }
-  }
-
-  /** out[4 ..) = E^T v for the dyes past the first four, a pass over the kept per-band values per group. */
-  private furtherGroups(v: Float64Array, out: Float64Array): void {
-    const wide = this.wide;
-    const stride = this.groups * 4;
-    for (let g = 1; g < this.groups; g++) {
-      let s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-      for (let band = 0; band < this.bands; band++) {
-        const o = band * stride + g * 4;
-        const x = v[band];
-        s0 += wide[o] * x;
-        s1 += wide[o + 1] * x;
-        s2 += wide[o + 2] * x;
-        s3 += wide[o + 3] * x;
-      }
-      this.store(g * 4, out, s0, s1, s2, s3);
-    }
-  }
-
-  /** out[from .. from + 4) = the four sums, as far as the basis goes. */
-  private store(from: number, out: Float64Array, s0: number, s1: number, s2: number, s3: number): void {
-    const k = this.k;
-    if (from < k) out[from] = s0;
-    if (from + 1 < k) out[from + 1] = s1;
-    if (from + 2 < k) out[from + 2] = s2;
-    if (from + 3 < k) out[from + 3] = s3;
   }
 
   /** evaluate() at t = 1 without the derivative sums: all a fully lit pixel needs. */
@@ -271,8 +299,8 @@ export class KsUnmixer {
       if (groups > 1) ys[band] = y;
     }
     this.yy = yy;
-    this.store(0, b, b0, b1, b2, b3);
-    if (groups > 1) this.furtherGroups(ys, b);
+    storeSums(b, 0, this.k, b0, b1, b2, b3);
+    if (groups > 1) furtherGroupSums(this.basis, ys, b);
   }
 
   /** ||y - E c||^2 from the Gram-domain pieces. */
@@ -309,24 +337,18 @@ export class KsUnmixer {
     }
     // The brightest the pixel may be made: no band above substrateBrightness x the substrate.
     let tMax = this.tMax;
+    // t <= brightness x substrate / observed on every band above 2 %: one division, at the band
+    // whose observed / (brightness x substrate) is largest (found in the closed form's pass).
+    const worst = this.scan(data, offset);
     if (Number.isFinite(this.brightness)) {
-      // t <= brightness x substrate / observed on every band above 2 %: one division, at the band
-      // whose observed / (brightness x substrate) is largest.
-      const inverse = this.inverseBrightest;
-      let worst = 0;
-      for (let band = 0; band < this.bands; band++) {
-        const observed = data[offset + band];
-        if (observed > 0.02) {
-          const v = observed * inverse[band];
-          if (v > worst) worst = v;
-        }
-      }
       if (worst > 0) tMax = Math.min(tMax, 1 / worst);
       tMax = Math.max(tMax, this.tMin);
     }
-    if (this.warmStart && this.lastShade > 0) t = 1 / this.lastShade;
+    // From the last pixel's shade, but never where the pixel's brightest band would clip (a bright
+    // pixel after a deep fold): K/S is flat there, the first steps poor and, without the closed form, each a band pass.
+    if (this.warmStart && this.lastShade > 0) t = Math.min(1 / this.lastShade, this.tUnclipped);
     t = Math.min(tMax, Math.max(this.tMin, t));
-    this.evaluate(data, offset, t, b, bd);
+    this.evaluateAt(data, offset, t, b, bd);
     this.nnls.solve(b, this.yy, c);
     let f = this.objective(b, c);
     for (let iteration = 0; iteration < MAX_SHADE_ITERATIONS; iteration++) {
@@ -353,7 +375,7 @@ export class KsUnmixer {
       for (let halving = 0; halving < 6; halving++) {
         const trial = Math.min(tMax, Math.max(this.tMin, t * Math.exp(step)));
         if (trial === t) break;
-        this.evaluate(data, offset, trial, this.bTrial, this.bdTrial);
+        this.evaluateAt(data, offset, trial, this.bTrial, this.bdTrial);
         this.nnls.solve(this.bTrial, this.yy, this.cTrial);
         const fTrial = this.objective(this.bTrial, this.cTrial);
         if (fTrial <= f) {

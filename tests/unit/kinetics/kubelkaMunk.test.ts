@@ -156,6 +156,52 @@ describe('unit K/S spectra and concentration unmixing', () => {
     expect(worstNoShade).toBeGreaterThan(0.05);
   });
 
+  it('the one-pass shade search (closed form) finds what a pass per step finds, in one pass where no band clips', () => {
+    // Without a Saunderson correction each step of the shade search comes from seven sums over the
+    // bands taken once; checked against the step-by-step band passes on the richer world (two-constant,
+    // finite, surfaced: the unmixer's model is an approximation of it), deep folds, band weights, warm
+    // starts, bright pixels whose bands clip at some shades, and six dyes (two groups of four).
+    const random = mulberry32(21);
+    const { unitKs: three, substrate } = mockupUnitKs(RICH_WORLD, undefined);
+    const gaussian = (l: number, c: number, w: number): number => Math.exp(-0.5 * ((l - c) / w) ** 2);
+    const six = [...three, ...[450, 560, 640].map((c, i) => Float64Array.from(WAVELENGTHS_NM, (l) => (0.6 + 0.2 * i) * gaussian(l, c, 30)))];
+    const weights = Float64Array.from(WAVELENGTHS_NM, (_, b) => 0.3 + 0.7 * random());
+    for (const [name, unitKs] of [['3 dyes', three], ['6 dyes', six]] as const) {
+      for (const warmStart of [false, true]) {
+        const options = { unitKs, substrate, bandWeights: weights, warmStart, substrateBrightness: Infinity };
+        const closed = new KsUnmixer(options);
+        const passes = new KsUnmixer({ ...options, closedForm: false });
+        const a = new Float64Array(unitKs.length);
+        const b = new Float64Array(unitKs.length);
+        let worstC = 0, worstShade = 0, clipped = 0;
+        const n = 400;
+        for (let p = 0; p < n; p++) {
+          const c = unitKs.map(() => (random() < 0.3 ? 0 : 0.8 * random()));
+          const pixel = worldReflectance(c.slice(0, 3), RICH_WORLD);
+          // Extra dyes as K/S over the world's pixel; a fifth of the pixels brightened, the rest shaded
+          // down to a deep fold: from a warm start (the last pixel's shade) a bright pixel after a dark
+          // one starts where its bands pass 1, so those steps take band passes.
+          const ks = Float64Array.from(pixel, (r, band) => ksFromReflectance(r) + c.slice(3).reduce((sum, ci, j) => sum + ci * unitKs[3 + j][band], 0));
+          const factor = p % 5 === 0 ? 1.5 : 0.1 + 0.9 * random();
+          const observed = Float64Array.from(ks, (v) => reflectanceFromKs(v) * factor + 0.002 * (random() - 0.5));
+          const before = closed.passes;
+          const sa = closed.solve(observed, 0, a);
+          if (closed.passes - before > 1) clipped++;
+          const sb = passes.solve(observed, 0, b);
+          worstShade = Math.max(worstShade, Math.abs(sa - sb) / sb);
+          for (let i = 0; i < a.length; i++) worstC = Math.max(worstC, Math.abs(a[i] - b[i]));
+        }
+        console.log(`KM closed form, ${name}, ${warmStart ? 'warm' : 'lit'} start: largest concentration difference ${worstC.toExponential(2)}, shade ${worstShade.toExponential(2)}; band passes per pixel ${(closed.passes / n).toFixed(2)} against ${(passes.passes / n).toFixed(2)} (${clipped} pixels took band passes where bands clipped)`);
+        // Both stop where a step moves log t by under 1e-7: the same optimum to about that.
+        expect(worstC).toBeLessThan(1e-5);
+        expect(worstShade).toBeLessThan(1e-5);
+        // One pass per pixel, plus the steps of the pixels whose bands clip on the way.
+        expect(closed.passes / n).toBeLessThan(1.6);
+        expect(passes.passes / n).toBeGreaterThan(2.5);
+      }
+    }
+  });
+
   it('unmixKs over a cube agrees with per-pixel solves and runs at a useful speed', () => {
     const { unitKs, substrate } = mockupUnitKs(RICH_WORLD);
     const random = mulberry32(8);
