@@ -21,6 +21,12 @@ const outDir = resolve(root, 'bench-results/dist-peer');
 const OBJECTS = (process.env.FADEATLAS_BENCH_OBJECTS ?? 'kimono,dress').split(',');
 const LOADS = Number(process.env.FADEATLAS_BENCH_LOADS ?? 3);
 const FRAMES = 10;
+/**
+ * Both pages rest this long after loading before their frames are timed: the steady frame, not the
+ * tail of a page open (fadeatlas uploads what its first frame did not sample once it is ready; frames
+ * in that second took up to 1.3x the steady ones here).
+ */
+const SETTLE_MS = 2000;
 const WIDTH = 1280;
 const HEIGHT = 720;
 
@@ -124,6 +130,7 @@ async function fadeatlasRun(browser: Browser, url: string): Promise<{ firstMs: n
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
       return { firstMs, readyMs: performance.now() };
     });
+    await page.waitForTimeout(SETTLE_MS);
     const { times, size } = await page.evaluate(async (frames) => {
       const canvas = document.getElementById('canvas') as HTMLCanvasElement;
       const gl = canvas.getContext('webgl2')!;
@@ -163,6 +170,7 @@ async function peerRun(browser: Browser, url: string, size: [number, number]): P
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
       return performance.now();
     }, size);
+    await page.waitForTimeout(SETTLE_MS);
     const { times, scale } = await page.evaluate(async (frames) => {
       const mv = document.getElementById('mv') as HTMLElement & { cameraOrbit: string; getCameraOrbit(): { theta: number; phi: number; radius: number }; jumpCameraToGoal(): void };
       const gl = (window as unknown as { __gl: WebGL2RenderingContext[] }).__gl[0];
