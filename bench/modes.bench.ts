@@ -117,6 +117,15 @@ async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Se
     // Issue 18: original mode as it was before sheen and environment, and with both, side by side.
     cases.push(
       { name: 'plain', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, false); } },
+      // The baseline lit as plain is (no environment, no sheen: the stage lights only).
+      {
+        name: 'MeshPhysicalMaterial-plain',
+        apply: async (p) => {
+          await setMode('original', false)(p);
+          await setSheenAndEnvironment(p, false);
+          await p.evaluate(() => (window.fadeatlas as unknown as { debug: { useReferenceMaterial(on: boolean): Promise<void> } }).debug.useReferenceMaterial(true));
+        },
+      },
       { name: 'sheen+environment', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, true); } },
       // A breakdown, run only when named in FADEATLAS_BENCH_CASES.
       { name: 'sheen-only', apply: async (p) => { await setMode('original', false)(p); await setSheenAndEnvironment(p, true, false); } },
@@ -140,7 +149,10 @@ async function modeRows(browser: Browser, url: string, id: string, gpuBefore: Se
         { name: `frame ${id} original, GPU-process CPU`, median: median(original.gpu), unit: 'ms', runs: ROUNDS, note: 'SwiftShader: CPU ms per frame, all its threads' },
       );
       for (const m of MODE_CASES.slice(1)) if (t.has(m.name)) rows.push(...both(`frame ${id} ${m.name} / original`, t.get(m.name)!, original, m.name === 'diffuse-only' ? 'goal < 1' : 'goal <= 1.3'));
-      if (t.has('MeshPhysicalMaterial')) rows.push(...both(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
+      // Like for like: the baseline takes the environment and sheen FugitiveMaterial has when it is switched on.
+      if (t.has('MeshPhysicalMaterial')) rows.push(...both(`frame ${id} FugitiveMaterial (original) / MeshPhysicalMaterial (anisotropy, same environment and sheen)`, original, t.get('MeshPhysicalMaterial')!, 'goal <= 1.0'));
+      const plainCase = t.get('plain');
+      if (plainCase && t.has('MeshPhysicalMaterial-plain')) rows.push(...both(`frame ${id} FugitiveMaterial (original, no environment or sheen) / MeshPhysicalMaterial (anisotropy, stage lights only)`, plainCase, t.get('MeshPhysicalMaterial-plain')!, 'goal <= 1.0'));
     }
     const plain = t.get('plain'), sheened = t.get('sheen+environment');
     if (plain && sheened) {

@@ -1,9 +1,12 @@
 // The benchmark's baseline: three.js's own physically based material with anisotropy on the same
-// mesh, atlas and weave normal map, lit by the stage lights. FugitiveMaterial's frame time is
-// compared against it (debug.useReferenceMaterial).
+// mesh, atlas and weave normal map, lit by the stage lights and, as FugitiveMaterial is lit when it
+// is switched on, by the same gallery environment (the same cube texture, through three.js's own
+// image-based light) and with a sheen layer where FugitiveMaterial draws one. FugitiveMaterial's
+// frame time is compared against it (debug.useReferenceMaterial), like for like.
 import { DataTexture, DoubleSide, LinearMipmapLinearFilter, MeshPhysicalMaterial, RGBAFormat, RepeatWrapping, Vector2 } from 'three';
 import { resolveInsideFolder } from '../dataset';
 import type { ObjectScene } from '../render/objectScene';
+import type { FugitiveMaterial } from '../render/material';
 import { decodeImage, fetchBytes, toRgba8 } from '../render/imagePixels';
 
 export async function referenceMaterialFor(scene: ObjectScene): Promise<MeshPhysicalMaterial> {
@@ -33,6 +36,19 @@ export async function referenceMaterialFor(scene: ObjectScene): Promise<MeshPhys
   return material;
 }
 
+/** The baseline gets the environment and sheen FugitiveMaterial has now (three.js recompiles it where they appear or go). */
+function litAs(material: MeshPhysicalMaterial, fugitive: FugitiveMaterial): void {
+  const envOn = fugitive.features.environmentMaxLod > 0 && !!fugitive.uniforms.envMap.value;
+  material.envMap = envOn ? fugitive.uniforms.envMap.value : null;
+  // The tint (key light colour x intensity / the room's mean radiance) as one intensity.
+  const c = fugitive.uniforms.environmentColour.value;
+  material.envMapIntensity = envOn ? (c.x + c.y + c.z) / 3 : 1;
+  const sheen = fugitive.uniforms.fibreSheen.value;
+  material.sheen = fugitive.features.sheen ? 1 : 0;
+  material.sheenColor.setRGB(sheen.x, sheen.y, sheen.z);
+  material.sheenRoughness = sheen.w;
+}
+
 /** Swaps the open object's materials for the baseline and back; the baseline is dropped with its object. */
 export interface ReferenceSwitch {
   use(scene: ObjectScene, on: boolean): Promise<void>;
@@ -47,6 +63,7 @@ export function createReferenceSwitch(): ReferenceSwitch {
       if (on) {
         if (made?.scene !== scene) made = { scene, material: await referenceMaterialFor(scene) };
         const material = made.material;
+        if (scene.materials[0]) litAs(material, scene.materials[0]);
         scene.meshes.forEach((m) => (m.material = material));
       } else scene.meshes.forEach((m, i) => (m.material = scene.materials[i]));
     },
