@@ -22,9 +22,10 @@ export interface RenderStats {
 const BYTES_PER_TEXEL_RGBA8 = 4;
 
 /**
- * Estimated GPU bytes of a texture: every layer, with its mip chain. A compressed texture counts its
- * blocks as stored; an uncompressed one its texels at the bytes its data holds (images count as
- * RGBA8). A texture whose CPU pixels were dropped after upload keeps its figure in userData.gpuBytes.
+ * Estimated GPU bytes of a texture: every layer (a cube's six faces), with its mip chain. A compressed
+ * texture counts its blocks as stored; an uncompressed one its texels at the bytes its data holds
+ * (images and render targets at their type's RGBA size). A texture whose CPU pixels were dropped
+ * after upload keeps its figure in userData.gpuBytes.
  */
 export function textureBytes(texture: Texture): number {
   const kept = texture.userData?.gpuBytes;
@@ -33,34 +34,25 @@ export function textureBytes(texture: Texture): number {
   if ((texture as Texture & { isCompressedTexture?: boolean }).isCompressedTexture) {
     return mipmaps.reduce((sum, m) => sum + (m?.data?.byteLength ?? 0), 0);
   }
-  if ((texture as Texture & { isCubeTexture?: boolean }).isCubeTexture && Array.isArray(texture.image)) return cubeBytes(texture);
-  const image = texture.image as { width?: number; height?: number; depth?: number; data?: ArrayBufferView | null } | undefined;
-  const w = image?.width ?? 0;
-  const h = image?.height ?? 0;
-  if (!w || !h) return 0;
-  // data holds every layer of an array texture, so its bytes per (w x h) texel include the depth.
-  const bpp = image?.data ? Math.max(1, image.data.byteLength / (w * h)) : BYTES_PER_TEXEL_RGBA8;
-  const base = w * h * bpp;
-  // A full mip chain adds one third.
-  return texture.generateMipmaps || mipmaps.length > 1 ? Math.ceil((base * 4) / 3) : base;
-}
-
-/** Bytes per texel of an uncompressed texture with no CPU data to measure (a render target's). */
-function bytesPerTexel(texture: Texture): number {
-  const channels = 4; // three.js renders cube targets as RGBA
-  return texture.type === HalfFloatType ? 2 * channels : texture.type === FloatType ? 4 * channels : BYTES_PER_TEXEL_RGBA8;
-}
-
-/** A cube texture: six faces (DataTextures, images or a render target's sizes), with the mip chain. */
-function cubeBytes(texture: Texture): number {
-  const face = (texture.image as unknown[])[0] as { width?: number; height?: number; data?: ArrayBufferView | null; isDataTexture?: boolean; image?: { width: number; height: number; data: ArrayBufferView | null } } | undefined;
+  type Image = { width?: number; height?: number; data?: ArrayBufferView | null; isDataTexture?: boolean; image?: Image };
+  // A cube's faces: DataTextures (their image holds the texels), images, or a render target's sizes.
+  const cube = (texture as Texture & { isCubeTexture?: boolean }).isCubeTexture && Array.isArray(texture.image);
+  const face = (cube ? (texture.image as Image[])[0] : texture.image) as Image | undefined;
   const image = face?.isDataTexture ? face.image : face;
   const w = image?.width ?? 0;
   const h = image?.height ?? 0;
   if (!w || !h) return 0;
-  const bpp = image?.data ? image.data.byteLength / (w * h) : bytesPerTexel(texture);
-  const base = 6 * w * h * bpp;
-  return texture.generateMipmaps || (texture.mipmaps?.length ?? 0) > 0 ? Math.ceil((base * 4) / 3) : base;
+  // data holds every layer of an array texture, so its bytes per (w x h) texel include the depth.
+  const bpp = image?.data ? Math.max(1, image.data.byteLength / (w * h)) : bytesPerTexel(texture);
+  const base = (cube ? 6 : 1) * w * h * bpp;
+  // A full mip chain adds one third (a cube's mipmaps list the levels below its base, a 2D texture's include it).
+  return texture.generateMipmaps || mipmaps.length > (cube ? 0 : 1) ? Math.ceil((base * 4) / 3) : base;
+}
+
+/** Bytes per texel of an uncompressed texture with no CPU data to measure (an image, a render target). */
+function bytesPerTexel(texture: Texture): number {
+  const channels = 4; // images decode to RGBA8; three.js renders targets as RGBA
+  return texture.type === HalfFloatType ? 2 * channels : texture.type === FloatType ? 4 * channels : BYTES_PER_TEXEL_RGBA8;
 }
 
 export function geometryBytes(geometry: BufferGeometry): number {

@@ -83,8 +83,8 @@ export class Viewer {
     this.background = new Color(options.background ?? '#202329');
     this.renderer.setClearColor(this.background, 1);
     // Asked now, while the GPU process is idle: three.js asks it (a synchronous query, cached) at the
-    // first texture upload, which on a software rasteriser then waited 0.5 s behind the gallery
-    // environment's prefiltering (issue 16: measured in the kimono's first frame on SwiftShader).
+    // first texture upload, which on a software rasteriser waited 0.5 s behind whatever the GPU was
+    // drawing then (issue 16: the gallery environment's prefiltering, now only the fallback to its file).
     this.renderer.capabilities.getMaxAnisotropy();
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = false;

@@ -11,7 +11,7 @@ const chromium = useChromium({ beforeAll, afterAll });
 /** Per level: mean |a - b| over the mean of b, and max |a - b| over the level's largest value. */
 function compare(a: CubeLevels, b: CubeLevels): { meanRel: number; maxRel: number }[] {
   return b.levels.map((faces, l) => {
-    let diff = 0, sum = 0, maxDiff = 0, maxValue = 0, n = 0;
+    let diff = 0, sum = 0, maxDiff = 0, maxValue = 0;
     faces.forEach((rgb, f) => {
       const other = a.levels[l][f];
       for (let i = 0; i < rgb.length; i++) {
@@ -20,10 +20,9 @@ function compare(a: CubeLevels, b: CubeLevels): { meanRel: number; maxRel: numbe
         sum += Math.abs(rgb[i]);
         maxDiff = Math.max(maxDiff, d);
         maxValue = Math.max(maxValue, Math.abs(rgb[i]));
-        n++;
       }
     });
-    return { meanRel: diff / Math.max(sum, 1e-12), maxRel: maxDiff / Math.max(maxValue, 1e-12), n };
+    return { meanRel: diff / Math.max(sum, 1e-12), maxRel: maxDiff / Math.max(maxValue, 1e-12) };
   });
 }
 
